@@ -1,0 +1,7 @@
+file(GLOB RC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.c)
+foreach(src ${RC_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE react_c m)
+  target_compile_options(${name} PRIVATE ${RC_WARNINGS})
+endforeach()

@@ -1,0 +1,87 @@
+# ODE, contained: built from source as a static, position-independent library with hidden
+# symbols (ExternalProject keeps ODE's own options and install rules out of our build), or the
+# system's ODE with RC_SYSTEM_ODE=ON. Defines the target rc_ode, RC_ODE_DEFINES, RC_ODE_VERSION,
+# RC_ODE_PRECISION.
+if(RC_SYSTEM_ODE)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+  add_library(rc_ode INTERFACE)
+  target_link_libraries(rc_ode INTERFACE PkgConfig::ODE)
+  set(RC_ODE_VERSION "${ODE_VERSION} (system)")
+  if(ODE_CFLAGS MATCHES "dDOUBLE")
+    set(RC_ODE_PRECISION double)
+    set(RC_ODE_DEFINES dDOUBLE)
+  else()
+    set(RC_ODE_PRECISION single)
+    set(RC_ODE_DEFINES dSINGLE)
+  endif()
+  return()
+endif()
+
+if(NOT RC_ODE_SOURCE_DIR)
+  file(GLOB _rc_ode_candidates LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/.deps/ode-0.16*)
+  if(DEFINED ENV{RC_DEPS_DIR})
+    file(GLOB _rc_ode_env LIST_DIRECTORIES true $ENV{RC_DEPS_DIR}/ode-0.16*)
+    list(PREPEND _rc_ode_candidates ${_rc_ode_env})
+  endif()
+  list(LENGTH _rc_ode_candidates _n)
+  if(_n EQUAL 0)
+    message(FATAL_ERROR "ODE 0.16.x source not found: run scripts/setup.sh, or set RC_ODE_SOURCE_DIR")
+  endif()
+  list(GET _rc_ode_candidates 0 _rc_ode_dir)
+  set(RC_ODE_SOURCE_DIR ${_rc_ode_dir} CACHE PATH "ODE 0.16.x source tree" FORCE)
+endif()
+get_filename_component(RC_ODE_VERSION ${RC_ODE_SOURCE_DIR} NAME)
+string(REPLACE "ode-" "" RC_ODE_VERSION ${RC_ODE_VERSION})
+
+if(RC_ODE_DOUBLE)
+  set(RC_ODE_PRECISION double)
+  set(RC_ODE_DEFINES dDOUBLE)
+else()
+  set(RC_ODE_PRECISION single)
+  set(RC_ODE_DEFINES dSINGLE)
+endif()
+
+include(ExternalProject)
+set(_rc_ode_prefix ${PROJECT_BINARY_DIR}/ode)
+set(_rc_ode_lib ${_rc_ode_prefix}/lib/${CMAKE_STATIC_LIBRARY_PREFIX}ode${CMAKE_STATIC_LIBRARY_SUFFIX})
+if(RC_ODE_DOUBLE)
+  set(_rc_ode_double ON)
+else()
+  set(_rc_ode_double OFF)
+endif()
+ExternalProject_Add(rc_ode_build
+  SOURCE_DIR ${RC_ODE_SOURCE_DIR}
+  BINARY_DIR ${PROJECT_BINARY_DIR}/ode-build
+  INSTALL_DIR ${_rc_ode_prefix}
+  CMAKE_ARGS
+    -DCMAKE_INSTALL_PREFIX=<INSTALL_DIR>
+    -DCMAKE_INSTALL_LIBDIR=lib
+    -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
+    -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_SHARED_LIBS=OFF
+    -DCMAKE_POSITION_INDEPENDENT_CODE=ON
+    -DCMAKE_C_VISIBILITY_PRESET=hidden
+    -DCMAKE_CXX_VISIBILITY_PRESET=hidden
+    -DCMAKE_VISIBILITY_INLINES_HIDDEN=ON
+    -DODE_WITH_DEMOS=OFF
+    -DODE_WITH_TESTS=OFF
+    -DODE_WITH_OPCODE=OFF
+    -DODE_WITH_GIMPACT=OFF
+    -DODE_WITH_LIBCCD=OFF
+    -DODE_WITH_OU=ON
+    -DODE_NO_BUILTIN_THREADING_IMPL=ON
+    -DODE_DOUBLE_PRECISION=${_rc_ode_double}
+  BUILD_BYPRODUCTS ${_rc_ode_lib}
+  UPDATE_COMMAND ""
+  STEP_TARGETS install)
+file(MAKE_DIRECTORY ${_rc_ode_prefix}/include)
+add_library(rc_ode_static STATIC IMPORTED GLOBAL)
+set_target_properties(rc_ode_static PROPERTIES IMPORTED_LOCATION ${_rc_ode_lib})
+target_include_directories(rc_ode_static INTERFACE ${_rc_ode_prefix}/include)
+add_dependencies(rc_ode_static rc_ode_build)
+find_package(Threads REQUIRED)
+add_library(rc_ode INTERFACE)
+target_link_libraries(rc_ode INTERFACE rc_ode_static Threads::Threads)
+target_compile_definitions(rc_ode INTERFACE ${RC_ODE_DEFINES})

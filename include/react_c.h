@@ -1,0 +1,476 @@
+/* react_c: physically reactive humanoid characters over ODE.
+ *
+ * This header is the manual. Conventions, for every declaration below:
+ *  - Right-handed, Y up; metres, seconds, kilograms, newtons, radians (unless a name ends in _deg).
+ *  - The built-in character faces +Z; its left is +X.
+ *  - Quaternions are (x, y, z, w); vectors are (x, y, z); every real at the ABI is a float.
+ *  - Every fallible call returns an int32_t result code: RC_OK (0) or a negative RC_ERR_*.
+ *    rc_result_string() names a code; rc_last_error() says what was wrong (per thread).
+ *  - Handles are value structs (index + generation); the zero handle is null; a destroyed or
+ *    stale handle is reported as RC_ERR_INVALID_HANDLE, never dereferenced.
+ *  - Def and params structs start with struct_size; get them from rc_default_*() and change the
+ *    fields you need. A struct from an older header (smaller struct_size) is accepted: the fields
+ *    it lacks take their defaults.
+ *  - Threads: calls on one world and its characters must not overlap. Different worlds may be
+ *    used from different threads; bit-exact determinism is guaranteed for a world stepped while no
+ *    other world is stepping (ODE's constraint shuffling shares one seed per process).
+ *  - Nullable: marks a pointer argument that may be NULL.
+ */
+#ifndef REACT_C_H
+#define REACT_C_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#if defined(RC_BUILDING_LIBRARY)
+#define RC_API __declspec(dllexport)
+#else
+#define RC_API __declspec(dllimport)
+#endif
+#elif defined(__GNUC__)
+#define RC_API __attribute__((visibility("default")))
+#else
+#define RC_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------------------------------------
+ * Version and build
+ * ------------------------------------------------------------------------------------------- */
+
+#define RC_VERSION_MAJOR 0
+#define RC_VERSION_MINOR 1
+#define RC_VERSION_PATCH 0
+/// The version this header describes, as (major << 16) | (minor << 8) | patch.
+#define RC_VERSION ((RC_VERSION_MAJOR << 16) | (RC_VERSION_MINOR << 8) | RC_VERSION_PATCH)
+
+/// The library's version at run time, encoded as RC_VERSION. Compare with RC_VERSION to detect a
+/// header/library mismatch.
+RC_API uint32_t rc_version(void);
+/// The library's version as text, e.g. "0.1.0". Static storage.
+RC_API const char* rc_version_string(void);
+/// Build information: ODE version and precision, compiler, build type. Static storage.
+RC_API const char* rc_build_info(void);
+
+/* ---------------------------------------------------------------------------------------------
+ * Results, errors, logging
+ * ------------------------------------------------------------------------------------------- */
+
+#define RC_OK 0
+#define RC_ERR_NULL_ARGUMENT -1     ///< a required pointer was NULL
+#define RC_ERR_INVALID_HANDLE -2    ///< null, destroyed or stale handle
+#define RC_ERR_INVALID_ARGUMENT -3  ///< a value out of its documented range
+#define RC_ERR_NOT_FINITE -4        ///< a NaN or infinity where a finite number is needed
+#define RC_ERR_BAD_DEF -5           ///< a def/params struct not from rc_default_*() (struct_size)
+#define RC_ERR_OUT_OF_MEMORY -6     ///< an allocation failed; nothing was changed
+#define RC_ERR_CAPACITY -7          ///< too many worlds, characters or motions alive
+#define RC_ERR_BUFFER_TOO_SMALL -8  ///< a caller buffer is smaller than needed; see the count out
+#define RC_ERR_UNKNOWN_NAME -9      ///< a bone or joint name that is not known
+#define RC_ERR_SIMULATION -10       ///< the simulation produced non-finite state; it was reset
+#define RC_ERR_IO -11               ///< a file could not be opened, read or written
+#define RC_ERR_PARSE -12            ///< malformed input text (see rc_last_error for line)
+#define RC_ERR_UNSUPPORTED -13      ///< valid input that this version does not handle
+#define RC_ERR_WRONG_STATE -14      ///< the call does not apply in the object's current state
+#define RC_ERR_INTERNAL -15         ///< an internal error (ODE reported one); the object is usable
+
+/// The name of a result code, e.g. "RC_ERR_INVALID_HANDLE". Static storage; never NULL.
+RC_API const char* rc_result_string(int32_t result);
+/// The message of the last failed call on this thread ("" when the last call succeeded).
+/// Valid until the next library call on this thread.
+RC_API const char* rc_last_error(void);
+
+#define RC_LOG_ERROR 0
+#define RC_LOG_WARNING 1
+#define RC_LOG_INFO 2
+#define RC_LOG_DEBUG 3
+
+/// Log callback: level is RC_LOG_*, message is valid only during the call.
+typedef void (*rc_log_fn)(int32_t level, const char* message, void* user_data);
+/// Sets the process-wide log callback (Nullable: fn, NULL turns logging off) and the most verbose
+/// level passed to it. user_data is passed back unchanged. Default: no callback.
+RC_API int32_t rc_set_log_callback(rc_log_fn fn, void* user_data, int32_t max_level);
+
+/* ---------------------------------------------------------------------------------------------
+ * Handles
+ * ------------------------------------------------------------------------------------------- */
+
+/// A world: ground, gravity, and the characters in it. {0, 0} is null.
+typedef struct rc_world_id {
+    int32_t index1;      ///< slot + 1; 0 = null
+    uint32_t generation; ///< bumped when the slot is reused
+} rc_world_id;
+
+/// A character in a world. {0, 0} is null.
+typedef struct rc_character_id {
+    int32_t index1;
+    uint32_t generation;
+} rc_character_id;
+
+/// A motion clip (a BVH skeleton and its frames). {0, 0} is null.
+typedef struct rc_motion_id {
+    int32_t index1;
+    uint32_t generation;
+} rc_motion_id;
+
+#define RC_MAX_WORLDS 256
+#define RC_MAX_CHARACTERS 4096
+#define RC_MAX_MOTIONS 1024
+
+/* ---------------------------------------------------------------------------------------------
+ * The built-in humanoid: 14 bodies, 13 joints (METHOD.md section 3, Table 1)
+ *
+ * Body i > 0 hangs from its parent by joint i - 1; joint j drives body j + 1.
+ * ------------------------------------------------------------------------------------------- */
+
+#define RC_BODY_COUNT 14
+#define RC_JOINT_COUNT 13
+
+#define RC_BODY_PELVIS 0     ///< the root
+#define RC_BODY_ABDOMEN 1    ///< "belly"; joint: waist
+#define RC_BODY_CHEST 2      ///< joint: back
+#define RC_BODY_HEAD 3       ///< joint: neck
+#define RC_BODY_L_UPPER_ARM 4
+#define RC_BODY_L_FOREARM 5
+#define RC_BODY_R_UPPER_ARM 6
+#define RC_BODY_R_FOREARM 7
+#define RC_BODY_L_THIGH 8
+#define RC_BODY_L_SHIN 9
+#define RC_BODY_L_FOOT 10
+#define RC_BODY_R_THIGH 11
+#define RC_BODY_R_SHIN 12
+#define RC_BODY_R_FOOT 13
+
+#define RC_JOINT_WAIST 0       ///< 1 DOF (x)        pelvis -> abdomen
+#define RC_JOINT_BACK 1        ///< 1 DOF (x)        abdomen -> chest
+#define RC_JOINT_NECK 2        ///< 2 DOF (x, y)     chest -> head
+#define RC_JOINT_L_SHOULDER 3  ///< 2 DOF (x, z)     chest -> left upper arm
+#define RC_JOINT_L_ELBOW 4     ///< 1 DOF (x)
+#define RC_JOINT_R_SHOULDER 5  ///< 2 DOF (x, z)
+#define RC_JOINT_R_ELBOW 6     ///< 1 DOF (x)
+#define RC_JOINT_L_HIP 7       ///< 2 DOF (x, z)     pelvis -> left thigh
+#define RC_JOINT_L_KNEE 8      ///< 1 DOF (x)
+#define RC_JOINT_L_ANKLE 9     ///< 2 DOF (x, z)
+#define RC_JOINT_R_HIP 10      ///< 2 DOF (x, z)
+#define RC_JOINT_R_KNEE 11     ///< 1 DOF (x)
+#define RC_JOINT_R_ANKLE 12    ///< 2 DOF (x, z)
+
+#define RC_LEFT 0
+#define RC_RIGHT 1
+
+/// The parent body of a body (-1 for the pelvis), or -1 for an index out of range.
+RC_API int32_t rc_body_parent(int32_t body);
+/// The body's name ("pelvis", "abdomen", "chest", "head", "left_upper_arm", ... "right_foot"),
+/// or "" out of range. Static storage.
+RC_API const char* rc_body_name(int32_t body);
+/// The joint's name ("waist", "back", "neck", "left_shoulder", ... "right_ankle"), or "".
+RC_API const char* rc_joint_name(int32_t joint);
+/// The body index for a name: a body name above, or an alias: "belly" (abdomen),
+/// "left_shoulder"/"right_shoulder" (the upper arm), "left_hand"/"right_hand" (the forearm).
+/// Writes the body to *out_body. RC_ERR_UNKNOWN_NAME for anything else.
+RC_API int32_t rc_body_from_name(const char* name, int32_t* out_body);
+/// Degrees of freedom of a joint (1 or 2), or 0 out of range.
+RC_API int32_t rc_joint_dof(int32_t joint);
+/// The joint's limits in radians, the defaults of METHOD.md Table 1: out_limits = {lo_x, hi_x,
+/// lo_2, hi_2} (the second pair is 0 for 1-DOF joints). Axis conventions are in the README.
+RC_API int32_t rc_joint_limits(int32_t joint, float out_limits[4]);
+
+/* ---------------------------------------------------------------------------------------------
+ * Poses
+ * ------------------------------------------------------------------------------------------- */
+
+/// A rigid transform: position (m) and rotation (unit quaternion x, y, z, w).
+typedef struct rc_transform {
+    float position[3];
+    float rotation[4];
+} rc_transform;
+
+#define RC_CONTACT_UNKNOWN -1 ///< foot contact flag not given; the library estimates it
+#define RC_CONTACT_OFF 0
+#define RC_CONTACT_ON 1
+
+/// The paper's pose M(t) (section 3.1): the root's world placement plus each joint's rotation of
+/// its child body relative to its parent body. All rotations identity is the bind pose: standing
+/// upright, facing +Z, arms hanging at the sides, feet flat.
+typedef struct rc_pose {
+    float root_position[3];                  ///< world position of the pelvis body's origin (m)
+    float root_rotation[4];                  ///< world rotation of the pelvis
+    float joint_rotations[RC_JOINT_COUNT][4]; ///< child-relative-to-parent rotation per joint
+    int32_t foot_contact[2];                  ///< RC_CONTACT_* for [RC_LEFT], [RC_RIGHT]
+} rc_pose;
+
+/// The bind pose of a character of the given height (m): root at standing pelvis height above
+/// y = 0, identity rotations, feet in contact.
+RC_API int32_t rc_bind_pose(float height, rc_pose* out_pose);
+
+/* ---------------------------------------------------------------------------------------------
+ * World
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct rc_world_def {
+    uint32_t struct_size;      ///< sizeof(rc_world_def), set by rc_default_world_def()
+    float gravity[3];          ///< m/s^2; default (0, -9.81, 0)
+    int32_t ground_enabled;    ///< 1: an infinite ground plane y = ground_height; default 1
+    float ground_height;       ///< m; default 0
+    float ground_friction;     ///< Coulomb friction coefficient, >= 0; default 1.0
+    float substep;             ///< fixed internal step (s), in [1/4000, 1/30]; default 1/480
+    int32_t max_substeps;      ///< cap of substeps per rc_world_step, in [1, 10000]; default 64;
+                               ///  time beyond it is dropped (logged)
+    int32_t solver_iterations; ///< QuickStep iterations, in [1, 1000]; default 50
+    float solver_sor;          ///< successive over-relaxation, in (0, 2]; default 1.3
+    float erp;                 ///< global error reduction, in [0, 1]; default 0.2
+    float cfm;                 ///< global constraint force mixing, in [0, 1]; default 1e-5
+    float contact_erp;         ///< contact error reduction, in [0, 1]; default 0.2
+    float contact_cfm;         ///< contact softness, in [0, 1]; default 1e-4
+    uint32_t seed;             ///< seed of the solver's constraint order (determinism); default 1
+    int32_t thread_count;      ///< reserved; must be 1 (0 means 1)
+} rc_world_def;
+
+RC_API rc_world_def rc_default_world_def(void);
+/// Creates a world. *out_world is null on failure.
+RC_API int32_t rc_world_create(const rc_world_def* def, rc_world_id* out_world);
+/// Destroys a world and every character in it.
+RC_API int32_t rc_world_destroy(rc_world_id world);
+/// 1 if the handle names a live world, else 0.
+RC_API int32_t rc_world_is_valid(rc_world_id world);
+/// Advances the world by dt seconds (0 <= dt <= 10) in fixed substeps with an accumulator: the
+/// remainder is carried to the next call. Nullable: out_substeps receives the number run.
+/// Returns RC_ERR_SIMULATION (after stepping) if a character produced non-finite state and was
+/// reset to its target pose; the world remains usable.
+RC_API int32_t rc_world_step(rc_world_id world, float dt, int32_t* out_substeps);
+/// Simulated time (s): substeps run times the substep.
+RC_API int32_t rc_world_get_time(rc_world_id world, double* out_time);
+/// Sets gravity (m/s^2).
+RC_API int32_t rc_world_set_gravity(rc_world_id world, const float gravity[3]);
+/// Number of live characters in the world.
+RC_API int32_t rc_world_get_character_count(rc_world_id world, int32_t* out_count);
+/// Steps several worlds by the same dt in one call (worlds are stepped in order). Stops at the
+/// first failing world and returns its code; *out_failed_index (Nullable) is its index or -1.
+RC_API int32_t rc_worlds_step(const rc_world_id* worlds, int32_t count, float dt,
+                              int32_t* out_failed_index);
+
+/* ---------------------------------------------------------------------------------------------
+ * Character definition and parameters
+ * ------------------------------------------------------------------------------------------- */
+
+/// Segment dimensions of the humanoid (m). A zero field is derived from the character's height
+/// by the proportions of the built-in model (see README); rc_motion_fit_proportions() fills this
+/// from an animation skeleton.
+typedef struct rc_proportions {
+    float pelvis_height;   ///< hip joints' height above the ground in the bind pose
+    float hip_width;       ///< distance between the hip joints
+    float thigh;           ///< hip to knee
+    float shin;            ///< knee to ankle
+    float ankle_height;    ///< ankle joint above the sole
+    float foot_length;     ///< heel to toe
+    float foot_width;
+    float heel;            ///< ankle to the back of the heel (horizontal)
+    float abdomen;         ///< waist joint (top of pelvis) to back joint
+    float chest;           ///< back joint to neck joint
+    float neck_head;       ///< neck joint to the top of the head
+    float shoulder_width;  ///< distance between the shoulder joints
+    float shoulder_drop;   ///< shoulder joints below the neck joint
+    float upper_arm;       ///< shoulder to elbow
+    float forearm;         ///< elbow to the tip of the hand
+    float pelvis_depth;    ///< the pelvis's above-hip height (hip joint to waist joint)
+} rc_proportions;
+
+/// Controller parameters; every coefficient of METHOD.md sections 3.2 and 4 lives here.
+typedef struct rc_params {
+    uint32_t struct_size;               ///< sizeof(rc_params)
+    float kp[RC_JOINT_COUNT];           ///< eq. 2 stiffness per joint (N*m/rad), scaled by
+                                        ///  (mass/70)*(height/1.75)^2 at creation
+    float kv[RC_JOINT_COUNT];           ///< eq. 2 damping per joint (N*m*s/rad), same scaling
+    float max_torque[RC_JOINT_COUNT];   ///< cap per joint and axis (N*m), same scaling
+    float fall_tilt;                    ///< tilt of pelvis-to-head from vertical that ends in
+                                        ///  FALLEN (rad); default 1.0 (57 deg)
+    float fallen_gain_scale;            ///< joint gains while FALLEN, fraction of kp/kv; default
+                                        ///  0.05 (a limp ragdoll with a little tone)
+    /* section 4: stepping (used by the reaction controller) */
+    float c_f;                          ///< eq. 3 force coefficient (m/N); default 0.0004
+    float c_v;                          ///< eq. 3/4 velocity coefficient (s); default 0.3
+    float c_d;                          ///< eq. 4 direction coefficient (m); default 0.1
+    float phi_max;                      ///< eq. 5 largest corrected target angle (rad); 0.35
+    float tau_max;                      ///< eq. 5 largest root yaw torque (N*m); default 120
+    float lift_time;                    ///< 4.3 longest lift phase (s); default 0.15
+    float lift_hip;                     ///< 4.3 lifted hip flexion (rad, positive); default 0.6
+    float lift_knee;                    ///< 4.3 lifted knee flexion (rad); default 1.0
+    float place_time;                   ///< 4.4 longest place phase (s); default 0.5
+    float foot_force_rate;              ///< 4.4 growth of the foot guide force (N/s); 4000
+    float foot_force_max;               ///< 4.4 cap of the foot guide force (N); default 400
+    float head_force_gain;              ///< 4.4 head-upright force per metre off axis (N/m); 300
+    float head_force_max;               ///< 4.4 cap of the head-upright force (N); default 150
+    float pin_force_max;                ///< 4.4 cap of the planted foot's pin force (N); 600
+    float balanced_speed;               ///< 4.2 COM speed below which balance is regained (m/s);
+                                        ///  default 0.15
+    float blend_time;                   ///< hand-back blend to the kinematic motion (s); 0.5
+    int32_t max_steps;                  ///< steps before giving up and falling; default 12
+    int32_t placement;                  ///< RC_PLACEMENT_*; default RC_PLACEMENT_PAPER
+    float capture_margin;               ///< capture-point placement margin (m); default 0.05
+} rc_params;
+
+#define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4
+#define RC_PLACEMENT_CAPTURE_POINT 1 ///< COM + v*sqrt(h/g) plus a margin
+
+/// Defaults of every parameter for a 70 kg, 1.75 m character (gains are scaled at creation).
+RC_API rc_params rc_default_params(void);
+
+typedef struct rc_character_def {
+    uint32_t struct_size;       ///< sizeof(rc_character_def)
+    float height;               ///< m, in [0.5, 3]; default 1.75
+    float mass;                 ///< kg, in [5, 500]; default 70; split by segment fractions
+    rc_proportions proportions; ///< zero fields are derived from height; default all zero
+    float position[3];          ///< where the feet stand (x, ground y, z); default (0, 0, 0)
+    float heading;              ///< rotation about +Y from facing +Z (rad); default 0
+    float foot_friction;        ///< friction of the feet, >= 0; default 1.0 (combined by max)
+    float body_friction;        ///< friction of the other bodies, >= 0; default 0.6
+    int32_t self_collision;     ///< 1: non-adjacent bodies collide (legs, arms); default 1
+    uint32_t user_data;         ///< any value; returned by rc_character_get_user_data
+    rc_params params;           ///< controller parameters; default rc_default_params()
+} rc_character_def;
+
+RC_API rc_character_def rc_default_character_def(void);
+/// The proportions the character def would resolve to (zero fields derived from height).
+RC_API int32_t rc_resolve_proportions(const rc_character_def* def, rc_proportions* out);
+
+/* ---------------------------------------------------------------------------------------------
+ * Character
+ * ------------------------------------------------------------------------------------------- */
+
+#define RC_PHASE_KINEMATIC 0 ///< output pose = target pose; bodies follow it kinematically
+#define RC_PHASE_REACTING 1  ///< physics: PD drives hold the pre-force posture, steps are taken
+#define RC_PHASE_BLENDING 2  ///< balanced: blending from the simulated pose back to the target
+#define RC_PHASE_FALLEN 3    ///< limp ragdoll
+
+#define RC_STEP_NONE 0  ///< not stepping (standing on both feet, or not reacting)
+#define RC_STEP_LIFT 1  ///< 4.3: lifting the stepping foot
+#define RC_STEP_PLACE 2 ///< 4.4: moving the foot to its target
+
+/// Creates a character standing in its bind pose (KINEMATIC) at def->position.
+RC_API int32_t rc_character_create(rc_world_id world, const rc_character_def* def,
+                                   rc_character_id* out_character);
+RC_API int32_t rc_character_destroy(rc_character_id character);
+/// 1 if the handle names a live character, else 0.
+RC_API int32_t rc_character_is_valid(rc_character_id character);
+RC_API int32_t rc_character_get_world(rc_character_id character, rc_world_id* out_world);
+RC_API int32_t rc_character_get_user_data(rc_character_id character, uint32_t* out_user_data);
+
+/// Sets the kinematic (animation) pose the character follows: exactly in KINEMATIC, as the
+/// target to return to while REACTING/BLENDING. Rotations need not be normalised (but nonzero).
+RC_API int32_t rc_character_set_target_pose(rc_character_id character, const rc_pose* pose);
+/// Sets the target pose of several characters in one call: poses[i] goes to characters[i].
+RC_API int32_t rc_characters_set_target_poses(const rc_character_id* characters,
+                                              const rc_pose* poses, int32_t count);
+/// The output pose: the target in KINEMATIC, else the simulated (or blended) pose. Joint
+/// rotations of the simulated pose are exactly representable by the joints' DOF.
+RC_API int32_t rc_character_get_pose(rc_character_id character, rc_pose* out_pose);
+/// Gets the output pose of several characters in one call.
+RC_API int32_t rc_characters_get_poses(const rc_character_id* characters, rc_pose* out_poses,
+                                       int32_t count);
+/// World transforms of the bodies (collision shapes' frames), RC_BODY_COUNT of them. Size query:
+/// pass capacity 0 (out_transforms Nullable then) to get the count in *out_count.
+RC_API int32_t rc_character_get_body_transforms(rc_character_id character,
+                                                rc_transform* out_transforms, int32_t capacity,
+                                                int32_t* out_count);
+/// Each body's collision box: half extents (m) in its own frame. Same size query as above.
+RC_API int32_t rc_character_get_body_sizes(rc_character_id character, float* out_half_extents,
+                                           int32_t capacity, int32_t* out_count);
+/// Each body's mass (kg). Same size query as above.
+RC_API int32_t rc_character_get_body_masses(rc_character_id character, float* out_masses,
+                                            int32_t capacity, int32_t* out_count);
+
+#define RC_SPACE_WORLD 0 ///< the point is in world coordinates
+#define RC_SPACE_LOCAL 1 ///< the point is in the body's frame (its centre is the origin)
+
+/// Applies a constant force (N, world frame) to a body at a point for duration seconds of
+/// simulated time (>= one substep; in (0, 60]). Nullable: point (NULL = the body's centre of
+/// mass). A KINEMATIC character switches to physics. Forces add up.
+RC_API int32_t rc_character_apply_force(rc_character_id character, int32_t body,
+                                        const float force[3], const float* point,
+                                        int32_t point_space, float duration);
+/// Applies an impulse (N*s, world frame) at a point in the next substep. Nullable: point.
+RC_API int32_t rc_character_apply_impulse(rc_character_id character, int32_t body,
+                                          const float impulse[3], const float* point,
+                                          int32_t point_space);
+/// Puts the character back into KINEMATIC at its target pose, velocities zero, forces cleared.
+RC_API int32_t rc_character_reset(rc_character_id character);
+/// Switches to physics now (REACTING) without a force, e.g. to let a character go limp with
+/// go_limp = 1 (FALLEN), or to start reacting with go_limp = 0.
+RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp);
+
+RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out_params);
+/// Replaces the character's parameters at run time (validated; gains unscaled as in the def).
+RC_API int32_t rc_character_set_params(rc_character_id character, const rc_params* params);
+
+/// Helper forces the controller applied in the last substep (all world frame).
+typedef struct rc_assist {
+    float head_force[3];  ///< 4.4 head-upright force (N)
+    float foot_force[3];  ///< 4.4 swing-foot guide force (N)
+    float pin_force[3];   ///< 4.4 planted-foot pin force (N)
+    float yaw_torque;     ///< eq. 5 root torque about +Y (N*m)
+    float peak_head;      ///< largest |head_force| since the reaction began (N)
+    float peak_foot;      ///< largest |foot_force| since the reaction began (N)
+    float peak_pin;       ///< largest |pin_force| since the reaction began (N)
+    float peak_yaw;       ///< largest |yaw_torque| since the reaction began (N*m)
+} rc_assist;
+
+/// The reaction state, every substep (METHOD.md section 4).
+typedef struct rc_character_state {
+    int32_t phase;            ///< RC_PHASE_*
+    int32_t step_phase;       ///< RC_STEP_*
+    int32_t stepping_leg;     ///< RC_LEFT, RC_RIGHT, or -1 when not stepping
+    int32_t step_count;       ///< steps planted since the reaction began
+    float com[3];             ///< centre of mass (m)
+    float com_velocity[3];    ///< m/s
+    float foot_target[3];     ///< current target of the stepping foot (on the ground)
+    float tilt;               ///< pelvis-to-head line from vertical (rad)
+    float heading;            ///< facing direction about +Y (rad, 0 = +Z)
+    float phase_time;         ///< time in the current phase (s)
+    int32_t foot_contact[2];  ///< 1 if the foot touches the ground
+    uint32_t ground_contacts; ///< bit i set: body i touches the ground
+    rc_assist assist;
+    float root_offset[3];     ///< where the character moved: root position minus the target's
+    float root_yaw_offset;    ///< heading minus the target's heading (rad)
+} rc_character_state;
+
+RC_API int32_t rc_character_get_state(rc_character_id character,
+                                      rc_character_state* out_state);
+
+#define RC_EVENT_REACT 1     ///< physics took over (a force, an impulse, or activate)
+#define RC_EVENT_LIFT 2      ///< a foot left the ground to step (value: leg)
+#define RC_EVENT_PLANT 3     ///< a stepping foot was planted (value: leg)
+#define RC_EVENT_RECOVERED 4 ///< balance regained; blending back to the kinematic motion
+#define RC_EVENT_KINEMATIC 5 ///< back under kinematic control
+#define RC_EVENT_FELL 6      ///< went ragdoll
+#define RC_EVENT_RESET 7     ///< reset (by the caller, or after non-finite state: value 1)
+
+typedef struct rc_event {
+    int32_t type;   ///< RC_EVENT_*
+    int32_t value;  ///< type-specific (see above), else 0
+    double time;    ///< world time of the event (s)
+    float position[3]; ///< where: the planted foot, the COM, ...
+    float pad_;     ///< reserved (0)
+} rc_event;
+
+/// Takes queued events (oldest first) into the caller's buffer and removes them from the queue;
+/// *out_count receives how many were written. The queue keeps the newest 256.
+RC_API int32_t rc_character_poll_events(rc_character_id character, rc_event* out_events,
+                                        int32_t capacity, int32_t* out_count);
+
+/* ---------------------------------------------------------------------------------------------
+ * ABI layout checks for bindings: sizeof and offsetof of public structs, by name.
+ * ------------------------------------------------------------------------------------------- */
+
+/// sizeof the named public struct ("rc_pose", "rc_world_def", ...), or -1 if unknown.
+RC_API int32_t rc_struct_size(const char* struct_name);
+/// offsetof a field ("rc_pose", "foot_contact"), or -1 if unknown.
+RC_API int32_t rc_struct_offset(const char* struct_name, const char* field_name);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* REACT_C_H */

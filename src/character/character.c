@@ -1,0 +1,399 @@
+#include "character/character.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "math/pose_math.h"
+#include "world/world.h"
+
+static void to_dq(const float q[4], dQuaternion out) /* ODE: w, x, y, z */
+{
+    out[0] = q[3], out[1] = q[0], out[2] = q[1], out[3] = q[2];
+}
+
+static void from_dq(const dReal* q, float out[4])
+{
+    out[0] = (float)q[1], out[1] = (float)q[2], out[2] = (float)q[3], out[3] = (float)q[0];
+}
+
+void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_transform out[RC_BODY_COUNT])
+{
+    const rc_humanoid_desc* d = &c->desc;
+    memcpy(out[0].position, pose->root_position, sizeof out[0].position);
+    memcpy(out[0].rotation, pose->root_rotation, sizeof out[0].rotation);
+    rc_quat_normalize_checked(out[0].rotation);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &d->joints[j];
+        const rc_transform* p = &out[jd->parent];
+        rc_transform* b = &out[jd->child];
+        float q[4];
+        memcpy(q, pose->joint_rotations[j], sizeof q);
+        if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
+        rc_qmul(p->rotation, q, b->rotation);
+        float r[3], a[3];
+        glm_vec3_sub((float*)jd->anchor, (float*)d->bodies[jd->parent].center, r);
+        rc_qrot(p->rotation, r, a);
+        glm_vec3_add((float*)p->position, a, a); /* anchor in the world */
+        glm_vec3_sub((float*)d->bodies[jd->child].center, (float*)jd->anchor, r);
+        rc_qrot(b->rotation, r, r);
+        glm_vec3_add(a, r, b->position);
+    }
+}
+
+void rc_character_read_bodies(const rc_character* c, rc_transform out[RC_BODY_COUNT])
+{
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        const dReal* p = dBodyGetPosition(c->body[i]);
+        out[i].position[0] = (float)p[0], out[i].position[1] = (float)p[1], out[i].position[2] = (float)p[2];
+        from_dq(dBodyGetQuaternion(c->body[i]), out[i].rotation);
+    }
+}
+
+void rc_character_joint_angles(const rc_character* c, int32_t j, float angle[2], float rate[2])
+{
+    const rc_joint_desc* jd = &c->desc.joints[j];
+    float qp[4], qc[4], inv[4], rel[4];
+    from_dq(dBodyGetQuaternion(c->body[jd->parent]), qp);
+    from_dq(dBodyGetQuaternion(c->body[jd->child]), qc);
+    rc_qconj(qp, inv);
+    rc_qmul(inv, qc, rel);
+    rc_joint_decompose(rel, jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, &angle[0], &angle[1]);
+    if (rate) {
+        const dReal* wp = dBodyGetAngularVel(c->body[jd->parent]);
+        const dReal* wc = dBodyGetAngularVel(c->body[jd->child]);
+        float w[3] = {(float)(wc[0] - wp[0]), (float)(wc[1] - wp[1]), (float)(wc[2] - wp[2])};
+        float a1[3], a2[3];
+        rc_qrot(qp, jd->axis1, a1);
+        rate[0] = glm_vec3_dot(w, a1);
+        if (jd->dof == 2) {
+            rc_qrot(qc, jd->axis2, a2);
+            rate[1] = glm_vec3_dot(w, a2);
+        } else {
+            rate[1] = 0.0f;
+        }
+    }
+}
+
+void rc_character_bodies_to_pose(const rc_character* c, rc_pose* out)
+{
+    const dReal* p = dBodyGetPosition(c->body[0]);
+    out->root_position[0] = (float)p[0], out->root_position[1] = (float)p[1], out->root_position[2] = (float)p[2];
+    from_dq(dBodyGetQuaternion(c->body[0]), out->root_rotation);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &c->desc.joints[j];
+        float a[2];
+        rc_character_joint_angles(c, j, a, NULL);
+        rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, a[0], a[1], out->joint_rotations[j]);
+    }
+    out->foot_contact[0] = (c->ground_contacts >> RC_BODY_L_FOOT) & 1u;
+    out->foot_contact[1] = (c->ground_contacts >> RC_BODY_R_FOOT) & 1u;
+}
+
+void rc_character_clamp_to_limits(const rc_character* c, int32_t j, float a[2])
+{
+    const rc_joint_desc* jd = &c->desc.joints[j];
+    for (int k = 0; k < jd->dof; ++k) a[k] = glm_clamp(a[k], jd->lo[k], jd->hi[k]);
+    if (jd->dof == 1) a[1] = 0.0f;
+}
+
+void rc_character_pose_angles(const rc_character* c, const rc_pose* pose, float out[RC_JOINT_COUNT][2])
+{
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &c->desc.joints[j];
+        rc_joint_decompose(pose->joint_rotations[j], jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, &out[j][0],
+                           &out[j][1]);
+        rc_character_clamp_to_limits(c, j, out[j]);
+    }
+}
+
+void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], const float (*lin)[3],
+                        const float (*ang)[3])
+{
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        dQuaternion q;
+        to_dq(t[i].rotation, q);
+        dBodySetPosition(c->body[i], t[i].position[0], t[i].position[1], t[i].position[2]);
+        dBodySetQuaternion(c->body[i], q);
+        if (lin) dBodySetLinearVel(c->body[i], lin[i][0], lin[i][1], lin[i][2]);
+        else dBodySetLinearVel(c->body[i], 0, 0, 0);
+        if (ang) dBodySetAngularVel(c->body[i], ang[i][0], ang[i][1], ang[i][2]);
+        else dBodySetAngularVel(c->body[i], 0, 0, 0);
+        dBodySetForce(c->body[i], 0, 0, 0);
+        dBodySetTorque(c->body[i], 0, 0, 0);
+    }
+}
+
+void rc_character_set_dynamic(rc_character* c, int dynamic)
+{
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        if (dynamic) {
+            dMass m;
+            dBodySetDynamic(c->body[i]);
+            /* dBodySetDynamic restores the mass ODE kept; set it again to be explicit. */
+            dBodyGetMass(c->body[i], &m);
+            dBodySetMass(c->body[i], &m);
+        } else {
+            dBodySetKinematic(c->body[i]);
+        }
+    }
+    c->dynamic = dynamic;
+}
+
+/* eq. 2 on every axis, evaluated at the end of the substep (stiffness sees the position one
+ * step ahead: theta + dt * dtheta), which keeps stiff gains stable at the fixed substep. Torques
+ * act on the child about the joint's world axis and, opposite, on the parent. */
+void rc_character_apply_pd(rc_character* c, float dt)
+{
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &c->desc.joints[j];
+        float a[2], r[2];
+        rc_character_joint_angles(c, j, a, r);
+        float kp = c->kp[j] * c->gain_scale, kv = c->kv[j] * c->gain_scale, cap = c->max_torque[j];
+        float qp[4], qc[4], ax[3], tq[3] = {0, 0, 0};
+        from_dq(dBodyGetQuaternion(c->body[jd->parent]), qp);
+        from_dq(dBodyGetQuaternion(c->body[jd->child]), qc);
+        for (int k = 0; k < jd->dof; ++k) {
+            float t = kp * (c->hold[j][k] - a[k] - dt * r[k]) - kv * r[k];
+            t = glm_clamp(t, -cap, cap);
+            if (k == 0) rc_qrot(qp, jd->axis1, ax);
+            else rc_qrot(qc, jd->axis2, ax);
+            tq[0] += t * ax[0], tq[1] += t * ax[1], tq[2] += t * ax[2];
+        }
+        dBodyAddTorque(c->body[jd->child], tq[0], tq[1], tq[2]);
+        dBodyAddTorque(c->body[jd->parent], -tq[0], -tq[1], -tq[2]);
+    }
+}
+
+void rc_character_com(const rc_character* c, float com[3], float vel[3])
+{
+    double m = 0, p[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        double mi = c->desc.bodies[i].mass;
+        const dReal* x = dBodyGetPosition(c->body[i]);
+        const dReal* u = dBodyGetLinearVel(c->body[i]);
+        for (int k = 0; k < 3; ++k) p[k] += mi * x[k], v[k] += mi * u[k];
+        m += mi;
+    }
+    for (int k = 0; k < 3; ++k) {
+        if (com) com[k] = (float)(p[k] / m);
+        if (vel) vel[k] = (float)(v[k] / m);
+    }
+}
+
+float rc_character_tilt(const rc_character* c)
+{
+    const dReal* a = dBodyGetPosition(c->body[RC_BODY_PELVIS]);
+    const dReal* b = dBodyGetPosition(c->body[RC_BODY_HEAD]);
+    double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    double n = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(n > 1e-9)) return 0.0f;
+    double cosv = d[1] / n;
+    if (cosv > 1) cosv = 1;
+    if (cosv < -1) cosv = -1;
+    return (float)acos(cosv);
+}
+
+float rc_character_heading(const rc_character* c)
+{
+    float q[4];
+    from_dq(dBodyGetQuaternion(c->body[RC_BODY_PELVIS]), q);
+    return rc_heading_of(q);
+}
+
+int rc_character_is_finite(const rc_character* c)
+{
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        const dReal* p = dBodyGetPosition(c->body[i]);
+        const dReal* q = dBodyGetQuaternion(c->body[i]);
+        const dReal* v = dBodyGetLinearVel(c->body[i]);
+        const dReal* w = dBodyGetAngularVel(c->body[i]);
+        for (int k = 0; k < 3; ++k)
+            if (!isfinite(p[k]) || !isfinite(v[k]) || !isfinite(w[k]) || fabs(p[k]) > 1e6 || fabs(v[k]) > 1e4 ||
+                fabs(w[k]) > 1e4)
+                return 0;
+        for (int k = 0; k < 4; ++k)
+            if (!isfinite(q[k])) return 0;
+    }
+    return 1;
+}
+
+void rc_character_push_event(rc_character* c, int32_t type, int32_t value, const float pos[3])
+{
+    int32_t slot;
+    if (c->event_count == RC_EVENT_QUEUE) { /* drop the oldest */
+        c->event_head = (c->event_head + 1) % RC_EVENT_QUEUE;
+        c->event_count -= 1;
+    }
+    slot = (c->event_head + c->event_count) % RC_EVENT_QUEUE;
+    rc_event* e = &c->events[slot];
+    memset(e, 0, sizeof *e);
+    e->type = type;
+    e->value = value;
+    e->time = c->world->time;
+    if (pos) memcpy(e->position, pos, sizeof e->position);
+    c->event_count += 1;
+}
+
+/* Gains are given for the reference 70 kg, 1.75 m character: torques scale with mass times
+ * length (gravity moments), and rotational stiffness with inertia ~ mass * length^2. */
+void rc_character_recompute_gains(rc_character* c)
+{
+    float ms = c->def.mass / 70.0f, ls = c->def.height / 1.75f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        c->kp[j] = c->params.kp[j] * ms * ls * ls;
+        c->kv[j] = c->params.kv[j] * ms * ls * ls;
+        c->max_torque[j] = c->params.max_torque[j] * ms * ls;
+    }
+}
+
+static void make_geom(rc_character* c, int i, dSpaceID space)
+{
+    const rc_body_desc* b = &c->desc.bodies[i];
+    dMass m;
+    if (b->shape == RC_SHAPE_CAPSULE) {
+        float r = b->half_extents[0];
+        float len = 2.0f * b->half_extents[1] - 2.0f * r;
+        if (len < 0.01f * r) len = 0.01f * r;
+        c->geom[i] = dCreateCapsule(space, r, len);
+        dMassSetCapsuleTotal(&m, b->mass, 2, r, len);
+    } else {
+        c->geom[i] = dCreateBox(space, 2 * b->half_extents[0], 2 * b->half_extents[1], 2 * b->half_extents[2]);
+        dMassSetBoxTotal(&m, b->mass, 2 * b->half_extents[0], 2 * b->half_extents[1], 2 * b->half_extents[2]);
+    }
+    dBodySetMass(c->body[i], &m);
+    dGeomSetBody(c->geom[i], c->body[i]);
+    if (b->shape == RC_SHAPE_CAPSULE) { /* ODE capsules lie along local Z; ours along Y */
+        dMatrix3 R;
+        dRFromAxisAndAngle(R, 1, 0, 0, -M_PI / 2);
+        dGeomSetOffsetRotation(c->geom[i], R);
+    }
+    c->tag[i].owner = c;
+    c->tag[i].body = i;
+    dGeomSetData(c->geom[i], &c->tag[i]);
+}
+
+/* ODE measures joint angles in its own sign; our PD computes angles from the bodies, but the
+ * stops are ODE's. Probe the sign once: turn the child a little about the axis and read ODE. */
+static float ode_angle_sign(rc_character* c, int j, int axis)
+{
+    const rc_joint_desc* jd = &c->desc.joints[j];
+    dBodyID child = c->body[jd->child];
+    dQuaternion q0;
+    memcpy(q0, dBodyGetQuaternion(child), sizeof q0);
+    float qa[4];
+    rc_quat_axis_angle(axis == 0 ? jd->axis1 : jd->axis2, 0.1f, qa);
+    dQuaternion q;
+    to_dq(qa, q);
+    dBodySetQuaternion(child, q);
+    dReal a;
+    if (jd->dof == 1) {
+        a = dJointGetHingeAngle(c->joint[j]);
+    } else {
+        dReal a1, a2;
+        dJointGetUniversalAngles(c->joint[j], &a1, &a2);
+        a = axis == 0 ? a1 : a2;
+    }
+    dBodySetQuaternion(child, q0);
+    return a >= 0 ? 1.0f : -1.0f;
+}
+
+static void set_stops(dJointID jt, int dof, int axis, float lo, float hi)
+{
+    if (dof == 1) {
+        dJointSetHingeParam(jt, dParamLoStop, lo);
+        dJointSetHingeParam(jt, dParamHiStop, hi);
+        dJointSetHingeParam(jt, dParamStopERP, 0.4);
+        dJointSetHingeParam(jt, dParamStopCFM, 1e-6);
+    } else if (axis == 0) {
+        dJointSetUniversalParam(jt, dParamLoStop, lo);
+        dJointSetUniversalParam(jt, dParamHiStop, hi);
+        dJointSetUniversalParam(jt, dParamStopERP, 0.4);
+        dJointSetUniversalParam(jt, dParamStopCFM, 1e-6);
+    } else {
+        dJointSetUniversalParam(jt, dParamLoStop2, lo);
+        dJointSetUniversalParam(jt, dParamHiStop2, hi);
+        dJointSetUniversalParam(jt, dParamStopERP2, 0.4);
+        dJointSetUniversalParam(jt, dParamStopCFM2, 1e-6);
+    }
+}
+
+int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def* def)
+{
+    c->world = w;
+    c->def = *def;
+    c->params = def->params;
+    rc_proportions dims;
+    rc_humanoid_resolve_proportions(def->height, &def->proportions, &dims);
+    rc_humanoid_build(def->height, def->mass, &dims, &c->desc);
+    rc_character_recompute_gains(c);
+
+    /* Bodies in the bind pose at the origin; joints attach there (their zero angles). */
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        c->body[i] = dBodyCreate(w->ode_world);
+        const float* p = c->desc.bodies[i].center;
+        dBodySetPosition(c->body[i], p[0], p[1], p[2]);
+        dBodySetData(c->body[i], &c->tag[i]);
+        make_geom(c, i, w->space);
+    }
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &c->desc.joints[j];
+        dJointID jt;
+        if (jd->dof == 1) {
+            jt = dJointCreateHinge(w->ode_world, 0);
+            dJointAttach(jt, c->body[jd->parent], c->body[jd->child]);
+            dJointSetHingeAnchor(jt, jd->anchor[0], jd->anchor[1], jd->anchor[2]);
+            dJointSetHingeAxis(jt, jd->axis1[0], jd->axis1[1], jd->axis1[2]);
+        } else {
+            jt = dJointCreateUniversal(w->ode_world, 0);
+            dJointAttach(jt, c->body[jd->parent], c->body[jd->child]);
+            dJointSetUniversalAnchor(jt, jd->anchor[0], jd->anchor[1], jd->anchor[2]);
+            dJointSetUniversalAxis1(jt, jd->axis1[0], jd->axis1[1], jd->axis1[2]);
+            dJointSetUniversalAxis2(jt, jd->axis2[0], jd->axis2[1], jd->axis2[2]);
+        }
+        c->joint[j] = jt;
+        for (int k = 0; k < jd->dof; ++k) {
+            float s = ode_angle_sign(c, j, k);
+            if (s > 0) set_stops(jt, jd->dof, k, jd->lo[k], jd->hi[k]);
+            else set_stops(jt, jd->dof, k, -jd->hi[k], -jd->lo[k]);
+        }
+    }
+
+    /* Pairs that never collide: joined bodies, and bodies whose shapes already touch in the bind
+     * pose (e.g. the upper arms against the abdomen): they would only fight the joints. */
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        c->no_collide[i] |= 1u << i;
+        int p = c->desc.bodies[i].parent;
+        if (p >= 0) {
+            c->no_collide[i] |= 1u << p;
+            c->no_collide[p] |= 1u << i;
+        }
+    }
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        for (int k = i + 1; k < RC_BODY_COUNT; ++k) {
+            dContactGeom cg;
+            if (!def->self_collision || dCollide(c->geom[i], c->geom[k], 1, &cg, sizeof cg) > 0) {
+                c->no_collide[i] |= 1u << k;
+                c->no_collide[k] |= 1u << i;
+            }
+        }
+    }
+
+    c->gain_scale = 1.0f;
+    c->phase = RC_PHASE_KINEMATIC;
+    rc_character_set_dynamic(c, 0);
+    return RC_OK;
+}
+
+void rc_character_teardown(rc_character* c)
+{
+    for (int j = 0; j < RC_JOINT_COUNT; ++j)
+        if (c->joint[j]) dJointDestroy(c->joint[j]);
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        if (c->geom[i]) dGeomDestroy(c->geom[i]);
+        if (c->body[i]) dBodyDestroy(c->body[i]);
+    }
+    memset(c->joint, 0, sizeof c->joint);
+    memset(c->geom, 0, sizeof c->geom);
+    memset(c->body, 0, sizeof c->body);
+}

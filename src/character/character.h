@@ -1,0 +1,95 @@
+/* A character: the humanoid's ODE bodies, joints and shapes, its kinematic/physics state, and
+ * the PD drives (eq. 2). ODE types stay in src/character and src/world. */
+#ifndef RC_CHARACTER_CHARACTER_H
+#define RC_CHARACTER_CHARACTER_H
+
+#include <ode/ode.h>
+
+#include "character/humanoid.h"
+#include "react_c.h"
+
+typedef struct rc_world rc_world;
+typedef struct rc_character rc_character;
+
+/* What a geom belongs to, for the collision callback. */
+typedef struct rc_geom_tag {
+    rc_character* owner;
+    int32_t body;
+} rc_geom_tag;
+
+typedef struct rc_timed_force {
+    int32_t body;
+    float force[3];
+    float local_point[3]; /* in the body frame, relative to its centre of mass */
+    float remaining;      /* seconds of simulated time left */
+} rc_timed_force;
+
+#define RC_MAX_TIMED_FORCES 32
+#define RC_EVENT_QUEUE 256
+
+struct rc_character {
+    rc_world* world;
+    int32_t index1;
+    uint32_t generation;
+    rc_character_def def;
+    rc_params params;                /* as given (unscaled) */
+    float kp[RC_JOINT_COUNT], kv[RC_JOINT_COUNT], max_torque[RC_JOINT_COUNT]; /* scaled */
+    rc_humanoid_desc desc;
+    dBodyID body[RC_BODY_COUNT];
+    dGeomID geom[RC_BODY_COUNT];
+    dJointID joint[RC_JOINT_COUNT];
+    rc_geom_tag tag[RC_BODY_COUNT];
+    uint32_t no_collide[RC_BODY_COUNT]; /* bit b set: never collide with own body b */
+
+    int32_t phase;
+    int32_t dynamic;                 /* bodies are dynamic (REACTING, BLENDING or FALLEN) */
+    rc_pose target;                  /* the animation pose last set */
+    rc_transform target_bodies[RC_BODY_COUNT];
+    rc_transform prev_bodies[RC_BODY_COUNT]; /* kinematic bodies at the start of this step */
+    int32_t target_changed;
+    float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
+    float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
+
+    rc_timed_force forces[RC_MAX_TIMED_FORCES];
+    int32_t force_count;
+
+    rc_character_state state;
+    uint32_t ground_contacts;        /* gathered by the collision callback this substep */
+    uint32_t other_contacts;         /* bodies touching another character or a dynamic body */
+    float kinematic_push;            /* largest contact depth from a dynamic body while kinematic */
+
+    rc_event events[RC_EVENT_QUEUE];
+    int32_t event_head, event_count;
+};
+
+/* Creation and teardown (the world's ODE objects must exist). Writes a message on failure. */
+int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def* def);
+void rc_character_teardown(rc_character* c);
+
+/* Forward kinematics of a pose into body transforms (the bind geometry of the character). */
+void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_transform out[RC_BODY_COUNT]);
+/* The output pose read from the simulated bodies: joint rotations from the joints' angles. */
+void rc_character_bodies_to_pose(const rc_character* c, rc_pose* out);
+/* Places the bodies (kinematic or dynamic) at transforms with given velocities (NULL: zero). */
+void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], const float (*lin)[3],
+                        const float (*ang)[3]);
+void rc_character_read_bodies(const rc_character* c, rc_transform out[RC_BODY_COUNT]);
+void rc_character_set_dynamic(rc_character* c, int dynamic);
+/* Joint angle per axis of the simulated joint (dof 1: [1] = 0) and its rate. */
+void rc_character_joint_angles(const rc_character* c, int32_t j, float angle[2], float rate[2]);
+/* Clamps PD targets to the joint limits. */
+void rc_character_clamp_to_limits(const rc_character* c, int32_t j, float a[2]);
+/* The target pose's joint angles, projected onto each joint's DOF and clamped (for holding). */
+void rc_character_pose_angles(const rc_character* c, const rc_pose* pose, float out[RC_JOINT_COUNT][2]);
+
+/* eq. 2 torques toward c->hold for this substep. */
+void rc_character_apply_pd(rc_character* c, float dt);
+/* Whole-body measures. */
+void rc_character_com(const rc_character* c, float com[3], float vel[3]);
+float rc_character_tilt(const rc_character* c);
+float rc_character_heading(const rc_character* c);
+int rc_character_is_finite(const rc_character* c);
+void rc_character_push_event(rc_character* c, int32_t type, int32_t value, const float pos[3]);
+void rc_character_recompute_gains(rc_character* c);
+
+#endif

@@ -1,0 +1,184 @@
+#include "reaction/controller.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "math/pose_math.h"
+#include "world/world.h"
+
+/* A kinematic character starts to react when a dynamic body pushes into it this deep (m). */
+#define RC_KINEMATIC_PUSH_DEPTH 0.002f
+
+static void interpolate(const rc_transform* a, const rc_transform* b, float t, rc_transform* out)
+{
+    for (int k = 0; k < 3; ++k) out->position[k] = a->position[k] + t * (b->position[k] - a->position[k]);
+    rc_qslerp(a->rotation, b->rotation, t, out->rotation);
+}
+
+/* Angular velocity (world) that turns a into b in time dt. */
+static void angular_velocity(const float a[4], const float b[4], float dt, float out[3])
+{
+    float inv[4], d[4];
+    rc_qconj(a, inv);
+    rc_qmul(b, inv, d);
+    if (d[3] < 0) d[0] = -d[0], d[1] = -d[1], d[2] = -d[2], d[3] = -d[3];
+    float s = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    float angle = 2.0f * atan2f(s, d[3]);
+    for (int k = 0; k < 3; ++k) out[k] = s > 1e-9f ? d[k] / s * angle / dt : 0.0f;
+}
+
+void rc_controller_begin_step(rc_character* c, int32_t n)
+{
+    if (c->dynamic || n <= 0) return;
+    /* The bodies sit where the last step left them (the previous target); they travel to the
+     * new target over this step's substeps, with the velocities that motion implies. */
+    rc_character_read_bodies(c, c->prev_bodies);
+    if (c->target_changed) {
+        rc_character_pose_to_bodies(c, &c->target, c->target_bodies);
+        c->target_changed = 0;
+    }
+}
+
+void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
+{
+    if (c->dynamic) return;
+    rc_transform t[RC_BODY_COUNT];
+    float lin[RC_BODY_COUNT][3], ang[RC_BODY_COUNT][3];
+    float span = (float)n * h;
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        interpolate(&c->prev_bodies[i], &c->target_bodies[i], (float)(s + 1) / (float)n, &t[i]);
+        for (int k = 0; k < 3; ++k)
+            lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / span;
+        angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, span, ang[i]);
+    }
+    /* Kinematic bodies are placed at the end-of-substep pose: ODE does not move them itself
+     * when they are re-placed every substep, and contacts see their velocity. */
+    rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
+}
+
+static void apply_external_forces(rc_character* c, float h)
+{
+    int32_t kept = 0;
+    for (int32_t i = 0; i < c->force_count; ++i) {
+        rc_timed_force* f = &c->forces[i];
+        float share = f->remaining >= h ? 1.0f : f->remaining / h;
+        dBodyAddForceAtRelPos(c->body[f->body], share * f->force[0], share * f->force[1], share * f->force[2],
+                              f->local_point[0], f->local_point[1], f->local_point[2]);
+        f->remaining -= h;
+        if (f->remaining > 1e-7f) c->forces[kept++] = *f;
+    }
+    c->force_count = kept;
+}
+
+void rc_controller_apply(rc_character* c, float h)
+{
+    if (!c->dynamic) return;
+    rc_character_apply_pd(c, h);
+    apply_external_forces(c, h);
+}
+
+void rc_controller_update_state(rc_character* c)
+{
+    rc_character_state* st = &c->state;
+    st->phase = c->phase;
+    rc_character_com(c, st->com, st->com_velocity);
+    st->tilt = rc_character_tilt(c);
+    st->heading = rc_character_heading(c);
+    st->ground_contacts = c->ground_contacts;
+    st->foot_contact[RC_LEFT] = (c->ground_contacts >> RC_BODY_L_FOOT) & 1u;
+    st->foot_contact[RC_RIGHT] = (c->ground_contacts >> RC_BODY_R_FOOT) & 1u;
+    const dReal* p = dBodyGetPosition(c->body[RC_BODY_PELVIS]);
+    for (int k = 0; k < 3; ++k) st->root_offset[k] = (float)p[k] - c->target.root_position[k];
+    float d = st->heading - rc_heading_of(c->target.root_rotation);
+    while (d > GLM_PIf) d -= 2.0f * GLM_PIf;
+    while (d < -GLM_PIf) d += 2.0f * GLM_PIf;
+    st->root_yaw_offset = d;
+}
+
+static void set_phase(rc_character* c, int32_t phase)
+{
+    if (c->phase == phase) return;
+    c->phase = phase;
+    c->state.phase = phase;
+    c->state.phase_time = 0.0f;
+}
+
+static void fall(rc_character* c)
+{
+    set_phase(c, RC_PHASE_FALLEN);
+    c->gain_scale = c->params.fallen_gain_scale;
+    c->state.step_phase = RC_STEP_NONE;
+    c->state.stepping_leg = -1;
+    rc_character_push_event(c, RC_EVENT_FELL, 0, c->state.com);
+}
+
+void rc_controller_post_substep(rc_character* c, float h)
+{
+    rc_controller_update_state(c);
+    c->state.phase_time += h;
+    switch (c->phase) {
+    case RC_PHASE_KINEMATIC:
+        if (c->kinematic_push > RC_KINEMATIC_PUSH_DEPTH) rc_controller_activate(c, 0);
+        break;
+    case RC_PHASE_REACTING:
+    case RC_PHASE_BLENDING: {
+        const uint32_t feet = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
+        if (c->state.tilt > c->params.fall_tilt || (c->ground_contacts & ~feet) != 0) fall(c);
+        break;
+    }
+    default: break;
+    }
+}
+
+void rc_controller_end_step(rc_character* c) { (void)c; }
+
+void rc_controller_activate(rc_character* c, int go_limp)
+{
+    if (c->phase == RC_PHASE_FALLEN) return;
+    if (!c->dynamic) {
+        /* Start from the kinematic state: the bodies keep the velocities of the animation, and
+         * are re-placed on the pose the joints can hold (the target projected onto their DOF and
+         * limits), so nothing snaps when the joint constraints take over. */
+        float lin[RC_BODY_COUNT][3], ang[RC_BODY_COUNT][3];
+        for (int i = 0; i < RC_BODY_COUNT; ++i) {
+            const dReal* v = dBodyGetLinearVel(c->body[i]);
+            const dReal* w = dBodyGetAngularVel(c->body[i]);
+            for (int k = 0; k < 3; ++k) lin[i][k] = (float)v[k], ang[i][k] = (float)w[k];
+        }
+        rc_character_pose_angles(c, &c->target, c->hold);
+        rc_pose held = c->target;
+        for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+            const rc_joint_desc* jd = &c->desc.joints[j];
+            rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, c->hold[j][0], c->hold[j][1],
+                             held.joint_rotations[j]);
+        }
+        rc_transform t[RC_BODY_COUNT];
+        rc_character_pose_to_bodies(c, &held, t);
+        rc_character_set_dynamic(c, 1);
+        rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
+        c->gain_scale = 1.0f;
+        memset(&c->state.assist, 0, sizeof c->state.assist);
+        c->state.step_count = 0;
+        set_phase(c, RC_PHASE_REACTING);
+        rc_character_push_event(c, RC_EVENT_REACT, 0, c->state.com);
+    }
+    if (go_limp) fall(c);
+}
+
+void rc_controller_reset(rc_character* c, int nonfinite)
+{
+    rc_character_set_dynamic(c, 0);
+    rc_character_pose_to_bodies(c, &c->target, c->target_bodies);
+    memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+    rc_character_place(c, c->target_bodies, NULL, NULL);
+    c->target_changed = 0;
+    c->force_count = 0;
+    c->gain_scale = 1.0f;
+    set_phase(c, RC_PHASE_KINEMATIC);
+    c->state.step_phase = RC_STEP_NONE;
+    c->state.stepping_leg = -1;
+    c->state.step_count = 0;
+    memset(&c->state.assist, 0, sizeof c->state.assist);
+    rc_controller_update_state(c);
+    rc_character_push_event(c, RC_EVENT_RESET, nonfinite, c->state.com);
+}

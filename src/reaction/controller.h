@@ -1,0 +1,25 @@
+/* The reaction controller's phase machine (ARCHITECTURE.md): KINEMATIC -> REACTING -> BLENDING
+ * -> KINEMATIC, or -> FALLEN. Called by the world's step loop at fixed points of each substep. */
+#ifndef RC_REACTION_CONTROLLER_H
+#define RC_REACTION_CONTROLLER_H
+
+#include "character/character.h"
+
+/* Once per rc_world_step, before its n substeps. */
+void rc_controller_begin_step(rc_character* c, int32_t n);
+/* Before collision detection of substep s of n: kinematic bodies move along the target. */
+void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h);
+/* After collision detection: PD drives, helper forces, external forces. */
+void rc_controller_apply(rc_character* c, float h);
+/* After the ODE step: measures, events, phase changes. */
+void rc_controller_post_substep(rc_character* c, float h);
+void rc_controller_end_step(rc_character* c);
+
+/* Physics takes over now (a force, an impulse, a collision, or activate). */
+void rc_controller_activate(rc_character* c, int go_limp);
+/* Back to KINEMATIC at the target pose; nonfinite = 1 when caused by a bad simulation state. */
+void rc_controller_reset(rc_character* c, int nonfinite);
+/* Refreshes c->state from the bodies (also used right after creation and reset). */
+void rc_controller_update_state(rc_character* c);
+
+#endif

@@ -1,0 +1,192 @@
+#include "world/world.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "core/handles.h"
+#include "reaction/controller.h"
+
+/* ODE's default handlers print and call exit() or abort(): a host editor must never see that.
+ * Ours log and return; every argument is validated before ODE sees it, so these only report. */
+static void ode_message(int errnum, const char* msg, va_list ap, int32_t level, const char* kind)
+{
+    char text[400];
+    vsnprintf(text, sizeof text, msg, ap);
+    rc_log(level, "ODE %s %d: %s", kind, errnum, text);
+}
+static void ode_error_handler(int errnum, const char* msg, va_list ap) { ode_message(errnum, msg, ap, RC_LOG_ERROR, "error"); }
+static void ode_debug_handler(int errnum, const char* msg, va_list ap) { ode_message(errnum, msg, ap, RC_LOG_ERROR, "debug"); }
+static void ode_info_handler(int errnum, const char* msg, va_list ap) { ode_message(errnum, msg, ap, RC_LOG_INFO, "message"); }
+
+static int g_ode_ready = 0;
+
+void rc_ode_init_once(void)
+{
+    rc_global_lock();
+    if (!g_ode_ready) {
+        dSetErrorHandler(ode_error_handler);
+        dSetDebugHandler(ode_debug_handler);
+        dSetMessageHandler(ode_info_handler);
+        dInitODE2(0);
+        g_ode_ready = 1;
+    }
+    rc_global_unlock();
+    dAllocateODEDataForThread(dAllocateMaskAll);
+}
+
+int32_t rc_world_build(rc_world* w, const rc_world_def* def)
+{
+    w->def = *def;
+    w->ode_world = dWorldCreate();
+    w->space = dHashSpaceCreate(0);
+    w->contact_group = dJointGroupCreate(0);
+    if (!w->ode_world || !w->space || !w->contact_group) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
+    dWorldSetGravity(w->ode_world, def->gravity[0], def->gravity[1], def->gravity[2]);
+    dWorldSetERP(w->ode_world, def->erp);
+    dWorldSetCFM(w->ode_world, def->cfm);
+    dWorldSetQuickStepNumIterations(w->ode_world, def->solver_iterations);
+    dWorldSetQuickStepW(w->ode_world, def->solver_sor);
+    dWorldSetContactSurfaceLayer(w->ode_world, 0.001);
+    dWorldSetContactMaxCorrectingVel(w->ode_world, 2.0);
+    dWorldSetAutoDisableFlag(w->ode_world, 0);
+    if (def->ground_enabled) w->ground = dCreatePlane(w->space, 0, 1, 0, def->ground_height);
+    return RC_OK;
+}
+
+void rc_world_teardown(rc_world* w)
+{
+    for (int32_t i = 0; i < w->character_count; ++i) {
+        rc_character_teardown(w->characters[i]);
+        free(w->characters[i]);
+    }
+    if (w->contact_group) dJointGroupDestroy(w->contact_group);
+    if (w->space) dSpaceDestroy(w->space); /* destroys the ground and any geoms left */
+    if (w->ode_world) dWorldDestroy(w->ode_world);
+    free(w->characters);
+    memset(w, 0, sizeof *w);
+}
+
+int32_t rc_world_add_character(rc_world* w, rc_character* c)
+{
+    if (w->character_count == w->character_capacity) {
+        int32_t cap = w->character_capacity ? 2 * w->character_capacity : 8;
+        rc_character** p = realloc(w->characters, (size_t)cap * sizeof *p);
+        if (!p) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's character list");
+        w->characters = p;
+        w->character_capacity = cap;
+    }
+    w->characters[w->character_count++] = c;
+    return RC_OK;
+}
+
+void rc_world_remove_character(rc_world* w, rc_character* c)
+{
+    for (int32_t i = 0; i < w->character_count; ++i) {
+        if (w->characters[i] == c) {
+            /* keep order: stepping order is part of determinism */
+            memmove(&w->characters[i], &w->characters[i + 1], (size_t)(w->character_count - i - 1) * sizeof *w->characters);
+            w->character_count -= 1;
+            return;
+        }
+    }
+}
+
+static float geom_friction(const rc_geom_tag* t)
+{
+    if (!t) return 1.0f;
+    const rc_character* c = t->owner;
+    return (t->body == RC_BODY_L_FOOT || t->body == RC_BODY_R_FOOT) ? c->def.foot_friction : c->def.body_friction;
+}
+
+static void near_callback(void* data, dGeomID a, dGeomID b)
+{
+    rc_world* w = data;
+    rc_geom_tag* ta = dGeomGetData(a);
+    rc_geom_tag* tb = dGeomGetData(b);
+    dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    int dyn_a = ba && !dBodyIsKinematic(ba), dyn_b = bb && !dBodyIsKinematic(bb);
+    if (ta && tb && ta->owner == tb->owner && (ta->owner->no_collide[ta->body] >> tb->body & 1u)) return;
+
+    dContact contact[RC_MAX_CONTACTS_PER_PAIR];
+    int n = dCollide(a, b, RC_MAX_CONTACTS_PER_PAIR, &contact[0].geom, sizeof(dContact));
+    if (n <= 0) return;
+
+    /* Bookkeeping first: ground contacts and kinematic characters touched by dynamic bodies. */
+    if (ta && !tb) ta->owner->ground_contacts |= 1u << ta->body;
+    if (tb && !ta) tb->owner->ground_contacts |= 1u << tb->body;
+    if (ta && tb && ta->owner != tb->owner) {
+        ta->owner->other_contacts |= 1u << ta->body;
+        tb->owner->other_contacts |= 1u << tb->body;
+        for (int i = 0; i < n; ++i) {
+            float depth = (float)contact[i].geom.depth;
+            if (!ta->owner->dynamic && dyn_b && depth > ta->owner->kinematic_push) ta->owner->kinematic_push = depth;
+            if (!tb->owner->dynamic && dyn_a && depth > tb->owner->kinematic_push) tb->owner->kinematic_push = depth;
+        }
+    }
+    if (!dyn_a && !dyn_b) return; /* nothing to solve between kinematic/static geoms */
+
+    float mu_a = ta ? geom_friction(ta) : w->def.ground_friction;
+    float mu_b = tb ? geom_friction(tb) : w->def.ground_friction;
+    float mu = sqrtf(mu_a * mu_b);
+    for (int i = 0; i < n; ++i) {
+        contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+        contact[i].surface.mu = mu;
+        contact[i].surface.soft_erp = w->def.contact_erp;
+        contact[i].surface.soft_cfm = w->def.contact_cfm;
+        dJointID j = dJointCreateContact(w->ode_world, w->contact_group, &contact[i]);
+        dJointAttach(j, ba, bb);
+    }
+}
+
+int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
+{
+    const double h = w->def.substep;
+    w->accumulator += dt;
+    int32_t n = (int32_t)((w->accumulator + 1e-9) / h);
+    if (n > w->def.max_substeps) {
+        rc_log(RC_LOG_WARNING, "rc_world_step: %d substeps needed, capped at %d; %.4f s dropped", (int)n,
+               (int)w->def.max_substeps, (double)((n - w->def.max_substeps) * h));
+        n = w->def.max_substeps;
+        w->accumulator = n * h;
+    }
+    w->accumulator -= n * h;
+    if (w->accumulator < 0) w->accumulator = 0;
+
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    int32_t result = RC_OK;
+    for (int32_t i = 0; i < w->character_count; ++i) rc_controller_begin_step(w->characters[i], n);
+    for (int32_t s = 0; s < n; ++s) {
+        for (int32_t i = 0; i < w->character_count; ++i) {
+            rc_character* c = w->characters[i];
+            c->ground_contacts = 0;
+            c->other_contacts = 0;
+            c->kinematic_push = 0.0f;
+            rc_controller_pre_substep(c, s, n, (float)h);
+        }
+        dSpaceCollide(w->space, w, near_callback);
+        for (int32_t i = 0; i < w->character_count; ++i) rc_controller_apply(w->characters[i], (float)h);
+        /* The solver shuffles constraints with ODE's global seed: set it per step for replay. */
+        dRandSetSeed(w->def.seed + (unsigned long)w->substeps);
+        if (!dWorldQuickStep(w->ode_world, h)) result = rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE step ran out of memory");
+        dJointGroupEmpty(w->contact_group);
+        w->substeps += 1;
+        w->time = (double)w->substeps * h;
+        for (int32_t i = 0; i < w->character_count; ++i) {
+            rc_character* c = w->characters[i];
+            if (!rc_character_is_finite(c)) {
+                rc_controller_reset(c, 1);
+                result = rc_fail(RC_ERR_SIMULATION, "character %d produced non-finite state and was reset to its target pose",
+                                 (int)c->index1);
+                rc_log(RC_LOG_ERROR, "%s", rc_last_error());
+                continue;
+            }
+            rc_controller_post_substep(c, (float)h);
+        }
+    }
+    for (int32_t i = 0; i < w->character_count; ++i) rc_controller_end_step(w->characters[i]);
+    if (out_substeps) *out_substeps = n;
+    return result;
+}

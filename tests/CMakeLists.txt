@@ -1,0 +1,27 @@
+# CTest suites. Each test is a small C program that links the shared library and asserts
+# measurable behaviour (tests/test_util.h has the assertion helpers).
+set(RC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the project's shared/ folder (mocap clips)")
+
+function(rc_add_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE react_c m)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src ${CGLM_INCLUDE_DIR})
+  target_compile_options(${name} PRIVATE ${RC_WARNINGS})
+  target_compile_definitions(${name} PRIVATE RC_SHARED_DIR="${RC_SHARED_DIR}" RC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB RC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${RC_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  rc_add_test(${name})
+endforeach()
+
+# The symbol check: only rc_* is exported and ODE is linked in, not loaded.
+add_test(NAME exported_symbols
+  COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:react_c> -P ${PROJECT_SOURCE_DIR}/cmake/check_symbols.cmake)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/motion/CMakeLists.txt)
+  add_subdirectory(motion)
+endif()
