@@ -140,28 +140,41 @@ void rc_character_set_dynamic(rc_character* c, int dynamic)
     c->dynamic = dynamic;
 }
 
-/* eq. 2 on every axis, evaluated at the end of the substep (stiffness sees the position one
- * step ahead: theta + dt * dtheta), which keeps stiff gains stable at the fixed substep. Torques
- * act on the child about the joint's world axis and, opposite, on the parent. */
+/* eq. 2, tau = kp (theta_d - theta) - kv dtheta, on every axis, realised by the joint's angular
+ * motor inside ODE's solver instead of as an explicit torque: a motor row with target velocity
+ * vel and constraint force mixing 1/D produces the torque D (vel - dtheta_new). With
+ * D = kv + h kp and vel = kp (theta_d - theta) / D that is eq. 2 with the damping (and the
+ * stiffness's velocity term) integrated implicitly, so stiff gains stay stable on light bodies
+ * (an explicit torque diverges once kv h / I > 2: the pelvis alone has I ~ 0.1 kg m^2). The
+ * torque stays capped at max_torque (the motor's FMax). */
 void rc_character_apply_pd(rc_character* c, float dt)
 {
+    static const int vel_param[2] = {dParamVel, dParamVel2};
+    static const int fmax_param[2] = {dParamFMax, dParamFMax2};
+    static const int cfm_param[2] = {dParamCFM, dParamCFM2};
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         const rc_joint_desc* jd = &c->desc.joints[j];
         float a[2], r[2];
         rc_character_joint_angles(c, j, a, r);
         float kp = c->kp[j] * c->gain_scale, kv = c->kv[j] * c->gain_scale, cap = c->max_torque[j];
-        float qp[4], qc[4], ax[3], tq[3] = {0, 0, 0};
-        from_dq(dBodyGetQuaternion(c->body[jd->parent]), qp);
-        from_dq(dBodyGetQuaternion(c->body[jd->child]), qc);
+        float d = kv + dt * kp;
         for (int k = 0; k < jd->dof; ++k) {
-            float t = kp * (c->hold[j][k] - a[k] - dt * r[k]) - kv * r[k];
-            t = glm_clamp(t, -cap, cap);
-            if (k == 0) rc_qrot(qp, jd->axis1, ax);
-            else rc_qrot(qc, jd->axis2, ax);
-            tq[0] += t * ax[0], tq[1] += t * ax[1], tq[2] += t * ax[2];
+            if (!(d > 1e-6f)) {
+                dJointSetAMotorParam(c->motor[j], fmax_param[k], 0);
+                continue;
+            }
+            dJointSetAMotorParam(c->motor[j], vel_param[k], kp * (c->hold[j][k] - a[k]) / d);
+            dJointSetAMotorParam(c->motor[j], fmax_param[k], cap);
+            dJointSetAMotorParam(c->motor[j], cfm_param[k], 1.0f / d);
         }
-        dBodyAddTorque(c->body[jd->child], tq[0], tq[1], tq[2]);
-        dBodyAddTorque(c->body[jd->parent], -tq[0], -tq[1], -tq[2]);
+    }
+}
+
+void rc_character_release_drives(rc_character* c)
+{
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        dJointSetAMotorParam(c->motor[j], dParamFMax, 0);
+        dJointSetAMotorParam(c->motor[j], dParamFMax2, 0);
     }
 }
 
@@ -303,18 +316,18 @@ static void set_stops(dJointID jt, int dof, int axis, float lo, float hi)
     if (dof == 1) {
         dJointSetHingeParam(jt, dParamLoStop, lo);
         dJointSetHingeParam(jt, dParamHiStop, hi);
-        dJointSetHingeParam(jt, dParamStopERP, 0.4);
-        dJointSetHingeParam(jt, dParamStopCFM, 1e-6);
+        dJointSetHingeParam(jt, dParamStopERP, 0.8);
+        dJointSetHingeParam(jt, dParamStopCFM, 1e-7);
     } else if (axis == 0) {
         dJointSetUniversalParam(jt, dParamLoStop, lo);
         dJointSetUniversalParam(jt, dParamHiStop, hi);
-        dJointSetUniversalParam(jt, dParamStopERP, 0.4);
-        dJointSetUniversalParam(jt, dParamStopCFM, 1e-6);
+        dJointSetUniversalParam(jt, dParamStopERP, 0.8);
+        dJointSetUniversalParam(jt, dParamStopCFM, 1e-7);
     } else {
         dJointSetUniversalParam(jt, dParamLoStop2, lo);
         dJointSetUniversalParam(jt, dParamHiStop2, hi);
-        dJointSetUniversalParam(jt, dParamStopERP2, 0.4);
-        dJointSetUniversalParam(jt, dParamStopCFM2, 1e-6);
+        dJointSetUniversalParam(jt, dParamStopERP2, 0.8);
+        dJointSetUniversalParam(jt, dParamStopCFM2, 1e-7);
     }
 }
 
@@ -352,6 +365,17 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
             dJointSetUniversalAxis2(jt, jd->axis2[0], jd->axis2[1], jd->axis2[2]);
         }
         c->joint[j] = jt;
+        /* The drive (eq. 2): an angular motor on the joint's axes, attached child first so that
+         * its velocity is the child's rate relative to the parent, as our angles are. */
+        dJointID m = dJointCreateAMotor(w->ode_world, 0);
+        dJointAttach(m, c->body[jd->child], c->body[jd->parent]);
+        dJointSetAMotorMode(m, dAMotorUser);
+        dJointSetAMotorNumAxes(m, jd->dof);
+        dJointSetAMotorAxis(m, 0, 2, jd->axis1[0], jd->axis1[1], jd->axis1[2]);
+        if (jd->dof == 2) dJointSetAMotorAxis(m, 1, 1, jd->axis2[0], jd->axis2[1], jd->axis2[2]);
+        dJointSetAMotorParam(m, dParamFMax, 0);
+        dJointSetAMotorParam(m, dParamFMax2, 0);
+        c->motor[j] = m;
         for (int k = 0; k < jd->dof; ++k) {
             float s = ode_angle_sign(c, j, k);
             if (s > 0) set_stops(jt, jd->dof, k, jd->lo[k], jd->hi[k]);
@@ -387,13 +411,16 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
 
 void rc_character_teardown(rc_character* c)
 {
-    for (int j = 0; j < RC_JOINT_COUNT; ++j)
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         if (c->joint[j]) dJointDestroy(c->joint[j]);
+        if (c->motor[j]) dJointDestroy(c->motor[j]);
+    }
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         if (c->geom[i]) dGeomDestroy(c->geom[i]);
         if (c->body[i]) dBodyDestroy(c->body[i]);
     }
     memset(c->joint, 0, sizeof c->joint);
+    memset(c->motor, 0, sizeof c->motor);
     memset(c->geom, 0, sizeof c->geom);
     memset(c->body, 0, sizeof c->body);
 }

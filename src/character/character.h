@@ -38,6 +38,7 @@ struct rc_character {
     dBodyID body[RC_BODY_COUNT];
     dGeomID geom[RC_BODY_COUNT];
     dJointID joint[RC_JOINT_COUNT];
+    dJointID motor[RC_JOINT_COUNT]; /* eq. 2 drives */
     rc_geom_tag tag[RC_BODY_COUNT];
     uint32_t no_collide[RC_BODY_COUNT]; /* bit b set: never collide with own body b */
 
@@ -47,6 +48,7 @@ struct rc_character {
     rc_transform target_bodies[RC_BODY_COUNT];
     rc_transform prev_bodies[RC_BODY_COUNT]; /* kinematic bodies at the start of this step */
     int32_t target_changed;
+    float kin_lin[RC_BODY_COUNT][3], kin_ang[RC_BODY_COUNT][3]; /* the animation's velocities */
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
 
@@ -82,8 +84,10 @@ void rc_character_clamp_to_limits(const rc_character* c, int32_t j, float a[2]);
 /* The target pose's joint angles, projected onto each joint's DOF and clamped (for holding). */
 void rc_character_pose_angles(const rc_character* c, const rc_pose* pose, float out[RC_JOINT_COUNT][2]);
 
-/* eq. 2 torques toward c->hold for this substep. */
+/* eq. 2 drives toward c->hold for this substep (set on the joint motors before the ODE step). */
 void rc_character_apply_pd(rc_character* c, float dt);
+/* Drives off (kinematic bodies need none). */
+void rc_character_release_drives(rc_character* c);
 /* Whole-body measures. */
 void rc_character_com(const rc_character* c, float com[3], float vel[3]);
 float rc_character_tilt(const rc_character* c);

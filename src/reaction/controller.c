@@ -27,33 +27,35 @@ static void angular_velocity(const float a[4], const float b[4], float dt, float
     for (int k = 0; k < 3; ++k) out[k] = s > 1e-9f ? d[k] / s * angle / dt : 0.0f;
 }
 
-void rc_controller_begin_step(rc_character* c, int32_t n)
+void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
 {
     if (c->dynamic || n <= 0) return;
-    /* The bodies sit where the last step left them (the previous target); they travel to the
-     * new target over this step's substeps, with the velocities that motion implies. */
-    rc_character_read_bodies(c, c->prev_bodies);
+    /* The bodies sit on the previous target; they travel to the new one over this step's
+     * substeps, with the velocities that motion implies. */
+    memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
     if (c->target_changed) {
         rc_character_pose_to_bodies(c, &c->target, c->target_bodies);
         c->target_changed = 0;
+    }
+    /* The animation's speed is its displacement over the frame time the engine stepped, not over
+     * the substeps that happen to fit in it (the accumulator makes those vary by one). */
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        for (int k = 0; k < 3; ++k)
+            c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
+        angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, c->kin_ang[i]);
     }
 }
 
 void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
 {
     if (c->dynamic) return;
+    (void)h;
     rc_transform t[RC_BODY_COUNT];
-    float lin[RC_BODY_COUNT][3], ang[RC_BODY_COUNT][3];
-    float span = (float)n * h;
-    for (int i = 0; i < RC_BODY_COUNT; ++i) {
-        interpolate(&c->prev_bodies[i], &c->target_bodies[i], (float)(s + 1) / (float)n, &t[i]);
-        for (int k = 0; k < 3; ++k)
-            lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / span;
-        angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, span, ang[i]);
-    }
-    /* Kinematic bodies are placed at the end-of-substep pose: ODE does not move them itself
-     * when they are re-placed every substep, and contacts see their velocity. */
-    rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
+    for (int i = 0; i < RC_BODY_COUNT; ++i)
+        interpolate(&c->prev_bodies[i], &c->target_bodies[i], (float)s / (float)n, &t[i]);
+    /* Kinematic bodies are placed at the start-of-substep pose with the animation's velocity:
+     * contacts see that velocity, and ODE's step carries them on to the next substep's pose. */
+    rc_character_place(c, t, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
 }
 
 static void apply_external_forces(rc_character* c, float h)
@@ -130,7 +132,11 @@ void rc_controller_post_substep(rc_character* c, float h)
     }
 }
 
-void rc_controller_end_step(rc_character* c) { (void)c; }
+void rc_controller_end_step(rc_character* c)
+{
+    /* A kinematic character ends the step exactly on its target. */
+    if (!c->dynamic) rc_character_place(c, c->target_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
+}
 
 void rc_controller_activate(rc_character* c, int go_limp)
 {
@@ -160,6 +166,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
         memset(&c->state.assist, 0, sizeof c->state.assist);
         c->state.step_count = 0;
         set_phase(c, RC_PHASE_REACTING);
+        rc_controller_update_state(c);
         rc_character_push_event(c, RC_EVENT_REACT, 0, c->state.com);
     }
     if (go_limp) fall(c);
@@ -168,6 +175,9 @@ void rc_controller_activate(rc_character* c, int go_limp)
 void rc_controller_reset(rc_character* c, int nonfinite)
 {
     rc_character_set_dynamic(c, 0);
+    rc_character_release_drives(c);
+    memset(c->kin_lin, 0, sizeof c->kin_lin);
+    memset(c->kin_ang, 0, sizeof c->kin_ang);
     rc_character_pose_to_bodies(c, &c->target, c->target_bodies);
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
     rc_character_place(c, c->target_bodies, NULL, NULL);

@@ -5,8 +5,8 @@
 
 #include "character/character.h"
 
-/* Once per rc_world_step, before its n substeps. */
-void rc_controller_begin_step(rc_character* c, int32_t n);
+/* Once per rc_world_step of dt seconds, before its n substeps. */
+void rc_controller_begin_step(rc_character* c, int32_t n, float dt);
 /* Before collision detection of substep s of n: kinematic bodies move along the target. */
 void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h);
 /* After collision detection: PD drives, helper forces, external forces. */

@@ -1,5 +1,6 @@
 #include "world/world.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -157,7 +158,10 @@ int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
 
     dAllocateODEDataForThread(dAllocateMaskAll);
     int32_t result = RC_OK;
-    for (int32_t i = 0; i < w->character_count; ++i) rc_controller_begin_step(w->characters[i], n);
+    /* The frame time the animation moved over; a tiny dt that only tips the accumulator over a
+     * substep must not turn a frame's displacement into a huge velocity. */
+    float frame_time = fmaxf(dt, 0.5f * (float)(n * h));
+    for (int32_t i = 0; i < w->character_count; ++i) rc_controller_begin_step(w->characters[i], n, frame_time);
     for (int32_t s = 0; s < n; ++s) {
         for (int32_t i = 0; i < w->character_count; ++i) {
             rc_character* c = w->characters[i];

@@ -1,0 +1,122 @@
+/* KINEMATIC pass-through: the output pose is the target; bodies follow it (FK) with the
+ * velocities of the motion, which carry over when physics takes over. */
+#include "test_scene.h"
+
+static void test_pass_through_exact(void)
+{
+    rc_world_id w = scene_world(1, -9.81f);
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_pose target;
+    CHECK_OK(rc_character_get_pose(c, &target));
+    /* arbitrary 3-DOF rotations, including ones the joints cannot represent */
+    unsigned seed = 7;
+    for (int frame = 0; frame < 120; ++frame) {
+        for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+            float q[4];
+            for (int k = 0; k < 4; ++k) {
+                seed = seed * 1103515245u + 12345u;
+                q[k] = (float)((seed >> 8) & 0xffff) / 65535.0f - 0.5f;
+            }
+            rc_quat_normalize_checked(q);
+            memcpy(target.joint_rotations[j], q, sizeof q);
+        }
+        target.root_position[2] = 0.01f * (float)frame;
+        CHECK_OK(rc_character_set_target_pose(c, &target));
+        CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+        rc_pose out;
+        CHECK_OK(rc_character_get_pose(c, &out));
+        float err = 0;
+        for (int k = 0; k < 3; ++k) err = fmaxf(err, fabsf(out.root_position[k] - target.root_position[k]));
+        for (int j = 0; j < RC_JOINT_COUNT; ++j)
+            for (int k = 0; k < 4; ++k) err = fmaxf(err, fabsf(out.joint_rotations[j][k] - target.joint_rotations[j][k]));
+        CHECK_MSG(err <= 1e-6f, "frame %d: pass-through error %g", frame, (double)err);
+        CHECK(out.foot_contact[0] == target.foot_contact[0]);
+    }
+    CHECK(scene_state(c).phase == RC_PHASE_KINEMATIC);
+    CHECK_OK(rc_world_destroy(w));
+}
+
+static void test_bodies_follow(void)
+{
+    rc_world_id w = scene_world(1, -9.81f);
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_pose p;
+    CHECK_OK(rc_character_get_pose(c, &p));
+    rc_transform before[RC_BODY_COUNT], after[RC_BODY_COUNT];
+    int32_t n;
+    CHECK_OK(rc_character_get_body_transforms(c, before, RC_BODY_COUNT, &n));
+    scene_set_joint(&p, RC_JOINT_L_KNEE, 1.0f, 0);
+    scene_set_joint(&p, RC_JOINT_L_HIP, -0.5f, 0);
+    p.root_position[0] += 0.3f;
+    CHECK_OK(rc_character_set_target_pose(c, &p));
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_get_body_transforms(c, after, RC_BODY_COUNT, &n));
+    CHECK_NEAR(after[RC_BODY_PELVIS].position[0] - before[RC_BODY_PELVIS].position[0], 0.3, 1e-5);
+    CHECK_NEAR(after[RC_BODY_R_FOOT].position[0] - before[RC_BODY_R_FOOT].position[0], 0.3, 1e-5);
+    CHECK_NEAR(after[RC_BODY_R_FOOT].position[1], before[RC_BODY_R_FOOT].position[1], 1e-5);
+    /* hip flexed forward and knee bent: the left foot is lifted and behind the knee */
+    CHECK(after[RC_BODY_L_FOOT].position[1] > before[RC_BODY_L_FOOT].position[1] + 0.05f);
+    CHECK(after[RC_BODY_L_SHIN].position[2] > before[RC_BODY_L_SHIN].position[2]);
+    CHECK_OK(rc_world_destroy(w));
+}
+
+static void test_velocity_carries_into_physics(void)
+{
+    rc_world_id w = scene_world(0, 0.0f); /* no gravity, no ground: pure carry-over */
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_pose p;
+    CHECK_OK(rc_character_get_pose(c, &p));
+    const float speed = 1.2f, dt = 1.0f / 60.0f;
+    for (int i = 0; i < 30; ++i) {
+        p.root_position[2] += speed * dt;
+        CHECK_OK(rc_character_set_target_pose(c, &p));
+        CHECK_OK(rc_world_step(w, dt, NULL));
+    }
+    CHECK_OK(rc_character_activate(c, 0));
+    CHECK_OK(rc_world_step(w, dt, NULL));
+    rc_character_state st = scene_state(c);
+    CHECK(st.phase == RC_PHASE_REACTING);
+    CHECK_NEAR(st.com_velocity[2], speed, 0.02);
+    CHECK_NEAR(st.com_velocity[0], 0.0, 0.02);
+    CHECK_OK(rc_world_destroy(w));
+}
+
+static void test_posture_held_in_physics(void)
+{
+    /* Without gravity the PD drives (eq. 2) hold the pre-force posture, joint by joint. */
+    rc_world_id w = scene_world(0, 0.0f);
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_pose p;
+    CHECK_OK(rc_character_get_pose(c, &p));
+    scene_set_joint(&p, RC_JOINT_L_KNEE, 0.8f, 0);
+    scene_set_joint(&p, RC_JOINT_R_HIP, -0.4f, -0.2f);
+    scene_set_joint(&p, RC_JOINT_L_SHOULDER, -0.6f, -0.5f);
+    scene_set_joint(&p, RC_JOINT_R_ELBOW, 1.0f, 0);
+    scene_set_joint(&p, RC_JOINT_NECK, 0.2f, 0.5f);
+    scene_set_joint(&p, RC_JOINT_L_ANKLE, 0.3f, 0.2f);
+    CHECK_OK(rc_character_set_target_pose(c, &p));
+    /* two frames: the first moves to the pose, the second holds it (zero velocity) */
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_activate(c, 0));
+    scene_run(w, 1.0f);
+    rc_pose out;
+    CHECK_OK(rc_character_get_pose(c, &out));
+    float want[RC_JOINT_COUNT][2], got[RC_JOINT_COUNT][2];
+    scene_joint_angles(&p, want);
+    scene_joint_angles(&out, got);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j)
+        for (int k = 0; k < rc_joint_dof(j); ++k)
+            CHECK_MSG(fabsf(got[j][k] - want[j][k]) < 0.02f, "%s axis %d: %g vs %g", rc_joint_name(j), k,
+                      (double)got[j][k], (double)want[j][k]);
+    CHECK_OK(rc_world_destroy(w));
+}
+
+int main(void)
+{
+    test_pass_through_exact();
+    test_bodies_follow();
+    test_velocity_carries_into_physics();
+    test_posture_held_in_physics();
+    return test_finish("test_kinematic");
+}
