@@ -20,7 +20,7 @@ static inline rc_character_id scene_character(rc_world_id w, float x, float z, f
     rc_character_def cd = rc_default_character_def();
     cd.position[0] = x;
     cd.position[2] = z;
-    cd.heading = heading; if (getenv("NOSELF")) cd.self_collision = 0;
+    cd.heading = heading;
     rc_character_id c = {0, 0};
     if (rc_character_create(w, &cd, &c) != RC_OK) fprintf(stderr, "character: %s\n", rc_last_error());
     return c;
