@@ -1,0 +1,508 @@
+#include "motion/retarget.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "math/pose_math.h"
+#include "motion/clip.h"
+
+#define RAD2DEG 57.29577951308232
+#define SLOT_OK(map, s) ((map)->joint[s] >= 0)
+
+static float len3(const float v[3]) { return sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+static void sub3(const float a[3], const float b[3], float o[3]) { o[0] = a[0] - b[0], o[1] = a[1] - b[1], o[2] = a[2] - b[2]; }
+static float dot3(const float a[3], const float b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static void cross3(const float a[3], const float b[3], float o[3])
+{
+    float x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
+    o[0] = x, o[1] = y, o[2] = z;
+}
+static int norm3(float v[3])
+{
+    float n = len3(v);
+    if (!(n > 1e-9f)) return 0;
+    v[0] /= n, v[1] /= n, v[2] /= n;
+    return 1;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Bind-pose geometry of the source skeleton
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct bind_geom {
+    float (*wp)[3]; /* joint positions, all channels zero */
+    int32_t n;
+} bind_geom;
+
+static int bind_init(const rc_clip* clip, bind_geom* g)
+{
+    g->n = clip->joint_count;
+    g->wp = (float(*)[3])malloc((size_t)g->n * sizeof *g->wp);
+    if (!g->wp) return 0;
+    rc_clip_bind_positions(clip, g->wp);
+    return 1;
+}
+
+/* The end points below joint j: End Sites, and joints without children. pick: 0 = farthest from
+ * j, 1 = highest. Writes the point and returns 1, or 0 if j has no descendants. */
+static int end_point(const rc_clip* clip, const bind_geom* g, int32_t j, int pick, float out[3])
+{
+    int found = 0;
+    float best = -1e30f;
+    for (int32_t d = j; d < clip->joint_count; ++d) {
+        if (!rc_skeleton_is_descendant(clip, d, j)) continue;
+        int has_child = 0;
+        for (int32_t c = d + 1; c < clip->joint_count && !has_child; ++c) has_child = clip->joints[c].parent == d;
+        float pts[2][3];
+        int np = 0;
+        if (clip->joints[d].has_end_site) {
+            for (int k = 0; k < 3; ++k) pts[np][k] = g->wp[d][k] + clip->joints[d].end_offset[k];
+            np++;
+        }
+        if (!has_child && d != j) memcpy(pts[np++], g->wp[d], sizeof pts[0]);
+        for (int i = 0; i < np; ++i) {
+            float dv[3];
+            sub3(pts[i], g->wp[j], dv);
+            float score = pick == 0 ? len3(dv) : pts[i][1];
+            if (len3(dv) > 1e-6f && score > best) best = score, memcpy(out, pts[i], sizeof pts[0]), found = 1;
+        }
+    }
+    return found;
+}
+
+/* The source's bind character frame: left from the hips, up +Y, forward = left x up. */
+static void char_frame(const bind_geom* g, const rc_skeleton_map* m, float left[3], float up[3], float fwd[3])
+{
+    up[0] = 0, up[1] = 1, up[2] = 0;
+    sub3(g->wp[m->joint[RC_BODY_L_THIGH]], g->wp[m->joint[RC_BODY_R_THIGH]], left);
+    left[1] = 0.0f;
+    if (!norm3(left)) left[0] = 1, left[1] = 0, left[2] = 0;
+    cross3(left, up, fwd);
+}
+
+/* The point a limb body points at in the bind pose (the next mapped joint, or its end). */
+static void toe_point(const rc_clip* clip, const bind_geom* g, const rc_skeleton_map* m, int left, float out[3])
+{
+    int32_t foot = m->joint[left ? RC_BODY_L_FOOT : RC_BODY_R_FOOT];
+    int32_t toe = m->joint[left ? RC_SLOT_L_TOE : RC_SLOT_R_TOE];
+    if (toe >= 0 && rc_skeleton_is_descendant(clip, toe, foot)) {
+        if (!end_point(clip, g, toe, 0, out)) memcpy(out, g->wp[toe], sizeof(float) * 3);
+    } else if (!end_point(clip, g, foot, 0, out)) {
+        memcpy(out, g->wp[foot], sizeof(float) * 3);
+        out[2] += 0.1f;
+    }
+}
+
+static void hand_point(const rc_clip* clip, const bind_geom* g, const rc_skeleton_map* m, int left, float out[3])
+{
+    int32_t fore = m->joint[left ? RC_BODY_L_FOREARM : RC_BODY_R_FOREARM];
+    int32_t hand = m->joint[left ? RC_SLOT_L_HAND : RC_SLOT_R_HAND];
+    if (hand >= 0 && rc_skeleton_is_descendant(clip, hand, fore) && hand != fore) memcpy(out, g->wp[hand], sizeof(float) * 3);
+    else if (!end_point(clip, g, fore, 0, out)) memcpy(out, g->wp[fore], sizeof(float) * 3), out[1] -= 0.1f;
+}
+
+static float dist(const float a[3], const float b[3])
+{
+    float d[3];
+    sub3(a, b, d);
+    return len3(d);
+}
+
+int rc_retarget_fit(const rc_clip* clip, const rc_skeleton_map* m, rc_proportions* o, float* out_height, char* why,
+                    int why_size)
+{
+    if (!rc_skeleton_map_check(clip, m, why, why_size)) return 0;
+    bind_geom g;
+    if (!bind_init(clip, &g)) {
+        snprintf(why, (size_t)why_size, "out of memory");
+        return 0;
+    }
+    float(*wp)[3] = g.wp;
+    const int32_t* J = m->joint;
+    float left[3], up[3], fwd[3];
+    char_frame(&g, m, left, up, fwd);
+    memset(o, 0, sizeof *o);
+
+    o->thigh = 0.5f * (dist(wp[J[RC_BODY_L_SHIN]], wp[J[RC_BODY_L_THIGH]]) + dist(wp[J[RC_BODY_R_SHIN]], wp[J[RC_BODY_R_THIGH]]));
+    o->shin = 0.5f * (dist(wp[J[RC_BODY_L_FOOT]], wp[J[RC_BODY_L_SHIN]]) + dist(wp[J[RC_BODY_R_FOOT]], wp[J[RC_BODY_R_SHIN]]));
+    /* The foot: ankle to toe tip along the ground is the part in front of the ankle; the heel
+     * behind it is not in a BVH, so it takes the built-in model's ratio (heel = front / 3). */
+    float front = 0.0f, drop = 0.0f;
+    for (int s = 0; s < 2; ++s) {
+        float tip[3], d[3];
+        int32_t ankle = J[s == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT];
+        toe_point(clip, &g, m, s == 0, tip);
+        sub3(tip, wp[ankle], d);
+        front += 0.5f * sqrtf(dot3(d, fwd) * dot3(d, fwd) + dot3(d, left) * dot3(d, left));
+        drop += 0.5f * (wp[ankle][1] - tip[1]);
+    }
+    if (front < 0.01f) front = 0.01f;
+    /* Ankle height: the ankle's drop to the toe tip plus the tip's own thickness above the sole,
+     * taken as a fifth of the front foot (CMU toe joints sit 3-5 cm over the floor). */
+    o->ankle_height = (drop > 0.0f ? drop : 0.0f) + 0.2f * front;
+    o->heel = front / 3.0f;
+    o->foot_length = front + o->heel;
+    o->foot_width = o->foot_length * (0.055f / 0.152f);
+    o->pelvis_height = o->thigh + o->shin + o->ankle_height;
+    o->hip_width = dist(wp[J[RC_BODY_L_THIGH]], wp[J[RC_BODY_R_THIGH]]);
+
+    o->shoulder_width = dist(wp[J[RC_BODY_L_UPPER_ARM]], wp[J[RC_BODY_R_UPPER_ARM]]);
+    o->upper_arm = 0.5f * (dist(wp[J[RC_BODY_L_FOREARM]], wp[J[RC_BODY_L_UPPER_ARM]]) +
+                           dist(wp[J[RC_BODY_R_FOREARM]], wp[J[RC_BODY_R_UPPER_ARM]]));
+    float fore = 0.0f;
+    for (int s = 0; s < 2; ++s) {
+        int32_t elbow = J[s == 0 ? RC_BODY_L_FOREARM : RC_BODY_R_FOREARM];
+        float wrist[3], tip[3];
+        hand_point(clip, &g, m, s == 0, wrist);
+        float bone = dist(wrist, wp[elbow]);
+        /* The ragdoll forearm ends at the finger tips. BVH hands are often stubs: at least half
+         * the forearm bone (a human hand is ~0.75 of it). */
+        int32_t hand = J[s == 0 ? RC_SLOT_L_HAND : RC_SLOT_R_HAND];
+        float hand_len = 0.0f;
+        if (hand >= 0 && end_point(clip, &g, hand, 0, tip)) hand_len = dist(tip, wrist);
+        if (hand_len < 0.5f * bone) hand_len = 0.5f * bone;
+        fore += 0.5f * (bone + hand_len);
+    }
+    o->forearm = fore;
+
+    /* Trunk heights above the hip joints. The neck joint sits a little above the shoulders;
+     * the built-in model's ratios split the trunk into pelvis, abdomen and chest. */
+    float hip_y = 0.5f * (wp[J[RC_BODY_L_THIGH]][1] + wp[J[RC_BODY_R_THIGH]][1]);
+    float sh_y = 0.5f * (wp[J[RC_BODY_L_UPPER_ARM]][1] + wp[J[RC_BODY_R_UPPER_ARM]][1]);
+    float top[3];
+    int32_t head = J[RC_BODY_HEAD];
+    if (!end_point(clip, &g, head, 1, top) || top[1] <= wp[head][1]) {
+        memcpy(top, wp[head], sizeof top);
+        top[1] += 0.5f * (wp[head][1] - sh_y > 0.05f ? wp[head][1] - sh_y : 0.1f);
+    }
+    float above_sh = top[1] - sh_y;
+    if (above_sh < 0.05f) above_sh = 0.05f;
+    o->shoulder_drop = 0.176f * above_sh; /* 0.032 / (0.032 + 0.150) of the built-in model */
+    o->neck_head = above_sh - o->shoulder_drop;
+    float trunk = sh_y + o->shoulder_drop - hip_y;
+    if (trunk < 0.1f) trunk = 0.1f;
+    o->pelvis_depth = trunk * (5.0f / 32.0f);
+    o->abdomen = trunk * (10.0f / 32.0f);
+    o->chest = trunk * (17.0f / 32.0f);
+    *out_height = o->pelvis_height + (top[1] - hip_y);
+    free(g.wp);
+
+    if (!rc_humanoid_check_proportions(o, why, why_size)) return 0;
+    if (!(*out_height >= 0.5f && *out_height <= 3.0f)) {
+        snprintf(why, (size_t)why_size, "fitted height %g m is not in [0.5, 3] (is the load scale right?)", (double)*out_height);
+        return 0;
+    }
+    return 1;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Bind-frame corrections
+ * ------------------------------------------------------------------------------------------- */
+
+/* Rotation matrix (rows r, columns c) to a unit quaternion. */
+static void mat_to_quat(float m[3][3], float q[4])
+{
+    float tr = m[0][0] + m[1][1] + m[2][2];
+    if (tr > 0.0f) {
+        float s = sqrtf(tr + 1.0f) * 2.0f;
+        q[3] = 0.25f * s, q[0] = (m[2][1] - m[1][2]) / s, q[1] = (m[0][2] - m[2][0]) / s, q[2] = (m[1][0] - m[0][1]) / s;
+    } else if (m[0][0] > m[1][1] && m[0][0] > m[2][2]) {
+        float s = sqrtf(1.0f + m[0][0] - m[1][1] - m[2][2]) * 2.0f;
+        q[3] = (m[2][1] - m[1][2]) / s, q[0] = 0.25f * s, q[1] = (m[0][1] + m[1][0]) / s, q[2] = (m[0][2] + m[2][0]) / s;
+    } else if (m[1][1] > m[2][2]) {
+        float s = sqrtf(1.0f + m[1][1] - m[0][0] - m[2][2]) * 2.0f;
+        q[3] = (m[0][2] - m[2][0]) / s, q[0] = (m[0][1] + m[1][0]) / s, q[1] = 0.25f * s, q[2] = (m[1][2] + m[2][1]) / s;
+    } else {
+        float s = sqrtf(1.0f + m[2][2] - m[0][0] - m[1][1]) * 2.0f;
+        q[3] = (m[1][0] - m[0][1]) / s, q[0] = (m[0][2] + m[2][0]) / s, q[1] = (m[1][2] + m[2][1]) / s, q[2] = 0.25f * s;
+    }
+    rc_quat_normalize_checked(q);
+}
+
+static void quat_to_mat(const float q[4], float m[3][3])
+{
+    float x = q[0], y = q[1], z = q[2], w = q[3];
+    m[0][0] = 1 - 2 * (y * y + z * z), m[0][1] = 2 * (x * y - z * w), m[0][2] = 2 * (x * z + y * w);
+    m[1][0] = 2 * (x * y + z * w), m[1][1] = 1 - 2 * (x * x + z * z), m[1][2] = 2 * (y * z - x * w);
+    m[2][0] = 2 * (x * z - y * w), m[2][1] = 2 * (y * z + x * w), m[2][2] = 1 - 2 * (x * x + y * y);
+}
+
+/* Orthonormal frame with columns (p, s, p x s), s from axis made perpendicular to p. */
+static void frame_of(const float p[3], const float axis[3], float f[3][3])
+{
+    float s[3] = {axis[0], axis[1], axis[2]}, t[3];
+    float d = dot3(s, p);
+    for (int k = 0; k < 3; ++k) s[k] -= d * p[k];
+    norm3(s);
+    cross3(p, s, t);
+    for (int r = 0; r < 3; ++r) f[r][0] = p[r], f[r][1] = s[r], f[r][2] = t[r];
+}
+
+/* corr = F_src F_rag^T: takes the ragdoll bone's bind frame to the source bone's bind frame. The
+ * frames share the bone direction and one character axis (the one least parallel to it). */
+static void correction(const float p_rag[3], const float p_src[3], const float src_axes[3][3], float q[4])
+{
+    static const float rag_axes[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    int best = 0;
+    float best_v = 2.0f;
+    for (int k = 0; k < 3; ++k) {
+        float a = fabsf(dot3(p_rag, rag_axes[k])), b = fabsf(dot3(p_src, src_axes[k]));
+        float v = a > b ? a : b;
+        if (v < best_v - 1e-4f) best_v = v, best = k;
+    }
+    float fr[3][3], fs[3][3], m[3][3];
+    frame_of(p_rag, rag_axes[best], fr);
+    frame_of(p_src, src_axes[best], fs);
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) m[r][c] = fs[r][0] * fr[c][0] + fs[r][1] * fr[c][1] + fs[r][2] * fr[c][2];
+    mat_to_quat(m, q);
+}
+
+void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float target_height,
+                         const rc_proportions* target, rc_retarget* rt)
+{
+    memset(rt, 0, sizeof *rt);
+    if (!rc_retarget_fit(clip, m, &rt->src_dims, &rt->src_height, rt->why, (int)sizeof rt->why)) return;
+    if (target_height > 0.0f) {
+        rt->height = target_height;
+        rc_humanoid_resolve_proportions(target_height, target, &rt->dims);
+        if (!rc_humanoid_check_proportions(&rt->dims, rt->why, (int)sizeof rt->why)) return;
+    } else {
+        rt->height = rt->src_height;
+        rt->dims = rt->src_dims;
+    }
+    rc_humanoid_build(rt->height, 70.0f, &rt->dims, &rt->desc);
+    rt->pelvis_offset[0] = rt->desc.bodies[RC_BODY_PELVIS].center[0];
+    rt->pelvis_offset[1] = rt->desc.bodies[RC_BODY_PELVIS].center[1] - rt->dims.pelvis_height;
+    rt->pelvis_offset[2] = rt->desc.bodies[RC_BODY_PELVIS].center[2];
+    rt->scale = rt->dims.pelvis_height / rt->src_dims.pelvis_height;
+
+    bind_geom g;
+    if (!bind_init(clip, &g)) {
+        snprintf(rt->why, sizeof rt->why, "out of memory");
+        return;
+    }
+    const int32_t* J = m->joint;
+    float left[3], up[3], fwd[3], axes[3][3];
+    char_frame(&g, m, left, up, fwd);
+    memcpy(axes[0], left, sizeof left), memcpy(axes[1], up, sizeof up), memcpy(axes[2], fwd, sizeof fwd);
+    for (int b = 0; b < RC_BODY_COUNT; ++b) {
+        float pr[3] = {0, 0, 0}, ps[3] = {0, 0, 0}, tip[3];
+        switch (b) {
+        case RC_BODY_PELVIS:
+            pr[0] = 1.0f;
+            memcpy(ps, left, sizeof ps);
+            break;
+        case RC_BODY_ABDOMEN: pr[1] = 1.0f, sub3(g.wp[J[RC_BODY_CHEST]], g.wp[J[b]], ps); break;
+        case RC_BODY_CHEST: pr[1] = 1.0f, sub3(g.wp[J[RC_BODY_HEAD]], g.wp[J[b]], ps); break;
+        case RC_BODY_HEAD:
+            pr[1] = 1.0f;
+            if (end_point(clip, &g, J[b], 1, tip)) sub3(tip, g.wp[J[b]], ps);
+            break;
+        case RC_BODY_L_UPPER_ARM:
+        case RC_BODY_R_UPPER_ARM:
+        case RC_BODY_L_THIGH:
+        case RC_BODY_R_THIGH:
+        case RC_BODY_L_SHIN:
+        case RC_BODY_R_SHIN: pr[1] = -1.0f, sub3(g.wp[J[b + 1]], g.wp[J[b]], ps); break;
+        case RC_BODY_L_FOREARM:
+        case RC_BODY_R_FOREARM:
+            pr[1] = -1.0f;
+            hand_point(clip, &g, m, b == RC_BODY_L_FOREARM, tip);
+            sub3(tip, g.wp[J[b]], ps);
+            break;
+        default: /* feet: flat on the ground, pointing along the toes */
+            pr[2] = 1.0f;
+            toe_point(clip, &g, m, b == RC_BODY_L_FOOT, tip);
+            sub3(tip, g.wp[J[b]], ps);
+            ps[1] = 0.0f;
+            break;
+        }
+        if (!norm3(ps)) /* a zero-length bone: assume it is already where the ragdoll's is */
+            for (int k = 0; k < 3; ++k) ps[k] = pr[0] * left[k] + pr[1] * up[k] + pr[2] * fwd[k];
+        correction(pr, ps, (const float(*)[3])axes, rt->corr[b]);
+    }
+    free(g.wp);
+    rt->ready = 1;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Source -> ragdoll
+ * ------------------------------------------------------------------------------------------- */
+
+void rc_retarget_to_pose(const rc_clip* clip, const rc_skeleton_map* m, const rc_retarget* rt,
+                         const float (*wq)[4], const float (*wp)[3], rc_pose* out, float err[RC_JOINT_COUNT])
+{
+    (void)clip;
+    float R[RC_BODY_COUNT][4], P[RC_BODY_COUNT][4];
+    for (int b = 0; b < RC_BODY_COUNT; ++b) {
+        rc_qmul(wq[m->joint[b]], rt->corr[b], R[b]);
+        rc_quat_normalize_checked(R[b]);
+    }
+    memcpy(out->root_rotation, R[0], sizeof R[0]);
+    float off[3];
+    rc_qrot(R[0], rt->pelvis_offset, off);
+    for (int k = 0; k < 3; ++k)
+        out->root_position[k] = rt->scale * 0.5f * (wp[m->joint[RC_BODY_L_THIGH]][k] + wp[m->joint[RC_BODY_R_THIGH]][k]) + off[k];
+    /* Joint by joint down the tree, each relative to the parent as projected, so one joint's
+     * lost DOF is not passed on to the bodies below it. */
+    memcpy(P[0], R[0], sizeof R[0]);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &rt->desc.joints[j];
+        int c = j + 1, p = rc_body_parents[c];
+        float inv[4], q[4], t1, t2, proj[4];
+        rc_qconj(P[p], inv);
+        rc_qmul(inv, R[c], q);
+        const float* a2 = jd->dof == 2 ? jd->axis2 : NULL;
+        rc_joint_decompose(q, jd->axis1, a2, &t1, &t2);
+        if (t1 < jd->lo[0]) t1 = jd->lo[0];
+        if (t1 > jd->hi[0]) t1 = jd->hi[0];
+        if (a2) {
+            if (t2 < jd->lo[1]) t2 = jd->lo[1];
+            if (t2 > jd->hi[1]) t2 = jd->hi[1];
+        }
+        rc_joint_compose(jd->axis1, a2, t1, a2 ? t2 : 0.0f, proj);
+        err[j] = rc_quat_angle_between(proj, q);
+        memcpy(out->joint_rotations[j], proj, sizeof proj);
+        rc_qmul(P[p], proj, P[c]);
+    }
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Ragdoll -> source
+ * ------------------------------------------------------------------------------------------- */
+
+void rc_retarget_from_pose(const rc_clip* clip, const rc_skeleton_map* m, const rc_retarget* rt, const rc_pose* pose,
+                           float (*lq)[4], float root_translation[3])
+{
+    float R[RC_BODY_COUNT][4];
+    memcpy(R[0], pose->root_rotation, sizeof R[0]);
+    if (!rc_quat_normalize_checked(R[0])) R[0][0] = R[0][1] = R[0][2] = 0.0f, R[0][3] = 1.0f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        float q[4];
+        memcpy(q, pose->joint_rotations[j], sizeof q);
+        if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
+        rc_qmul(R[rc_body_parents[j + 1]], q, R[j + 1]);
+    }
+    const int32_t n = clip->joint_count;
+    float(*W)[4] = (float(*)[4])malloc((size_t)n * sizeof *W);
+    float(*P)[3] = (float(*)[3])malloc((size_t)n * sizeof *P);
+    if (!W || !P) { /* identity pose rather than nothing */
+        for (int32_t j = 0; j < n; ++j) lq[j][0] = lq[j][1] = lq[j][2] = 0.0f, lq[j][3] = 1.0f;
+        memset(root_translation, 0, 3 * sizeof(float));
+        free(W), free(P);
+        return;
+    }
+    for (int32_t j = 0; j < n; ++j) {
+        int32_t pa = clip->joints[j].parent;
+        float ident[4] = {0, 0, 0, 1};
+        const float* pw = pa >= 0 ? W[pa] : ident;
+        int body = -1;
+        for (int b = 0; b < RC_BODY_COUNT; ++b)
+            if (m->joint[b] == j) body = b;
+        if (body >= 0) {
+            float target[4], ic[4], ip[4];
+            rc_qconj(rt->corr[body], ic);
+            rc_qmul(R[body], ic, target);
+            rc_qconj(pw, ip);
+            rc_qmul(ip, target, lq[j]);
+            rc_quat_normalize_checked(lq[j]);
+        } else {
+            lq[j][0] = lq[j][1] = lq[j][2] = 0.0f, lq[j][3] = 1.0f;
+        }
+        rc_qmul(pw, lq[j], W[j]);
+        /* Positions with the root at the origin (joint translations = offsets). */
+        if (pa < 0) {
+            P[j][0] = P[j][1] = P[j][2] = 0.0f;
+        } else {
+            float d[3];
+            rc_qrot(W[pa], clip->joints[j].offset, d);
+            for (int k = 0; k < 3; ++k) P[j][k] = P[pa][k] + d[k];
+        }
+    }
+    float off[3];
+    rc_qrot(R[0], rt->pelvis_offset, off);
+    for (int k = 0; k < 3; ++k) {
+        float hip_world = (pose->root_position[k] - off[k]) / rt->scale;
+        float hip_rel = 0.5f * (P[m->joint[RC_BODY_L_THIGH]][k] + P[m->joint[RC_BODY_R_THIGH]][k]);
+        root_translation[k] = hip_world - hip_rel;
+    }
+    free(W), free(P);
+}
+
+void rc_quat_to_euler(const float q[4], const int8_t* axes, int32_t count, float out[3])
+{
+    static const float E[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    out[0] = out[1] = out[2] = 0.0f;
+    if (count == 1) {
+        out[0] = rc_quat_twist_angle(q, E[axes[0]]);
+    } else if (count == 2) {
+        float t1, t2;
+        rc_joint_decompose(q, E[axes[0]], E[axes[1]], &t1, &t2);
+        out[0] = t1, out[1] = t2;
+    } else if (count == 3) {
+        /* R = R_i(a) R_j(b) R_k(c); s = +1 for an even permutation (xyz, yzx, zxy). */
+        int i = axes[0], j = axes[1], k = axes[2];
+        float s = ((j - i + 3) % 3 == 1) ? 1.0f : -1.0f;
+        float mtx[3][3];
+        quat_to_mat(q, mtx);
+        float sb = s * mtx[i][k];
+        if (sb > 1.0f) sb = 1.0f;
+        if (sb < -1.0f) sb = -1.0f;
+        out[1] = asinf(sb);
+        if (fabsf(sb) < 0.99999f) {
+            out[0] = atan2f(-s * mtx[j][k], mtx[k][k]);
+            out[2] = atan2f(-s * mtx[i][j], mtx[i][i]);
+        } else { /* gimbal lock: put the whole remaining turn on the first axis */
+            float qj[4], inv[4], rest[4];
+            rc_quat_axis_angle(E[j], out[1], qj);
+            rc_qconj(qj, inv);
+            rc_qmul(q, inv, rest);
+            out[0] = rc_quat_twist_angle(rest, E[i]);
+            out[2] = 0.0f;
+        }
+    }
+}
+
+static float unwrap_deg(float v, float prev)
+{
+    return v + 360.0f * roundf((prev - v) / 360.0f);
+}
+
+void rc_retarget_locals_to_channels(const rc_clip* clip, const float (*lq)[4], const float root_translation[3],
+                                    const float* prev_row, float* row)
+{
+    for (int32_t ji = 0; ji < clip->joint_count; ++ji) {
+        const rc_bvh_joint* j = &clip->joints[ji];
+        int8_t axes[6];
+        int32_t slot[6], nrot = 0;
+        for (int32_t k = 0; k < j->channel_count; ++k) {
+            int c = j->channels[k];
+            if (c <= RC_CH_ZPOS) {
+                row[j->first_channel + k] = (j->parent < 0) ? root_translation[c] : j->offset[c];
+            } else {
+                axes[nrot] = (int8_t)(c - RC_CH_XROT);
+                slot[nrot++] = j->first_channel + k;
+            }
+        }
+        if (nrot == 0) continue;
+        float e[3];
+        rc_quat_to_euler(lq[ji], axes, nrot, e);
+        float deg[3] = {(float)(e[0] * RAD2DEG), (float)(e[1] * RAD2DEG), (float)(e[2] * RAD2DEG)};
+        if (prev_row) {
+            float a[3], b[3], da = 0.0f, db = 0.0f;
+            for (int32_t k = 0; k < nrot; ++k) a[k] = unwrap_deg(deg[k], prev_row[slot[k]]), da += fabsf(a[k] - prev_row[slot[k]]);
+            memcpy(b, a, sizeof b);
+            if (nrot == 3) { /* the other Euler solution (a + 180, 180 - b, c + 180) may be nearer */
+                float alt[3] = {deg[0] + 180.0f, 180.0f - deg[1], deg[2] + 180.0f};
+                db = 0.0f;
+                for (int k = 0; k < 3; ++k) b[k] = unwrap_deg(alt[k], prev_row[slot[k]]), db += fabsf(b[k] - prev_row[slot[k]]);
+                if (db < da) memcpy(a, b, sizeof a);
+            }
+            memcpy(deg, a, sizeof deg);
+        }
+        for (int32_t k = 0; k < nrot; ++k) row[slot[k]] = deg[k];
+    }
+}
