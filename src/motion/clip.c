@@ -50,9 +50,10 @@ void rc_clip_locate(const rc_clip* clip, double t, int32_t loop, int32_t* f0, in
     double fl = floor(u);
     double a = u - fl;
     int64_t i0 = (int64_t)fl;
-    /* Times that are a whole number of frames up to rounding land exactly on the frame. */
-    if (a > 1.0 - 1e-6) i0 += 1, a = 0.0;
-    if (a < 1e-6) a = 0.0;
+    /* Times within 1e-4 frames of a frame (float rounding of a time, e.g. a float duration) land
+     * exactly on it. */
+    if (a > 1.0 - 1e-4) i0 += 1, a = 0.0;
+    if (a < 1e-4) a = 0.0;
     if (loop == RC_CLIP_CLAMP) {
         if (i0 >= n - 1) i0 = n - 1, a = 0.0;
         *f0 = (int32_t)i0;

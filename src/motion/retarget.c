@@ -7,6 +7,7 @@
 
 #include "math/pose_math.h"
 #include "motion/clip.h"
+#include "motion/contacts.h"
 
 #define RAD2DEG 57.29577951308232
 #define SLOT_OK(map, s) ((map)->joint[s] >= 0)
@@ -260,6 +261,54 @@ static void correction(const float p_rag[3], const float p_src[3], const float s
     mat_to_quat(m, q);
 }
 
+/* The flat foot of a BVH is not its bind pose: CMU's ankle-to-toe bone is level in the bind but
+ * points 15-55 deg down when the foot stands flat. So the foot's correction is calibrated on the
+ * frames where the foot is in contact: there, the ragdoll's foot is flat (up = +Y) and points
+ * along the source foot's horizontal direction. seg is the ankle-to-toe bind direction. Returns 1
+ * and writes the correction, or 0 when the clip has no contact frames for that foot. */
+static int foot_from_stance(const rc_clip* clip, const rc_skeleton_map* m, int side, const float seg[3], float corr[4])
+{
+    if (!clip->contacts || clip->frame_count == 0) return 0;
+    const int32_t foot = m->joint[side == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT];
+    const int32_t n = clip->joint_count;
+    float(*q)[4] = (float(*)[4])malloc((size_t)n * sizeof *q);
+    float(*p)[3] = (float(*)[3])malloc((size_t)n * sizeof *p);
+    float(*wq)[4] = (float(*)[4])malloc((size_t)n * sizeof *wq);
+    float(*wp)[3] = (float(*)[3])malloc((size_t)n * sizeof *wp);
+    int used = 0;
+    float acc_f[3] = {0, 0, 0}, acc_u[3] = {0, 0, 0};
+    if (q && p && wq && wp) {
+        int32_t first = rc_clip_has_reference_frame(clip) ? 1 : 0;
+        int32_t stride = clip->frame_count / 2000 + 1; /* a bounded cost on long clips */
+        for (int32_t f = first; f < clip->frame_count; f += stride) {
+            if (clip->contacts[2 * f + side] != RC_CONTACT_ON) continue;
+            const float* row = clip->data + (size_t)f * (size_t)clip->channel_count;
+            for (int32_t j = 0; j < n; ++j) rc_clip_joint_local(clip, row, j, q[j], p[j]);
+            rc_clip_fk(clip, (const float(*)[4])q, (const float(*)[3])p, wq, wp);
+            float w[3], inv[4], h[3], upv[3] = {0, 1, 0}, a[3], b[3];
+            rc_qrot(wq[foot], seg, w);
+            h[0] = w[0], h[1] = 0.0f, h[2] = w[2];
+            if (!norm3(h)) continue;
+            rc_qconj(wq[foot], inv);
+            rc_qrot(inv, h, a);   /* the flat forward direction, in the foot's bind frame */
+            rc_qrot(inv, upv, b); /* and the world's up */
+            for (int k = 0; k < 3; ++k) acc_f[k] += a[k], acc_u[k] += b[k];
+            used++;
+        }
+    }
+    free(q), free(p), free(wq), free(wp);
+    if (used < 3 || !norm3(acc_f) || !norm3(acc_u)) return 0;
+    /* corr maps the ragdoll foot frame (forward +Z, up +Y) to (acc_f, acc_u). */
+    float fr[3][3], fs[3][3], mm[3][3];
+    const float z[3] = {0, 0, 1}, y[3] = {0, 1, 0};
+    frame_of(z, y, fr);
+    frame_of(acc_f, acc_u, fs);
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) mm[r][c] = fs[r][0] * fr[c][0] + fs[r][1] * fr[c][1] + fs[r][2] * fr[c][2];
+    mat_to_quat(mm, corr);
+    return 1;
+}
+
 void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float target_height,
                          const rc_proportions* target, rc_retarget* rt)
 {
@@ -296,7 +345,15 @@ void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float ta
             memcpy(ps, left, sizeof ps);
             break;
         case RC_BODY_ABDOMEN: pr[1] = 1.0f, sub3(g.wp[J[RC_BODY_CHEST]], g.wp[J[b]], ps); break;
-        case RC_BODY_CHEST: pr[1] = 1.0f, sub3(g.wp[J[RC_BODY_HEAD]], g.wp[J[b]], ps); break;
+        case RC_BODY_CHEST: {
+            /* Towards the neck's base when the rig has one a real segment above the chest joint
+             * (CMU's Neck sits on Spine1), else towards the head joint. */
+            int32_t neck = J[RC_SLOT_NECK];
+            int use_neck = neck >= 0 && rc_skeleton_is_descendant(clip, neck, J[b]) &&
+                           rc_skeleton_is_descendant(clip, J[RC_BODY_HEAD], neck) && dist(g.wp[neck], g.wp[J[b]]) > 0.02f;
+            pr[1] = 1.0f, sub3(g.wp[use_neck ? neck : J[RC_BODY_HEAD]], g.wp[J[b]], ps);
+            break;
+        }
         case RC_BODY_HEAD:
             pr[1] = 1.0f;
             if (end_point(clip, &g, J[b], 1, tip)) sub3(tip, g.wp[J[b]], ps);
@@ -317,6 +374,7 @@ void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float ta
             pr[2] = 1.0f;
             toe_point(clip, &g, m, b == RC_BODY_L_FOOT, tip);
             sub3(tip, g.wp[J[b]], ps);
+            if (foot_from_stance(clip, m, b == RC_BODY_L_FOOT ? 0 : 1, ps, rt->corr[b])) continue;
             ps[1] = 0.0f;
             break;
         }

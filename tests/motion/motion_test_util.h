@@ -69,7 +69,7 @@ static inline void pose_body_rotations(const rc_pose* p, float out[RC_BODY_COUNT
 }
 
 /* A humanoid BVH in a chosen naming convention: standing, arms hanging down, facing +Z, with
- * lengths (m) scaled by s. names: 0 = Mixamo ("mixamorig:" prefix), 1 = Unity Humanoid. yaw_deg
+ * lengths (m) scaled by s (toe joints 3 cm above the floor). names: 0 = Mixamo ("mixamorig:" prefix), 1 = Unity Humanoid. yaw_deg
  * turns the whole bind skeleton about +Y (a rig that faces another way). Frame 0 is all zero;
  * frame 1 bends the left knee 40 deg (about X) and turns the root 30 deg about Y. */
 static inline int synth_humanoid(char* buf, size_t cap, int names, float s, double yaw_deg)
@@ -82,7 +82,7 @@ static inline int synth_humanoid(char* buf, size_t cap, int names, float s, doub
                        names == 0 ? "RightUpLeg" : "RightUpperLeg", names == 0 ? "RightLeg" : "RightLowerLeg", "RightFoot", names == 0 ? "RightToeBase" : "RightToes"};
     /* parent index and offset (x, y, z) in metres for a 1.0-scale, ~1.75 m figure */
     static const int P[] = {-1, 0, 1, 2, 3, 4, 3, 6, 7, 8, 3, 10, 11, 12, 0, 14, 15, 16, 0, 18, 19, 20};
-    static const float O[][3] = {{0, 0.95f, 0},     {0, 0.10f, 0},      {0, 0.12f, 0},     {0, 0.12f, 0},    {0, 0.14f, 0},
+    static const float O[][3] = {{0, 1.0f, 0},     {0, 0.10f, 0},      {0, 0.12f, 0},     {0, 0.12f, 0},    {0, 0.14f, 0},
                                  {0, 0.10f, 0.02f}, {0.04f, 0.10f, 0},  {0.14f, 0, 0},     {0, -0.28f, 0},   {0, -0.26f, 0},
                                  {-0.04f, 0.10f, 0}, {-0.14f, 0, 0},    {0, -0.28f, 0},    {0, -0.26f, 0},   {0.09f, -0.06f, 0},
                                  {0, -0.43f, 0},    {0, -0.42f, 0},     {0, -0.06f, 0.14f}, {-0.09f, -0.06f, 0}, {0, -0.43f, 0},
@@ -123,7 +123,7 @@ static inline int synth_humanoid(char* buf, size_t cap, int names, float s, doub
     EMIT("MOTION\nFrames: 2\nFrame Time: 0.033333\n");
     for (int f = 0; f < 2; ++f) {
         for (int i = 0; i < n; ++i) {
-            if (i == 0) EMIT("%.4f %.4f %.4f %d 0 %d ", 0.0, 0.95 * s, 0.0, 0, f == 1 ? 30 : 0);
+            if (i == 0) EMIT("%.4f %.4f %.4f %d 0 %d ", 0.0, 1.0 * s, 0.0, 0, f == 1 ? 30 : 0);
             else EMIT("0 %d 0%s", (f == 1 && i == 15) ? 40 : 0, i + 1 < n ? " " : "\n");
         }
     }
