@@ -305,7 +305,7 @@ typedef struct rc_params {
     float head_force_max;               ///< 4.4 cap of the head-upright force (N); default 150
     float pin_force_max;                ///< 4.4 cap of the planted foot's pin force (N); 600
     float balanced_speed;               ///< 4.2 COM speed below which balance is regained (m/s);
-                                        ///  default 0.15
+                                        ///  default 0.1
     float blend_time;                   ///< hand-back blend to the kinematic motion (s); 0.5
     int32_t max_steps;                  ///< steps before giving up and falling; default 12
     int32_t placement;                  ///< RC_PLACEMENT_*; default RC_PLACEMENT_PAPER
@@ -472,5 +472,8 @@ RC_API int32_t rc_struct_offset(const char* struct_name, const char* field_name)
 #ifdef __cplusplus
 }
 #endif
+
+/* Motion: BVH in and out, clip sampling, foot contacts, retargeting onto the ragdoll. */
+#include "react_c_motion.h"
 
 #endif /* REACT_C_H */

@@ -208,8 +208,8 @@ RC_API rc_params rc_default_params(void)
     p.struct_size = (uint32_t)sizeof p;
     /* eq. 2 gains for the 70 kg, 1.75 m reference: stiff enough to hold a standing posture under
      * gravity, damped near critically for the inertia each joint moves (README: parameters). */
-    static const float kp[RC_JOINT_COUNT] = {800, 800, 150, 150, 60, 150, 60, 1000, 1000, 400, 1000, 1000, 400};
-    static const float kv[RC_JOINT_COUNT] = {80, 80, 9, 12, 4, 12, 4, 60, 35, 5, 60, 35, 5};
+    static const float kp[RC_JOINT_COUNT] = {800, 800, 150, 150, 60, 150, 60, 1000, 1000, 600, 1000, 1000, 600};
+    static const float kv[RC_JOINT_COUNT] = {80, 80, 9, 12, 4, 12, 4, 60, 60, 60, 60, 60, 60};
     static const float tq[RC_JOINT_COUNT] = {300, 300, 50, 80, 50, 80, 50, 300, 300, 150, 300, 300, 150};
     memcpy(p.kp, kp, sizeof kp);
     memcpy(p.kv, kv, sizeof kv);
@@ -230,7 +230,7 @@ RC_API rc_params rc_default_params(void)
     p.head_force_gain = 300.0f;
     p.head_force_max = 150.0f;
     p.pin_force_max = 600.0f;
-    p.balanced_speed = 0.15f;
+    p.balanced_speed = 0.1f;
     p.blend_time = 0.5f;
     p.max_steps = 12;
     p.placement = RC_PLACEMENT_PAPER;
@@ -609,6 +609,7 @@ RC_API int32_t rc_character_set_target_pose(rc_character_id character, const rc_
     TRY(check_pose(__func__, pose, &p));
     c->target = p;
     c->target_changed = 1;
+    rc_character_update_aligned(c);
     return rc_ok();
 }
 
@@ -624,7 +625,10 @@ RC_API int32_t rc_characters_set_target_poses(const rc_character_id* characters,
 static void output_pose(const rc_character* c, rc_pose* out)
 {
     if (c->phase == RC_PHASE_KINEMATIC) {
-        *out = c->target;
+        *out = c->aligned;
+    } else if (c->phase == RC_PHASE_BLENDING) {
+        float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
+        rc_stepping_blend_pose(c, w, out);
     } else {
         rc_character_bodies_to_pose(c, out);
     }
@@ -667,7 +671,7 @@ RC_API int32_t rc_character_get_body_transforms(rc_character_id character, rc_tr
     CHARACTER_OR_FAIL(c, character);
     if (q == 1) return rc_ok();
     if (c->phase == RC_PHASE_KINEMATIC) {
-        rc_character_pose_to_bodies(c, &c->target, out_transforms);
+        rc_character_pose_to_bodies(c, &c->aligned, out_transforms);
     } else {
         rc_character_read_bodies(c, out_transforms);
     }
@@ -715,7 +719,7 @@ static int32_t add_timed_force(rc_character* c, const char* fn, int32_t body, co
 {
     if (c->force_count == RC_MAX_TIMED_FORCES)
         return rc_fail(RC_ERR_CAPACITY, "%s: %d forces are pending on this character already", fn, RC_MAX_TIMED_FORCES);
-    if (c->phase == RC_PHASE_KINEMATIC) rc_controller_activate(c, 0);
+    rc_controller_new_force(c, force);
     rc_timed_force* f = &c->forces[c->force_count++];
     f->body = body;
     memcpy(f->force, force, sizeof f->force);

@@ -44,6 +44,6 @@ int main(void)
     CHECK(r1.time == r4.time);
     CHECK(memcmp(&r1.a, &r4.a, sizeof r1.a) == 0);
     /* and the scene did something: A moved off its start */
-    CHECK(fabsf(r1.a.root_position[2]) > 0.05f);
+    CHECK(hypotf(r1.a.root_position[0], r1.a.root_position[2]) > 0.05f);
     return test_finish("test_determinism");
 }

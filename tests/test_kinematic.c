@@ -99,7 +99,10 @@ static void test_posture_held_in_physics(void)
     CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
     CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
     CHECK_OK(rc_character_activate(c, 0));
-    scene_run(w, 1.0f);
+    /* half a second (about eight time constants kv/kp of the drives): with no ground under it
+     * the reaction controller treats the character as airborne and lets it go limp after 0.6 s */
+    scene_run(w, 0.5f);
+    CHECK(scene_state(c).phase == RC_PHASE_REACTING);
     rc_pose out;
     CHECK_OK(rc_character_get_pose(c, &out));
     float want[RC_JOINT_COUNT][2], got[RC_JOINT_COUNT][2];

@@ -317,17 +317,17 @@ static void set_stops(dJointID jt, int dof, int axis, float lo, float hi)
         dJointSetHingeParam(jt, dParamLoStop, lo);
         dJointSetHingeParam(jt, dParamHiStop, hi);
         dJointSetHingeParam(jt, dParamStopERP, 0.8);
-        dJointSetHingeParam(jt, dParamStopCFM, 1e-7);
+        dJointSetHingeParam(jt, dParamStopCFM, 1e-9);
     } else if (axis == 0) {
         dJointSetUniversalParam(jt, dParamLoStop, lo);
         dJointSetUniversalParam(jt, dParamHiStop, hi);
         dJointSetUniversalParam(jt, dParamStopERP, 0.8);
-        dJointSetUniversalParam(jt, dParamStopCFM, 1e-7);
+        dJointSetUniversalParam(jt, dParamStopCFM, 1e-9);
     } else {
         dJointSetUniversalParam(jt, dParamLoStop2, lo);
         dJointSetUniversalParam(jt, dParamHiStop2, hi);
         dJointSetUniversalParam(jt, dParamStopERP2, 0.8);
-        dJointSetUniversalParam(jt, dParamStopCFM2, 1e-7);
+        dJointSetUniversalParam(jt, dParamStopCFM2, 1e-9);
     }
 }
 
@@ -423,4 +423,41 @@ void rc_character_teardown(rc_character* c)
     memset(c->motor, 0, sizeof c->motor);
     memset(c->geom, 0, sizeof c->geom);
     memset(c->body, 0, sizeof c->body);
+}
+
+void rc_body_pos(const rc_character* c, int32_t body, float out[3])
+{
+    const dReal* p = dBodyGetPosition(c->body[body]);
+    out[0] = (float)p[0], out[1] = (float)p[1], out[2] = (float)p[2];
+}
+
+void rc_body_vel(const rc_character* c, int32_t body, float out[3])
+{
+    const dReal* v = dBodyGetLinearVel(c->body[body]);
+    out[0] = (float)v[0], out[1] = (float)v[1], out[2] = (float)v[2];
+}
+
+void rc_body_rot(const rc_character* c, int32_t body, float out[4]) { from_dq(dBodyGetQuaternion(c->body[body]), out); }
+
+void rc_body_point(const rc_character* c, int32_t body, const float local[3], float out[3])
+{
+    dVector3 w;
+    dBodyGetRelPointPos(c->body[body], local[0], local[1], local[2], w);
+    out[0] = (float)w[0], out[1] = (float)w[1], out[2] = (float)w[2];
+}
+
+void rc_body_add_force(rc_character* c, int32_t body, const float f[3]) { dBodyAddForce(c->body[body], f[0], f[1], f[2]); }
+
+void rc_body_add_torque(rc_character* c, int32_t body, const float t[3]) { dBodyAddTorque(c->body[body], t[0], t[1], t[2]); }
+
+void rc_character_update_aligned(rc_character* c)
+{
+    c->aligned = c->target;
+    if (c->align_yaw == 0.0f && c->align_pos[0] == 0.0f && c->align_pos[1] == 0.0f && c->align_pos[2] == 0.0f) return;
+    const float up[3] = {0, 1, 0};
+    float q[4], p[3];
+    rc_quat_axis_angle(up, c->align_yaw, q);
+    rc_qrot(q, c->target.root_position, p);
+    for (int k = 0; k < 3; ++k) c->aligned.root_position[k] = p[k] + c->align_pos[k];
+    rc_qmul(q, c->target.root_rotation, c->aligned.root_rotation);
 }

@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include "character/humanoid.h"
+#include "reaction/stepping.h"
 #include "react_c.h"
 
 typedef struct rc_world rc_world;
@@ -60,6 +61,20 @@ struct rc_character {
     uint32_t other_contacts;         /* bodies touching another character or a dynamic body */
     float kinematic_push;            /* largest contact depth from a dynamic body while kinematic */
 
+    /* the reaction (src/reaction) */
+    rc_step_state step;
+    float step_time;                 /* time in the current step phase (s) */
+    float step_lengths_sum;
+    int32_t want_fall;               /* the stepping controller gave up */
+    int32_t blend_start;             /* the stepping controller asks to hand back */
+    float blend_elapsed;
+    float align_yaw;                 /* the kinematic motion re-aligned after a recovery */
+    float align_pos[3];
+    rc_pose aligned;                 /* the target with the alignment applied */
+    float kin_com_vel[3];            /* the kinematic motion's COM velocity */
+    rc_transform kin_reference[RC_BODY_COUNT]; /* the kinematic bodies last step (for it) */
+    int32_t kin_reference_valid;
+
     rc_event events[RC_EVENT_QUEUE];
     int32_t event_head, event_count;
 };
@@ -95,5 +110,16 @@ float rc_character_heading(const rc_character* c);
 int rc_character_is_finite(const rc_character* c);
 void rc_character_push_event(rc_character* c, int32_t type, int32_t value, const float pos[3]);
 void rc_character_recompute_gains(rc_character* c);
+/* Recomputes c->aligned from c->target and the alignment. */
+void rc_character_update_aligned(rc_character* c);
+
+/* Body access for the reaction controller (which calls no ODE function itself). */
+void rc_body_pos(const rc_character* c, int32_t body, float out[3]);
+void rc_body_vel(const rc_character* c, int32_t body, float out[3]);
+void rc_body_rot(const rc_character* c, int32_t body, float out[4]);
+/* The world position of a point given in the body's bind-pose frame offset from its centre. */
+void rc_body_point(const rc_character* c, int32_t body, const float local[3], float out[3]);
+void rc_body_add_force(rc_character* c, int32_t body, const float f[3]);
+void rc_body_add_torque(rc_character* c, int32_t body, const float t[3]);
 
 #endif

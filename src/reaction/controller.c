@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "math/pose_math.h"
+#include "reaction/stepping.h"
 #include "world/world.h"
 
 /* A kinematic character starts to react when a dynamic body pushes into it this deep (m). */
@@ -27,18 +28,56 @@ static void angular_velocity(const float a[4], const float b[4], float dt, float
     for (int k = 0; k < 3; ++k) out[k] = s > 1e-9f ? d[k] / s * angle / dt : 0.0f;
 }
 
+static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUNT], float out[3])
+{
+    float m = 0;
+    out[0] = out[1] = out[2] = 0;
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        for (int k = 0; k < 3; ++k) out[k] += c->desc.bodies[i].mass * t[i].position[k];
+        m += c->desc.bodies[i].mass;
+    }
+    for (int k = 0; k < 3; ++k) out[k] /= m;
+}
+
+/* The bodies a kinematic (or blending) character follows this step. */
+static void kinematic_goal(rc_character* c, rc_transform out[RC_BODY_COUNT])
+{
+    if (c->phase == RC_PHASE_BLENDING) {
+        rc_pose p;
+        float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
+        rc_stepping_blend_pose(c, w, &p);
+        rc_character_pose_to_bodies(c, &p, out);
+    } else {
+        rc_character_pose_to_bodies(c, &c->aligned, out);
+    }
+}
+
 void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
 {
-    if (c->dynamic || n <= 0) return;
-    /* The bodies sit on the previous target; they travel to the new one over this step's
-     * substeps, with the velocities that motion implies. */
-    memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+    if (n <= 0) return;
+    /* The kinematic motion's COM velocity (the reaction compares the body's speed with it). */
     if (c->target_changed) {
-        rc_character_pose_to_bodies(c, &c->target, c->target_bodies);
-        c->target_changed = 0;
+        float a[3], b[3];
+        rc_transform nb[RC_BODY_COUNT];
+        rc_character_pose_to_bodies(c, &c->aligned, nb);
+        mass_centre(c, c->kin_reference, a);
+        mass_centre(c, nb, b);
+        for (int k = 0; k < 3; ++k) c->kin_com_vel[k] = c->kin_reference_valid ? (b[k] - a[k]) / dt : 0.0f;
+        memcpy(c->kin_reference, nb, sizeof nb);
+        c->kin_reference_valid = 1;
+    } else {
+        memset(c->kin_com_vel, 0, sizeof c->kin_com_vel);
     }
-    /* The animation's speed is its displacement over the frame time the engine stepped, not over
-     * the substeps that happen to fit in it (the accumulator makes those vary by one). */
+    if (c->dynamic) {
+        c->target_changed = 0;
+        return;
+    }
+    /* The bodies sit on the previous goal; they travel to the new one over this step's
+     * substeps, with the velocities that motion implies (over the engine's frame time). */
+    memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+    if (c->phase == RC_PHASE_BLENDING) c->blend_elapsed += dt;
+    if (c->target_changed || c->phase == RC_PHASE_BLENDING) kinematic_goal(c, c->target_bodies);
+    c->target_changed = 0;
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         for (int k = 0; k < 3; ++k)
             c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
@@ -48,8 +87,8 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
 
 void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
 {
-    if (c->dynamic) return;
     (void)h;
+    if (c->dynamic) return;
     rc_transform t[RC_BODY_COUNT];
     for (int i = 0; i < RC_BODY_COUNT; ++i)
         interpolate(&c->prev_bodies[i], &c->target_bodies[i], (float)s / (float)n, &t[i]);
@@ -75,6 +114,7 @@ static void apply_external_forces(rc_character* c, float h)
 void rc_controller_apply(rc_character* c, float h)
 {
     if (!c->dynamic) return;
+    if (c->phase == RC_PHASE_REACTING) rc_stepping_apply(c, h);
     rc_character_apply_pd(c, h);
     apply_external_forces(c, h);
 }
@@ -109,9 +149,30 @@ static void fall(rc_character* c)
 {
     set_phase(c, RC_PHASE_FALLEN);
     c->gain_scale = c->params.fallen_gain_scale;
+    /* A limp body buckles: with the knees straight on their stops the legs would stay up as
+     * props, so the weak drives aim the knees and hips a little bent and gravity does the rest. */
+    static const int32_t knees[2] = {RC_JOINT_L_KNEE, RC_JOINT_R_KNEE}, hips[2] = {RC_JOINT_L_HIP, RC_JOINT_R_HIP};
+    for (int leg = 0; leg < 2; ++leg) {
+        c->hold[knees[leg]][0] = fmaxf(c->hold[knees[leg]][0], 0.6f);
+        c->hold[hips[leg]][0] = fminf(c->hold[hips[leg]][0], -0.4f);
+    }
     c->state.step_phase = RC_STEP_NONE;
     c->state.stepping_leg = -1;
     rc_character_push_event(c, RC_EVENT_FELL, 0, c->state.com);
+}
+
+static void start_blending(rc_character* c)
+{
+    c->blend_start = 0;
+    rc_character_update_aligned(c);
+    rc_character_read_bodies(c, c->target_bodies); /* the blend starts where the bodies are */
+    rc_character_set_dynamic(c, 0);
+    rc_character_release_drives(c);
+    c->force_count = 0;
+    c->blend_elapsed = 0.0f;
+    c->state.step_phase = RC_STEP_NONE;
+    c->state.stepping_leg = -1;
+    set_phase(c, RC_PHASE_BLENDING);
 }
 
 void rc_controller_post_substep(rc_character* c, float h)
@@ -122,19 +183,32 @@ void rc_controller_post_substep(rc_character* c, float h)
     case RC_PHASE_KINEMATIC:
         if (c->kinematic_push > RC_KINEMATIC_PUSH_DEPTH) rc_controller_activate(c, 0);
         break;
-    case RC_PHASE_REACTING:
-    case RC_PHASE_BLENDING: {
+    case RC_PHASE_REACTING: {
         const uint32_t feet = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
-        if (c->state.tilt > c->params.fall_tilt || (c->ground_contacts & ~feet) != 0) fall(c);
+        /* 4.4: balance is judged from the tilt; a body other than a foot on the ground, or a
+         * stepping controller that gives up, also ends in a fall */
+        if (c->state.tilt > c->params.fall_tilt || (c->ground_contacts & ~feet) != 0 || c->want_fall) {
+            fall(c);
+            break;
+        }
+        rc_stepping_post(c, h);
+        if (c->blend_start) start_blending(c);
         break;
     }
+    case RC_PHASE_BLENDING:
+        if (c->blend_elapsed >= c->params.blend_time) {
+            set_phase(c, RC_PHASE_KINEMATIC);
+            float at[3] = {c->align_pos[0], c->align_yaw, c->align_pos[2]};
+            rc_character_push_event(c, RC_EVENT_KINEMATIC, 0, at);
+        }
+        break;
     default: break;
     }
 }
 
 void rc_controller_end_step(rc_character* c)
 {
-    /* A kinematic character ends the step exactly on its target. */
+    /* A kinematic (or blending) character ends the step exactly on its goal. */
     if (!c->dynamic) rc_character_place(c, c->target_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
 }
 
@@ -151,8 +225,15 @@ void rc_controller_activate(rc_character* c, int go_limp)
             const dReal* w = dBodyGetAngularVel(c->body[i]);
             for (int k = 0; k < 3; ++k) lin[i][k] = (float)v[k], ang[i][k] = (float)w[k];
         }
-        rc_character_pose_angles(c, &c->target, c->hold);
-        rc_pose held = c->target;
+        rc_pose from;
+        if (c->phase == RC_PHASE_BLENDING) {
+            float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
+            rc_stepping_blend_pose(c, w, &from);
+        } else {
+            from = c->aligned;
+        }
+        rc_character_pose_angles(c, &from, c->hold);
+        rc_pose held = from;
         for (int j = 0; j < RC_JOINT_COUNT; ++j) {
             const rc_joint_desc* jd = &c->desc.joints[j];
             rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, c->hold[j][0], c->hold[j][1],
@@ -165,11 +246,21 @@ void rc_controller_activate(rc_character* c, int go_limp)
         c->gain_scale = 1.0f;
         memset(&c->state.assist, 0, sizeof c->state.assist);
         c->state.step_count = 0;
+        c->want_fall = 0;
+        c->blend_start = 0;
+        c->step_lengths_sum = 0.0f;
         set_phase(c, RC_PHASE_REACTING);
         rc_controller_update_state(c);
+        rc_stepping_begin(c);
         rc_character_push_event(c, RC_EVENT_REACT, 0, c->state.com);
     }
     if (go_limp) fall(c);
+}
+
+void rc_controller_new_force(rc_character* c, const float force[3])
+{
+    if (c->phase == RC_PHASE_KINEMATIC || c->phase == RC_PHASE_BLENDING) rc_controller_activate(c, 0);
+    if (c->phase == RC_PHASE_REACTING) rc_stepping_new_force(c, force);
 }
 
 void rc_controller_reset(rc_character* c, int nonfinite)
@@ -178,12 +269,15 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     rc_character_release_drives(c);
     memset(c->kin_lin, 0, sizeof c->kin_lin);
     memset(c->kin_ang, 0, sizeof c->kin_ang);
-    rc_character_pose_to_bodies(c, &c->target, c->target_bodies);
+    rc_character_update_aligned(c);
+    rc_character_pose_to_bodies(c, &c->aligned, c->target_bodies);
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
     rc_character_place(c, c->target_bodies, NULL, NULL);
     c->target_changed = 0;
     c->force_count = 0;
     c->gain_scale = 1.0f;
+    c->want_fall = 0;
+    c->blend_start = 0;
     set_phase(c, RC_PHASE_KINEMATIC);
     c->state.step_phase = RC_STEP_NONE;
     c->state.stepping_leg = -1;

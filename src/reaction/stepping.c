@@ -1,0 +1,528 @@
+#include "reaction/stepping.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "character/character.h"
+#include "math/pose_math.h"
+#include "reaction/step_planning.h"
+#include "world/world.h"
+
+static const int32_t k_hip[2] = {RC_JOINT_L_HIP, RC_JOINT_R_HIP};
+static const int32_t k_knee[2] = {RC_JOINT_L_KNEE, RC_JOINT_R_KNEE};
+static const int32_t k_ankle[2] = {RC_JOINT_L_ANKLE, RC_JOINT_R_ANKLE};
+static const int32_t k_thigh[2] = {RC_BODY_L_THIGH, RC_BODY_R_THIGH};
+static const int32_t k_shin[2] = {RC_BODY_L_SHIN, RC_BODY_R_SHIN};
+static const int32_t k_foot[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+
+#define UP_Y {0.0f, 1.0f, 0.0f}
+
+static void yaw_quat(float heading, float q[4])
+{
+    const float up[3] = UP_Y;
+    rc_quat_axis_angle(up, heading, q);
+}
+
+static float ground_y(const rc_character* c) { return c->world->def.ground_enabled ? c->world->def.ground_height : -1e9f; }
+
+static int on_ground(const rc_character* c, int leg) { return (c->ground_contacts >> k_foot[leg]) & 1u; }
+
+/* The foot's centre on the ground plane. */
+static void foot_ground(const rc_character* c, int leg, float out[3])
+{
+    rc_body_pos(c, k_foot[leg], out);
+    out[1] = 0.0f;
+}
+
+static float foot_height(const rc_character* c, int leg)
+{
+    float p[3];
+    rc_body_pos(c, k_foot[leg], p);
+    return p[1] - c->desc.bodies[k_foot[leg]].half_extents[1] - ground_y(c);
+}
+
+/* Target angles of a joint for a desired child-relative-to-parent rotation. */
+static void joint_target(const rc_character* c, int32_t j, const float q[4], float out[2])
+{
+    const rc_joint_desc* jd = &c->desc.joints[j];
+    rc_joint_decompose(q, jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, &out[0], &out[1]);
+    rc_character_clamp_to_limits(c, j, out);
+}
+
+/* The shortest rotation taking unit a to unit b. */
+static void arc(const float a[3], const float b[3], float q[4])
+{
+    float cr[3];
+    glm_vec3_cross((float*)a, (float*)b, cr);
+    float d = glm_vec3_dot((float*)a, (float*)b);
+    q[0] = cr[0], q[1] = cr[1], q[2] = cr[2], q[3] = 1.0f + d;
+    if (!rc_quat_normalize_checked(q) || q[3] < 1e-4f) { /* opposite: turn about any normal */
+        q[0] = 1, q[1] = q[2] = q[3] = 0;
+    }
+}
+
+static void hip_world(const rc_character* c, int leg, float out[3])
+{
+    const rc_joint_desc* jd = &c->desc.joints[k_hip[leg]];
+    float local[3];
+    glm_vec3_sub((float*)jd->anchor, (float*)c->desc.bodies[RC_BODY_PELVIS].center, local);
+    rc_body_point(c, RC_BODY_PELVIS, local, out);
+}
+
+/* The pelvis rotation the reaction keeps: upright as before the force, at today's heading. */
+static void desired_pelvis(const rc_character* c, float q[4])
+{
+    float y[4];
+    yaw_quat(rc_character_heading(c), y);
+    rc_qmul(y, c->step.pelvis_tilt, q);
+}
+
+/* Support leg: the hip angle that brings the pelvis to its desired rotation over this thigh
+ * (the stance hip carries the trunk, so the trunk is balanced through it, not by a hand). */
+static void stance_hip(rc_character* c, int leg)
+{
+    float pd[4], inv[4], t[4], q[4];
+    desired_pelvis(c, pd);
+    rc_qconj(pd, inv);
+    rc_body_rot(c, k_thigh[leg], t);
+    rc_qmul(inv, t, q);
+    joint_target(c, k_hip[leg], q, c->hold[k_hip[leg]]);
+}
+
+/* 4.3: an ankle that keeps its foot parallel to the ground, whatever the shin does. */
+static void flat_ankle(rc_character* c, int leg)
+{
+    float fd[4], s[4], inv[4], q[4];
+    yaw_quat(rc_character_heading(c), fd);
+    rc_body_rot(c, k_shin[leg], s);
+    rc_qconj(s, inv);
+    rc_qmul(inv, fd, q);
+    joint_target(c, k_ankle[leg], q, c->hold[k_ankle[leg]]);
+}
+
+/* 4.4: swing leg toward a desired ankle position by two-link inverse kinematics in the leg's
+ * plane (knee forward); the hip angles are relative to the actual pelvis. */
+static void swing_leg_ik(rc_character* c, int leg, const float ankle_goal[3])
+{
+    const float l1 = c->desc.dims.thigh, l2 = c->desc.dims.shin;
+    float hip[3], u[3];
+    hip_world(c, leg, hip);
+    glm_vec3_sub((float*)ankle_goal, hip, u);
+    float d = glm_vec3_norm(u);
+    if (d < 1e-5f) return;
+    glm_vec3_scale(u, 1.0f / d, u);
+    d = glm_clamp(d, 0.35f * (l1 + l2), 0.995f * (l1 + l2));
+    float cos_knee = (l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2);
+    float knee = GLM_PIf - acosf(glm_clamp(cos_knee, -1.0f, 1.0f));
+    float cos_a = (l1 * l1 + d * d - l2 * l2) / (2 * l1 * d);
+    float alpha = acosf(glm_clamp(cos_a, -1.0f, 1.0f));
+    float h = rc_character_heading(c);
+    float f[3] = {sinf(h), 0, cosf(h)}, r[3];
+    glm_vec3_cross(f, u, r);
+    if (glm_vec3_norm(r) < 1e-4f) r[0] = cosf(h), r[1] = 0, r[2] = -sinf(h);
+    glm_vec3_normalize(r);
+    float qa[4], thigh_dir[3];
+    rc_quat_axis_angle(r, -alpha, qa);
+    rc_qrot(qa, u, thigh_dir);
+    float pr[4], inv[4], tl[3], q[4];
+    const float down[3] = {0, -1, 0};
+    rc_body_rot(c, RC_BODY_PELVIS, pr);
+    rc_qconj(pr, inv);
+    rc_qrot(inv, thigh_dir, tl);
+    arc(down, tl, q);
+    joint_target(c, k_hip[leg], q, c->hold[k_hip[leg]]);
+    c->hold[k_knee[leg]][0] = glm_clamp(knee, 0.0f, c->desc.joints[k_knee[leg]].hi[0]);
+    c->hold[k_knee[leg]][1] = 0.0f;
+}
+
+static float dist_xz(const float a[3], const float b[3])
+{
+    float dx = a[0] - b[0], dz = a[2] - b[2];
+    return sqrtf(dx * dx + dz * dz);
+}
+
+/* Where the stepping foot goes (4.2), with the leg-crossing constraint (eq. 5). */
+static void plan_target(rc_character* c, int leg)
+{
+    rc_step_state* s = &c->step;
+    const rc_params* p = &c->params;
+    float com[3], vel[3], fl[3], fr[3], stance[3];
+    rc_character_com(c, com, vel);
+    foot_ground(c, 0, fl);
+    foot_ground(c, 1, fr);
+    foot_ground(c, 1 - leg, stance);
+    if (p->placement == RC_PLACEMENT_CAPTURE_POINT) {
+        float hgt = com[1] - ground_y(c);
+        rc_target_capture_point(com, vel, hgt, fabsf(c->world->def.gravity[1]), p->capture_margin, s->target);
+    } else if (s->first) {
+        rc_target_first_step(com, vel, s->force_seen, p->c_v, p->c_f, s->target); /* eq. 3 */
+    } else {
+        rc_target_next_step(com, vel, fl, fr, p->c_v, p->c_d, s->target); /* eq. 4 */
+    }
+    /* A step no longer than the legs allow. */
+    float reach = 0.9f * (c->desc.dims.thigh + c->desc.dims.shin);
+    float dx = s->target[0] - stance[0], dz = s->target[2] - stance[2], dn = sqrtf(dx * dx + dz * dz);
+    if (dn > reach) s->target[0] = stance[0] + dx * reach / dn, s->target[2] = stance[2] + dz * reach / dn;
+    float tau = 0.0f;
+    rc_apply_leg_crossing(s->target, stance, rc_character_heading(c), leg, p->phi_max, p->tau_max,
+                          0.8f * c->desc.dims.hip_width, &tau);
+    s->tau = tau * (c->def.mass / 70.0f) * (c->def.height / 1.75f);
+    s->target[1] = 0.0f;
+    memcpy(c->state.foot_target, s->target, sizeof s->target);
+    c->state.foot_target[1] = ground_y(c);
+}
+
+static void begin_step(rc_character* c, int leg)
+{
+    rc_step_state* s = &c->step;
+    s->leg = leg;
+    s->guide = 0.0f;
+    s->lifted = 0;
+    s->pinned[leg] = 0;
+    s->heading_at_lift = rc_character_heading(c);
+    foot_ground(c, leg, s->lift_from);
+    plan_target(c, leg);
+    c->state.step_phase = RC_STEP_LIFT;
+    c->state.stepping_leg = leg;
+    c->state.phase_time = 0.0f;
+    c->step_time = 0.0f;
+    rc_character_push_event(c, RC_EVENT_LIFT, leg, s->lift_from);
+}
+
+void rc_stepping_begin(rc_character* c)
+{
+    rc_step_state* s = &c->step;
+    memset(s, 0, sizeof *s);
+    s->leg = -1;
+    s->last_leg = -1;
+    memcpy(s->pre_hold, c->hold, sizeof s->pre_hold);
+    float pr[4], y[4], inv[4];
+    rc_body_rot(c, RC_BODY_PELVIS, pr);
+    s->start_heading = rc_heading_of(pr);
+    yaw_quat(s->start_heading, y);
+    rc_qconj(y, inv);
+    rc_qmul(inv, pr, s->pelvis_tilt);
+    float head[3], pel[3], d[3];
+    rc_body_pos(c, RC_BODY_HEAD, head);
+    rc_body_pos(c, RC_BODY_PELVIS, pel);
+    glm_vec3_sub(head, pel, d);
+    rc_qrot(inv, d, s->head_offset);
+    c->state.step_phase = RC_STEP_NONE;
+    c->state.stepping_leg = -1;
+    c->step_time = 0.0f;
+    for (int leg = 0; leg < 2; ++leg) {
+        if (on_ground(c, leg) || foot_height(c, leg) < 0.02f) {
+            foot_ground(c, leg, s->pin[leg]);
+            s->pinned[leg] = 1;
+        }
+    }
+    s->first = 1;
+}
+
+void rc_stepping_new_force(rc_character* c, const float force[3])
+{
+    rc_step_state* s = &c->step;
+    s->force_seen[0] = force[0], s->force_seen[1] = 0.0f, s->force_seen[2] = force[2];
+    s->first = 1;
+    s->recovering = 0;
+    s->quiet_time = 0.0f;
+    if (c->state.step_phase != RC_STEP_NONE && s->leg >= 0) plan_target(c, s->leg); /* re-plan */
+}
+
+static void add_assist(rc_character* c, int32_t body, const float f[3], float* store, float* peak)
+{
+    rc_body_add_force(c, body, f);
+    glm_vec3_add(store, (float*)f, store);
+    float m = glm_vec3_norm(store);
+    if (m > *peak) *peak = m;
+}
+
+void rc_stepping_apply(rc_character* c, float h)
+{
+    rc_step_state* s = &c->step;
+    const rc_params* p = &c->params;
+    rc_assist* as = &c->state.assist;
+    memset(as->head_force, 0, sizeof as->head_force);
+    memset(as->foot_force, 0, sizeof as->foot_force);
+    memset(as->pin_force, 0, sizeof as->pin_force);
+    as->yaw_torque = 0.0f;
+    const float scale = c->def.mass / 70.0f;
+
+    /* Upper body: the posture it had just before the force (section 4). */
+    memcpy(c->hold, s->pre_hold, sizeof c->hold);
+    /* In the air (a run's flight, or no ground): the whole body keeps that posture, ready to
+     * land; the stepping starts when a foot touches down. */
+    if (!on_ground(c, 0) && !on_ground(c, 1) && c->state.step_phase == RC_STEP_NONE) return;
+
+    int stepping = c->state.step_phase != RC_STEP_NONE && s->leg >= 0;
+    for (int leg = 0; leg < 2; ++leg) {
+        if (stepping && leg == s->leg) continue;
+        /* 4.3: the support leg is extended (knee nearly straight) and carries the pelvis. */
+        stance_hip(c, leg);
+        if (stepping) c->hold[k_knee[leg]][0] = fminf(s->pre_hold[k_knee[leg]][0], 0.05f);
+        /* a foot on the ground keeps the ankle of the pre-force posture: its torque is what
+         * holds the body over the feet (ankle strategy); a foot in the air is kept flat */
+        if (!on_ground(c, leg)) flat_ankle(c, leg);
+    }
+    if (stepping) {
+        int leg = s->leg;
+        if (c->state.step_phase == RC_STEP_LIFT) {
+            /* 4.3: hip and knee to a lifted posture; the hip's flexion is taken against the
+             * upright pelvis so the thigh comes up in the world, not with a leaning trunk. */
+            c->hold[k_hip[leg]][0] = -p->lift_hip;
+            c->hold[k_hip[leg]][1] = s->pre_hold[k_hip[leg]][1];
+            c->hold[k_knee[leg]][0] = p->lift_knee;
+        } else {
+            /* 4.4: the foot travels to the target, coming down as it arrives. */
+            float foot[3], goal[3];
+            rc_body_pos(c, k_foot[leg], foot);
+            float remaining = dist_xz(foot, s->target);
+            /* clearance shrinks as the foot arrives and as the place phase runs out; at the end
+             * the goal is a little below the ground so the foot is set down firmly */
+            float hs = c->def.height / 1.75f;
+            float late = fminf(1.0f, c->step_time / fmaxf(0.05f, 0.6f * p->place_time));
+            float clearance = fminf(0.07f * hs, 0.6f * remaining) * (1.0f - late) - 0.03f * hs * fmaxf(late, 1.0f - remaining / (0.1f * hs));
+            const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
+            float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2]; /* foot centre ahead of the ankle */
+            float hh = rc_character_heading(c);
+            goal[0] = s->target[0] - fwd * sinf(hh);
+            goal[1] = ground_y(c) + c->desc.dims.ankle_height + clearance;
+            goal[2] = s->target[2] - fwd * cosf(hh);
+            swing_leg_ik(c, leg, goal);
+            /* the gradually increasing guide force toward the target */
+            s->guide = fminf(s->guide + p->foot_force_rate * scale * h, p->foot_force_max * scale);
+            float dir[3] = {s->target[0] - foot[0], 0.0f, s->target[2] - foot[2]};
+            float n = sqrtf(dir[0] * dir[0] + dir[2] * dir[2]);
+            if (n > 0.01f) {
+                float mag = s->guide * fminf(1.0f, n / 0.05f);
+                float f[3] = {mag * dir[0] / n, 0.0f, mag * dir[2] / n};
+                add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot);
+            }
+            /* eq. 5: the root turns while the foot travels, until the turn is made */
+            if (s->tau != 0.0f) {
+                float turned = rc_character_heading(c) - s->heading_at_lift;
+                while (turned > GLM_PIf) turned -= 2 * GLM_PIf;
+                while (turned < -GLM_PIf) turned += 2 * GLM_PIf;
+                float want = s->tau > 0 ? p->phi_max : -p->phi_max;
+                if (fabsf(turned) < fabsf(want)) {
+                    float t[3] = {0.0f, s->tau, 0.0f};
+                    rc_body_add_torque(c, RC_BODY_PELVIS, t);
+                    as->yaw_torque = s->tau;
+                    if (fabsf(s->tau) > as->peak_yaw) as->peak_yaw = fabsf(s->tau);
+                }
+            }
+        }
+        flat_ankle(c, leg);
+    }
+
+    /* 4.4: the head is pushed toward the body's vertical axis (through the pelvis). */
+    {
+        float head[3], pel[3], want[3], y[4];
+        rc_body_pos(c, RC_BODY_HEAD, head);
+        rc_body_pos(c, RC_BODY_PELVIS, pel);
+        yaw_quat(rc_character_heading(c), y);
+        rc_qrot(y, s->head_offset, want);
+        float ex = head[0] - pel[0] - want[0], ez = head[2] - pel[2] - want[2];
+        float mag = p->head_force_gain * scale * sqrtf(ex * ex + ez * ez);
+        float cap = p->head_force_max * scale;
+        float k = mag > cap && mag > 0 ? cap / mag : 1.0f;
+        float f[3] = {-p->head_force_gain * scale * ex * k, 0.0f, -p->head_force_gain * scale * ez * k};
+        add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head);
+    }
+
+    /* 4.4: a planted foot is held where it landed. */
+    for (int leg = 0; leg < 2; ++leg) {
+        if (!s->pinned[leg] || (stepping && leg == s->leg) || !on_ground(c, leg)) continue;
+        float foot[3], v[3];
+        rc_body_pos(c, k_foot[leg], foot);
+        rc_body_vel(c, k_foot[leg], v);
+        const float k = 30000.0f * scale, d = 600.0f * scale;
+        float f[3] = {-k * (foot[0] - s->pin[leg][0]) - d * v[0], 0.0f, -k * (foot[2] - s->pin[leg][2]) - d * v[2]};
+        float m = sqrtf(f[0] * f[0] + f[2] * f[2]), cap = p->pin_force_max * scale;
+        if (m > cap) f[0] *= cap / m, f[2] *= cap / m;
+        add_assist(c, k_foot[leg], f, as->pin_force, &as->peak_pin);
+    }
+}
+
+static float horizontal_speed_rel(const rc_character* c)
+{
+    float com[3], v[3];
+    rc_character_com(c, com, v);
+    float dx = v[0] - c->kin_com_vel[0], dz = v[2] - c->kin_com_vel[2];
+    return sqrtf(dx * dx + dz * dz);
+}
+
+static void plant(rc_character* c)
+{
+    rc_step_state* s = &c->step;
+    int leg = s->leg;
+    foot_ground(c, leg, s->pin[leg]);
+    s->pinned[leg] = 1;
+    c->state.step_count += 1;
+    float len = dist_xz(s->pin[leg], s->lift_from);
+    float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
+    rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
+    c->step_lengths_sum += len;
+    s->last_leg = leg;
+    s->leg = -1;
+    s->first = 0;
+    c->state.step_phase = RC_STEP_NONE;
+    c->state.stepping_leg = -1;
+    c->state.phase_time = 0.0f;
+    c->step_time = 0.0f;
+}
+
+/* Recovery (4.2): align the kinematic motion around the planted foot; if the other foot is
+ * already where the aligned motion has it, hand back; else step there. */
+static void try_recover(rc_character* c)
+{
+    rc_step_state* s = &c->step;
+    int stance = s->last_leg >= 0 ? s->last_leg : 0;
+    int other = 1 - stance;
+    /* the alignment: the target's heading turned onto today's, its stance foot onto ours */
+    float kin_heading = rc_heading_of(c->target.root_rotation);
+    float yaw = rc_character_heading(c) - kin_heading;
+    rc_transform tb[RC_BODY_COUNT];
+    rc_character_pose_to_bodies(c, &c->target, tb);
+    float q[4], ks[3], ko[3];
+    yaw_quat(yaw, q);
+    rc_qrot(q, tb[k_foot[stance]].position, ks);
+    rc_qrot(q, tb[k_foot[other]].position, ko);
+    float actual[3];
+    foot_ground(c, stance, actual);
+    float t[3] = {actual[0] - ks[0], 0.0f, actual[2] - ks[2]};
+    float kin_other[3] = {ko[0] + t[0], 0.0f, ko[2] + t[2]};
+    float now_other[3];
+    foot_ground(c, other, now_other);
+    if (s->recovering || dist_xz(kin_other, now_other) < 0.06f * c->def.height / 1.75f) {
+        /* hand back: BLENDING from the simulated pose to the aligned kinematic motion */
+        c->align_yaw = yaw;
+        c->align_pos[0] = t[0], c->align_pos[1] = 0.0f, c->align_pos[2] = t[2];
+        rc_character_bodies_to_pose(c, &s->blend_from);
+        rc_character_push_event(c, RC_EVENT_RECOVERED, 0, c->state.com);
+        c->blend_start = 1;
+        return;
+    }
+    /* the recovery step onto the kinematic foot */
+    s->recovering = 1;
+    begin_step(c, other);
+    memcpy(s->target, kin_other, sizeof kin_other);
+    s->tau = 0.0f;
+    memcpy(c->state.foot_target, kin_other, sizeof kin_other);
+    c->state.foot_target[1] = ground_y(c);
+}
+
+/* Is the capture point outside the feet's support area (shrunk by a margin)? */
+static int needs_step(const rc_character* c)
+{
+    float com[3], v[3];
+    rc_character_com(c, com, v);
+    float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / fmaxf(fabsf(c->world->def.gravity[1]), 0.1f));
+    float cp[2] = {com[0] + t * v[0], com[2] + t * v[2]};
+    /* the support area in the heading frame: between the feet laterally, heel to toe */
+    float h = rc_character_heading(c);
+    float f[2] = {sinf(h), cosf(h)}, l[2] = {cosf(h), -sinf(h)};
+    float lo_l = 1e9f, hi_l = -1e9f, lo_f = 1e9f, hi_f = -1e9f;
+    for (int leg = 0; leg < 2; ++leg) {
+        float p[3];
+        rc_body_pos(c, k_foot[leg], p);
+        const float* e = c->desc.bodies[k_foot[leg]].half_extents;
+        float pl = p[0] * l[0] + p[2] * l[1], pf = p[0] * f[0] + p[2] * f[1];
+        lo_l = fminf(lo_l, pl - e[0]), hi_l = fmaxf(hi_l, pl + e[0]);
+        lo_f = fminf(lo_f, pf - e[2]), hi_f = fmaxf(hi_f, pf + e[2]);
+    }
+    const float margin = 0.25f * c->desc.dims.foot_width;
+    float cl = cp[0] * l[0] + cp[1] * l[1], cf = cp[0] * f[0] + cp[1] * f[1];
+    return cl < lo_l + margin || cl > hi_l - margin || cf < lo_f + margin || cf > hi_f - margin;
+}
+
+void rc_stepping_post(rc_character* c, float h)
+{
+    rc_step_state* s = &c->step;
+    const rc_params* p = &c->params;
+    c->step_time += h;
+    int down[2] = {on_ground(c, 0), on_ground(c, 1)};
+    switch (c->state.step_phase) {
+    case RC_STEP_NONE: {
+        if (!down[0] && !down[1]) {
+            /* beyond the paper: in flight (a run), wait for a foot to land */
+            s->airborne_time += h;
+            if (s->airborne_time > 0.6f) c->want_fall = 1;
+            break;
+        }
+        s->airborne_time = 0.0f;
+        float speed = horizontal_speed_rel(c);
+        if (down[0] && down[1] && speed < p->balanced_speed && c->force_count == 0) {
+            s->quiet_time += h;
+            if (s->quiet_time > 0.25f && !needs_step(c)) try_recover(c);
+            break;
+        }
+        s->quiet_time = 0.0f;
+        if (c->state.step_count >= p->max_steps) {
+            c->want_fall = 1;
+            break;
+        }
+        /* Beyond the paper: in double support, step only when the feet can no longer catch the
+         * motion: the capture point (COM + v sqrt(h / g)) has left the support area. Small
+         * pushes are absorbed by the ankles and hips without a step. */
+        if (down[0] && down[1] && !needs_step(c)) break;
+        int32_t leg;
+        if (s->first || s->last_leg < 0) {
+            rc_plan_input in;
+            memset(&in, 0, sizeof in);
+            rc_character_com(c, in.com, in.com_vel);
+            foot_ground(c, 0, in.foot[0]);
+            foot_ground(c, 1, in.foot[1]);
+            in.contact[0] = down[0], in.contact[1] = down[1];
+            memcpy(in.force, s->force_seen, sizeof in.force);
+            in.heading = rc_character_heading(c);
+            leg = rc_choose_leg(&in); /* 4.1 */
+        } else {
+            leg = 1 - s->last_leg; /* then the other leg, and so on */
+            if (!down[1 - leg]) break; /* wait until the foot just planted bears weight */
+        }
+        if (leg >= 0) begin_step(c, leg);
+        break;
+    }
+    case RC_STEP_LIFT: {
+        int leg = s->leg;
+        if (!down[leg] || foot_height(c, leg) > 0.01f) s->lifted = 1;
+        float a[2], r[2], k[2];
+        rc_character_joint_angles(c, k_hip[leg], a, r);
+        rc_character_joint_angles(c, k_knee[leg], k, r);
+        int reached = fabsf(a[0] + p->lift_hip) < 0.1f && fabsf(k[0] - p->lift_knee) < 0.15f;
+        if (!s->recovering) plan_target(c, leg); /* the target tracks the COM while the foot lifts */
+        if (c->step_time >= p->lift_time || reached) {
+            c->state.step_phase = RC_STEP_PLACE;
+            c->state.phase_time = 0.0f;
+            c->step_time = 0.0f;
+        }
+        break;
+    }
+    case RC_STEP_PLACE: {
+        int leg = s->leg;
+        if (!down[leg] || foot_height(c, leg) > 0.01f) s->lifted = 1;
+        float foot[3];
+        rc_body_pos(c, k_foot[leg], foot);
+        float remaining = dist_xz(foot, s->target);
+        int touching = down[leg] || foot_height(c, leg) < 0.004f;
+        if (s->lifted && touching && (remaining < 0.06f || c->step_time > 0.5f * p->place_time)) plant(c);
+        else if (c->step_time > p->place_time && touching) plant(c);
+        else if (c->step_time > 2.0f * p->place_time) c->want_fall = 1;
+        break;
+    }
+    default: break;
+    }
+}
+
+void rc_stepping_blend_pose(const rc_character* c, float w, rc_pose* out)
+{
+    const rc_pose* a = &c->step.blend_from;
+    const rc_pose* b = &c->aligned;
+    float sm = w * w * (3.0f - 2.0f * w);
+    for (int k = 0; k < 3; ++k) out->root_position[k] = a->root_position[k] + sm * (b->root_position[k] - a->root_position[k]);
+    rc_qslerp(a->root_rotation, b->root_rotation, sm, out->root_rotation);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) rc_qslerp(a->joint_rotations[j], b->joint_rotations[j], sm, out->joint_rotations[j]);
+    out->foot_contact[0] = b->foot_contact[0];
+    out->foot_contact[1] = b->foot_contact[1];
+}
