@@ -1,0 +1,610 @@
+// react_c for C#: constants, errors, and IDisposable wrappers (World, Character, Motion) over
+// the raw ABI in ReactC.Native.cs. Every failing call throws ReactCException with the
+// library's result code and message; defaults always come from the rc_default_*() calls.
+//
+// Lifetime: Dispose() destroys the native object. There are no finalizers on purpose: a
+// finalizer runs on the GC thread and could overlap a step of the same world, which the
+// library forbids. Dispose what you create (a world's Dispose also destroys its characters).
+using System;
+using System.Collections.Generic;
+using System.Runtime.InteropServices;
+using System.Text;
+using AOT;
+
+namespace ReactC
+{
+    /// <summary>The #define values of react_c.h and react_c_motion.h (RC_ prefix dropped).</summary>
+    public static class RC
+    {
+        public const int VERSION_MAJOR = 0, VERSION_MINOR = 1, VERSION_PATCH = 0;
+        public const int VERSION = (VERSION_MAJOR << 16) | (VERSION_MINOR << 8) | VERSION_PATCH;
+
+        public const int OK = 0;
+        public const int ERR_NULL_ARGUMENT = -1;
+        public const int ERR_INVALID_HANDLE = -2;
+        public const int ERR_INVALID_ARGUMENT = -3;
+        public const int ERR_NOT_FINITE = -4;
+        public const int ERR_BAD_DEF = -5;
+        public const int ERR_OUT_OF_MEMORY = -6;
+        public const int ERR_CAPACITY = -7;
+        public const int ERR_BUFFER_TOO_SMALL = -8;
+        public const int ERR_UNKNOWN_NAME = -9;
+        public const int ERR_SIMULATION = -10;
+        public const int ERR_IO = -11;
+        public const int ERR_PARSE = -12;
+        public const int ERR_UNSUPPORTED = -13;
+        public const int ERR_WRONG_STATE = -14;
+        public const int ERR_INTERNAL = -15;
+
+        public const int LOG_ERROR = 0, LOG_WARNING = 1, LOG_INFO = 2, LOG_DEBUG = 3;
+
+        public const int MAX_WORLDS = 256, MAX_CHARACTERS = 4096, MAX_MOTIONS = 1024;
+
+        public const int BODY_COUNT = 14, JOINT_COUNT = 13;
+        public const int BODY_PELVIS = 0, BODY_ABDOMEN = 1, BODY_CHEST = 2, BODY_HEAD = 3;
+        public const int BODY_L_UPPER_ARM = 4, BODY_L_FOREARM = 5, BODY_R_UPPER_ARM = 6, BODY_R_FOREARM = 7;
+        public const int BODY_L_THIGH = 8, BODY_L_SHIN = 9, BODY_L_FOOT = 10;
+        public const int BODY_R_THIGH = 11, BODY_R_SHIN = 12, BODY_R_FOOT = 13;
+
+        public const int JOINT_WAIST = 0, JOINT_BACK = 1, JOINT_NECK = 2;
+        public const int JOINT_L_SHOULDER = 3, JOINT_L_ELBOW = 4, JOINT_R_SHOULDER = 5, JOINT_R_ELBOW = 6;
+        public const int JOINT_L_HIP = 7, JOINT_L_KNEE = 8, JOINT_L_ANKLE = 9;
+        public const int JOINT_R_HIP = 10, JOINT_R_KNEE = 11, JOINT_R_ANKLE = 12;
+
+        public const int LEFT = 0, RIGHT = 1;
+        public const int CONTACT_UNKNOWN = -1, CONTACT_OFF = 0, CONTACT_ON = 1;
+        public const int PLACEMENT_PAPER = 0, PLACEMENT_CAPTURE_POINT = 1;
+        public const int PHASE_KINEMATIC = 0, PHASE_REACTING = 1, PHASE_BLENDING = 2, PHASE_FALLEN = 3;
+        public const int STEP_NONE = 0, STEP_LIFT = 1, STEP_PLACE = 2;
+        public const int SPACE_WORLD = 0, SPACE_LOCAL = 1;
+        public const int EVENT_REACT = 1, EVENT_LIFT = 2, EVENT_PLANT = 3, EVENT_RECOVERED = 4;
+        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7;
+
+        // react_c_motion.h
+        public const int CHANNEL_XPOSITION = 0, CHANNEL_YPOSITION = 1, CHANNEL_ZPOSITION = 2;
+        public const int CHANNEL_XROTATION = 3, CHANNEL_YROTATION = 4, CHANNEL_ZROTATION = 5;
+        public const int LOOP_NONE = 0, LOOP_WRAP = 1, LOOP_ADVANCE = 2;
+        public const int SKELETON_UNKNOWN = 0, SKELETON_CMU = 1, SKELETON_MIXAMO = 2, SKELETON_UNITY = 3, SKELETON_CUSTOM = 4;
+        public const int MOTION_SLOT_LEFT_HAND = 14, MOTION_SLOT_RIGHT_HAND = 15, MOTION_SLOT_LEFT_TOE = 16;
+        public const int MOTION_SLOT_RIGHT_TOE = 17, MOTION_SLOT_NECK = 18, MOTION_SLOT_COUNT = 19;
+        public const int MOTION_MAX_JOINTS = 1024, MOTION_MAX_DEPTH = 128, MOTION_MAX_FRAMES = 10000000;
+
+        static readonly string[] PhaseNames = { "KINEMATIC", "REACTING", "BLENDING", "FALLEN" };
+        static readonly string[] EventNames = { "?", "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL", "RESET" };
+
+        public static string PhaseName(int phase) { return phase >= 0 && phase < PhaseNames.Length ? PhaseNames[phase] : "?"; }
+        public static string EventName(int type) { return type > 0 && type < EventNames.Length ? EventNames[type] : "?"; }
+    }
+
+    /// <summary>A react_c call returned a negative result code.</summary>
+    public sealed class ReactCException : Exception
+    {
+        /// <summary>The RC_ERR_* value.</summary>
+        public readonly int Code;
+        /// <summary>rc_result_string(Code), e.g. "RC_ERR_INVALID_HANDLE".</summary>
+        public readonly string CodeName;
+        /// <summary>rc_last_error() right after the failing call.</summary>
+        public readonly string NativeMessage;
+        /// <summary>The C function that failed.</summary>
+        public readonly string Function;
+
+        public ReactCException(int code, string codeName, string nativeMessage, string function)
+            : base(codeName + " (" + code + "): " + nativeMessage)
+        {
+            Code = code; CodeName = codeName; NativeMessage = nativeMessage; Function = function;
+        }
+    }
+
+    /// <summary>Library-wide calls: version, names, defaults, logging, layout.</summary>
+    public static class ReactCLib
+    {
+        static string Str(IntPtr p) { return p == IntPtr.Zero ? "" : Marshal.PtrToStringAnsi(p); }
+
+        /// <summary>Throws ReactCException for a negative result; returns it otherwise.</summary>
+        public static int Check(int result, string function)
+        {
+            if (result < 0)
+                throw new ReactCException(result, Str(Native.rc_result_string(result)), Str(Native.rc_last_error()), function);
+            return result;
+        }
+
+        public static uint Version { get { return Native.rc_version(); } }
+        public static string VersionString { get { return Str(Native.rc_version_string()); } }
+        public static string BuildInfo { get { return Str(Native.rc_build_info()); } }
+        public static string ResultString(int result) { return Str(Native.rc_result_string(result)); }
+        public static string LastError { get { return Str(Native.rc_last_error()); } }
+
+        public static int BodyParent(int body) { return Native.rc_body_parent(body); }
+        public static string BodyName(int body) { return Str(Native.rc_body_name(body)); }
+        public static string JointName(int joint) { return Str(Native.rc_joint_name(joint)); }
+        public static int JointDof(int joint) { return Native.rc_joint_dof(joint); }
+        public static int BodyFromName(string name)
+        {
+            int body;
+            Check(Native.rc_body_from_name(name, out body), "rc_body_from_name");
+            return body;
+        }
+        /// <summary>{lo_x, hi_x, lo_2, hi_2} (rad).</summary>
+        public static float[] JointLimits(int joint)
+        {
+            var limits = new float[4];
+            Check(Native.rc_joint_limits(joint, limits), "rc_joint_limits");
+            return limits;
+        }
+        public static rc_pose BindPose(float height)
+        {
+            rc_pose p;
+            Check(Native.rc_bind_pose(height, out p), "rc_bind_pose");
+            return p;
+        }
+        public static rc_pose BindPose() { return BindPose(Native.rc_default_character_def().height); }
+
+        public static rc_world_def DefaultWorldDef() { return Native.rc_default_world_def(); }
+        public static rc_params DefaultParams() { return Native.rc_default_params(); }
+        public static rc_character_def DefaultCharacterDef() { return Native.rc_default_character_def(); }
+        public static rc_contact_def DefaultContactDef() { return Native.rc_default_contact_def(); }
+        public static rc_motion_load_def DefaultMotionLoadDef() { return Native.rc_default_motion_load_def(); }
+        public static rc_proportions ResolveProportions(rc_character_def def)
+        {
+            rc_proportions p;
+            Check(Native.rc_resolve_proportions(ref def, out p), "rc_resolve_proportions");
+            return p;
+        }
+
+        public static int StructSize(string name) { return Native.rc_struct_size(name); }
+        public static int StructOffset(string name, string field) { return Native.rc_struct_offset(name, field); }
+
+        // Logging: one static callback (IL2CPP needs a static method marked MonoPInvokeCallback)
+        // and the user's delegate reached through a GCHandle passed as user_data.
+        static readonly rc_log_fn s_trampoline = LogTrampoline; // kept alive for the library
+        static GCHandle s_logHandle;
+
+        [MonoPInvokeCallback(typeof(rc_log_fn))]
+        static void LogTrampoline(int level, IntPtr message, IntPtr userData)
+        {
+            try
+            {
+                if (userData == IntPtr.Zero) return;
+                var fn = GCHandle.FromIntPtr(userData).Target as Action<int, string>;
+                if (fn != null) fn(level, Str(message));
+            }
+            catch (Exception e)
+            {
+                // never unwind into native code
+                Console.Error.WriteLine("react_c log callback threw: " + e);
+            }
+        }
+
+        /// <summary>Sets the process-wide log callback (null: off) and the most verbose level
+        /// (RC.LOG_*). The callback may run on any thread that calls the library.</summary>
+        public static void SetLogCallback(Action<int, string> fn, int maxLevel)
+        {
+            GCHandle old = s_logHandle;
+            if (fn == null)
+            {
+                Check(Native.rc_set_log_callback(null, IntPtr.Zero, maxLevel), "rc_set_log_callback");
+                s_logHandle = default(GCHandle);
+            }
+            else
+            {
+                GCHandle h = GCHandle.Alloc(fn);
+                try { Check(Native.rc_set_log_callback(s_trampoline, GCHandle.ToIntPtr(h), maxLevel), "rc_set_log_callback"); }
+                catch { h.Free(); throw; }
+                s_logHandle = h;
+            }
+            if (old.IsAllocated) old.Free();
+        }
+    }
+
+    /// <summary>A world: ground, gravity and characters (rc_world_*).</summary>
+    public sealed class World : IDisposable
+    {
+        rc_world_id _id;
+        bool _disposed;
+
+        /// <summary>A world from rc_default_world_def().</summary>
+        public World() : this(Native.rc_default_world_def()) { }
+
+        public World(rc_world_def def)
+        {
+            ReactCLib.Check(Native.rc_world_create(ref def, out _id), "rc_world_create");
+        }
+
+        public rc_world_id Id { get { return _id; } }
+        public bool IsValid { get { return Native.rc_world_is_valid(_id) != 0; } }
+
+        /// <summary>Advances by dt seconds; returns the substeps run.</summary>
+        public int Step(float dt)
+        {
+            int n;
+            ReactCLib.Check(Native.rc_world_step(_id, dt, out n), "rc_world_step");
+            return n;
+        }
+
+        /// <summary>Steps several worlds in one native call.</summary>
+        public static void StepAll(World[] worlds, float dt)
+        {
+            var ids = new rc_world_id[worlds.Length];
+            for (int i = 0; i < worlds.Length; ++i) ids[i] = worlds[i]._id;
+            int failed;
+            ReactCLib.Check(Native.rc_worlds_step(ids, ids.Length, dt, out failed), "rc_worlds_step");
+        }
+
+        public double Time
+        {
+            get { double t; ReactCLib.Check(Native.rc_world_get_time(_id, out t), "rc_world_get_time"); return t; }
+        }
+
+        public void SetGravity(Vec3 gravity)
+        {
+            ReactCLib.Check(Native.rc_world_set_gravity(_id, ref gravity), "rc_world_set_gravity");
+        }
+
+        public int CharacterCount
+        {
+            get { int n; ReactCLib.Check(Native.rc_world_get_character_count(_id, out n), "rc_world_get_character_count"); return n; }
+        }
+
+        public Character AddCharacter() { return new Character(this, Native.rc_default_character_def()); }
+        public Character AddCharacter(rc_character_def def) { return new Character(this, def); }
+
+        /// <summary>Destroys the world and its characters. Idempotent.</summary>
+        public void Dispose()
+        {
+            if (_disposed) return;
+            _disposed = true;
+            if (Native.rc_world_is_valid(_id) != 0) ReactCLib.Check(Native.rc_world_destroy(_id), "rc_world_destroy");
+        }
+    }
+
+    /// <summary>A character in a world (rc_character_*).</summary>
+    public sealed class Character : IDisposable
+    {
+        rc_character_id _id;
+        bool _disposed;
+        readonly rc_transform[] _transforms = new rc_transform[RC.BODY_COUNT];
+
+        public Character(World world, rc_character_def def)
+        {
+            World = world;
+            ReactCLib.Check(Native.rc_character_create(world.Id, ref def, out _id), "rc_character_create");
+        }
+
+        public World World { get; private set; }
+        public rc_character_id Id { get { return _id; } }
+        public bool IsValid { get { return Native.rc_character_is_valid(_id) != 0; } }
+
+        public rc_world_id WorldId
+        {
+            get { rc_world_id w; ReactCLib.Check(Native.rc_character_get_world(_id, out w), "rc_character_get_world"); return w; }
+        }
+
+        public uint UserData
+        {
+            get { uint u; ReactCLib.Check(Native.rc_character_get_user_data(_id, out u), "rc_character_get_user_data"); return u; }
+        }
+
+        public void SetTargetPose(ref rc_pose pose)
+        {
+            ReactCLib.Check(Native.rc_character_set_target_pose(_id, ref pose), "rc_character_set_target_pose");
+        }
+
+        public rc_pose GetPose()
+        {
+            rc_pose p;
+            ReactCLib.Check(Native.rc_character_get_pose(_id, out p), "rc_character_get_pose");
+            return p;
+        }
+
+        public static void SetTargetPoses(Character[] characters, rc_pose[] poses)
+        {
+            if (characters.Length != poses.Length) throw new ArgumentException("characters and poses differ in length");
+            var ids = new rc_character_id[characters.Length];
+            for (int i = 0; i < ids.Length; ++i) ids[i] = characters[i]._id;
+            ReactCLib.Check(Native.rc_characters_set_target_poses(ids, poses, ids.Length), "rc_characters_set_target_poses");
+        }
+
+        public static rc_pose[] GetPoses(Character[] characters)
+        {
+            var ids = new rc_character_id[characters.Length];
+            for (int i = 0; i < ids.Length; ++i) ids[i] = characters[i]._id;
+            var poses = new rc_pose[ids.Length];
+            ReactCLib.Check(Native.rc_characters_get_poses(ids, poses, ids.Length), "rc_characters_get_poses");
+            return poses;
+        }
+
+        /// <summary>The number of bodies (size query).</summary>
+        public int BodyCount
+        {
+            get { int n; ReactCLib.Check(Native.rc_character_get_body_transforms(_id, null, 0, out n), "rc_character_get_body_transforms"); return n; }
+        }
+
+        /// <summary>World transforms of the bodies into a buffer this object owns (no allocation
+        /// per call); the array is overwritten by the next call.</summary>
+        public rc_transform[] GetBodyTransforms()
+        {
+            int n;
+            ReactCLib.Check(Native.rc_character_get_body_transforms(_id, _transforms, _transforms.Length, out n), "rc_character_get_body_transforms");
+            return _transforms;
+        }
+
+        public void GetBodyTransforms(rc_transform[] output)
+        {
+            int n;
+            ReactCLib.Check(Native.rc_character_get_body_transforms(_id, output, output.Length, out n), "rc_character_get_body_transforms");
+        }
+
+        /// <summary>Half extents (m) of each body's box.</summary>
+        public Vec3[] GetBodySizes()
+        {
+            var sizes = new Vec3[RC.BODY_COUNT];
+            int n;
+            ReactCLib.Check(Native.rc_character_get_body_sizes(_id, sizes, sizes.Length, out n), "rc_character_get_body_sizes");
+            return sizes;
+        }
+
+        public float[] GetBodyMasses()
+        {
+            var masses = new float[RC.BODY_COUNT];
+            int n;
+            ReactCLib.Check(Native.rc_character_get_body_masses(_id, masses, masses.Length, out n), "rc_character_get_body_masses");
+            return masses;
+        }
+
+        /// <summary>A constant force (N, world) on a body's centre of mass for duration s.</summary>
+        public void ApplyForce(int body, Vec3 force, float duration)
+        {
+            ReactCLib.Check(Native.rc_character_apply_force(_id, body, ref force, IntPtr.Zero, RC.SPACE_WORLD, duration), "rc_character_apply_force");
+        }
+
+        /// <summary>A constant force (N, world) at a point (RC.SPACE_*) for duration s.</summary>
+        public void ApplyForce(int body, Vec3 force, Vec3 point, int pointSpace, float duration)
+        {
+            ReactCLib.Check(Native.rc_character_apply_force(_id, body, ref force, ref point, pointSpace, duration), "rc_character_apply_force");
+        }
+
+        public void ApplyImpulse(int body, Vec3 impulse)
+        {
+            ReactCLib.Check(Native.rc_character_apply_impulse(_id, body, ref impulse, IntPtr.Zero, RC.SPACE_WORLD), "rc_character_apply_impulse");
+        }
+
+        public void ApplyImpulse(int body, Vec3 impulse, Vec3 point, int pointSpace)
+        {
+            ReactCLib.Check(Native.rc_character_apply_impulse(_id, body, ref impulse, ref point, pointSpace), "rc_character_apply_impulse");
+        }
+
+        public void Reset() { ReactCLib.Check(Native.rc_character_reset(_id), "rc_character_reset"); }
+
+        public void Activate(bool goLimp)
+        {
+            ReactCLib.Check(Native.rc_character_activate(_id, goLimp ? 1 : 0), "rc_character_activate");
+        }
+
+        public rc_params Params
+        {
+            get { rc_params p; ReactCLib.Check(Native.rc_character_get_params(_id, out p), "rc_character_get_params"); return p; }
+            set { ReactCLib.Check(Native.rc_character_set_params(_id, ref value), "rc_character_set_params"); }
+        }
+
+        public rc_character_state State
+        {
+            get { rc_character_state s; ReactCLib.Check(Native.rc_character_get_state(_id, out s), "rc_character_get_state"); return s; }
+        }
+
+        public int Phase { get { return State.phase; } }
+
+        /// <summary>Takes the queued events (oldest first) off the queue.</summary>
+        public List<rc_event> PollEvents()
+        {
+            var buffer = new rc_event[64];
+            var events = new List<rc_event>();
+            int n;
+            do
+            {
+                ReactCLib.Check(Native.rc_character_poll_events(_id, buffer, buffer.Length, out n), "rc_character_poll_events");
+                for (int i = 0; i < n; ++i) events.Add(buffer[i]);
+            } while (n == buffer.Length);
+            return events;
+        }
+
+        /// <summary>Destroys the character. Idempotent; a no-op once its world is disposed.</summary>
+        public void Dispose()
+        {
+            if (_disposed) return;
+            _disposed = true;
+            if (Native.rc_character_is_valid(_id) != 0) ReactCLib.Check(Native.rc_character_destroy(_id), "rc_character_destroy");
+        }
+    }
+
+    /// <summary>A motion clip (react_c_motion.h): BVH load/save, sampling, recording.</summary>
+    public sealed class Motion : IDisposable
+    {
+        rc_motion_id _id;
+        bool _disposed;
+
+        Motion(rc_motion_id id) { _id = id; }
+
+        public rc_motion_id Id { get { return _id; } }
+        public bool IsValid { get { return Native.rc_motion_is_valid(_id) != 0; } }
+
+        public static Motion Load(string path)
+        {
+            rc_motion_id id;
+            ReactCLib.Check(Native.rc_motion_load_bvh(path, IntPtr.Zero, out id), "rc_motion_load_bvh");
+            return new Motion(id);
+        }
+
+        public static Motion Load(string path, rc_motion_load_def def)
+        {
+            rc_motion_id id;
+            ReactCLib.Check(Native.rc_motion_load_bvh(path, ref def, out id), "rc_motion_load_bvh");
+            return new Motion(id);
+        }
+
+        public static Motion FromText(string text)
+        {
+            byte[] data = Encoding.UTF8.GetBytes(text);
+            rc_motion_id id;
+            ReactCLib.Check(Native.rc_motion_load_bvh_memory(data, data.Length, IntPtr.Zero, out id), "rc_motion_load_bvh_memory");
+            return new Motion(id);
+        }
+
+        public static Motion FromText(string text, rc_motion_load_def def)
+        {
+            byte[] data = Encoding.UTF8.GetBytes(text);
+            rc_motion_id id;
+            ReactCLib.Check(Native.rc_motion_load_bvh_memory(data, data.Length, ref def, out id), "rc_motion_load_bvh_memory");
+            return new Motion(id);
+        }
+
+        /// <summary>An empty motion on source's skeleton, for recording.</summary>
+        public static Motion Recording(Motion source, float frameTime)
+        {
+            rc_motion_id id;
+            ReactCLib.Check(Native.rc_motion_create_recording(source._id, frameTime, out id), "rc_motion_create_recording");
+            return new Motion(id);
+        }
+
+        public void Save(string path, float scale)
+        {
+            ReactCLib.Check(Native.rc_motion_save_bvh(_id, path, scale), "rc_motion_save_bvh");
+        }
+
+        public string ToText(float scale)
+        {
+            int n;
+            ReactCLib.Check(Native.rc_motion_save_bvh_memory(_id, scale, null, 0, out n), "rc_motion_save_bvh_memory");
+            var buf = new byte[n + 1];
+            ReactCLib.Check(Native.rc_motion_save_bvh_memory(_id, scale, buf, buf.Length, out n), "rc_motion_save_bvh_memory");
+            return Encoding.UTF8.GetString(buf, 0, n);
+        }
+
+        int GetInt(int result, int value, string fn) { ReactCLib.Check(result, fn); return value; }
+
+        public int FrameCount { get { int n; return GetInt(Native.rc_motion_get_frame_count(_id, out n), n, "rc_motion_get_frame_count"); } }
+        public int JointCount { get { int n; return GetInt(Native.rc_motion_get_joint_count(_id, out n), n, "rc_motion_get_joint_count"); } }
+        public int ChannelCount { get { int n; return GetInt(Native.rc_motion_get_channel_count(_id, out n), n, "rc_motion_get_channel_count"); } }
+        public bool HasReferenceFrame { get { int n; return GetInt(Native.rc_motion_has_reference_frame(_id, out n), n, "rc_motion_has_reference_frame") != 0; } }
+        public int SkeletonConvention { get { int n; return GetInt(Native.rc_motion_get_skeleton_convention(_id, out n), n, "rc_motion_get_skeleton_convention"); } }
+        public float FrameTime { get { float f; ReactCLib.Check(Native.rc_motion_get_frame_time(_id, out f), "rc_motion_get_frame_time"); return f; } }
+        public float Duration { get { float f; ReactCLib.Check(Native.rc_motion_get_duration(_id, out f), "rc_motion_get_duration"); return f; } }
+
+        public void DropFrames(int first, int count) { ReactCLib.Check(Native.rc_motion_drop_frames(_id, first, count), "rc_motion_drop_frames"); }
+
+        public string JointName(int joint)
+        {
+            var buf = new byte[256];
+            int n;
+            ReactCLib.Check(Native.rc_motion_get_joint_name(_id, joint, buf, buf.Length, out n), "rc_motion_get_joint_name");
+            return Encoding.UTF8.GetString(buf, 0, n);
+        }
+
+        public int FindJoint(string name) { int j; return GetInt(Native.rc_motion_find_joint(_id, name, out j), j, "rc_motion_find_joint"); }
+        public int JointParent(int joint) { int p; return GetInt(Native.rc_motion_get_joint_parent(_id, joint, out p), p, "rc_motion_get_joint_parent"); }
+        public Vec3 JointOffset(int joint) { Vec3 o; ReactCLib.Check(Native.rc_motion_get_joint_offset(_id, joint, out o), "rc_motion_get_joint_offset"); return o; }
+
+        /// <summary>The joint's RC.CHANNEL_* types in file order; first: its first value's index.</summary>
+        public int[] JointChannels(int joint, out int first)
+        {
+            var types = new int[6];
+            int n;
+            ReactCLib.Check(Native.rc_motion_get_joint_channels(_id, joint, types, out n, out first), "rc_motion_get_joint_channels");
+            Array.Resize(ref types, n);
+            return types;
+        }
+
+        public float[] Frame(int frame)
+        {
+            int n;
+            ReactCLib.Check(Native.rc_motion_get_frame(_id, frame, null, 0, out n), "rc_motion_get_frame");
+            var values = new float[n];
+            ReactCLib.Check(Native.rc_motion_get_frame(_id, frame, values, n, out n), "rc_motion_get_frame");
+            return values;
+        }
+
+        public void SampleJoints(double t, int loop, out Quat[] rotations, out Vec3[] translations)
+        {
+            int j = JointCount, n;
+            rotations = new Quat[j];
+            translations = new Vec3[j];
+            ReactCLib.Check(Native.rc_motion_sample_joints(_id, t, loop, rotations, translations, j, out n), "rc_motion_sample_joints");
+        }
+
+        public rc_pose SamplePose(double t, int loop)
+        {
+            rc_pose p;
+            ReactCLib.Check(Native.rc_motion_sample_pose(_id, t, loop, out p, IntPtr.Zero), "rc_motion_sample_pose");
+            return p;
+        }
+
+        public rc_pose SamplePose(double t, int loop, out rc_retarget_error error)
+        {
+            rc_pose p;
+            ReactCLib.Check(Native.rc_motion_sample_pose(_id, t, loop, out p, out error), "rc_motion_sample_pose");
+            return p;
+        }
+
+        public rc_pose[] Poses(out rc_retarget_error[] errors)
+        {
+            int n;
+            ReactCLib.Check(Native.rc_motion_get_poses(_id, null, null, 0, out n), "rc_motion_get_poses");
+            var poses = new rc_pose[n];
+            errors = new rc_retarget_error[n];
+            ReactCLib.Check(Native.rc_motion_get_poses(_id, poses, errors, n, out n), "rc_motion_get_poses");
+            return poses;
+        }
+
+        public void DetectContacts() { ReactCLib.Check(Native.rc_motion_detect_contacts(_id, IntPtr.Zero), "rc_motion_detect_contacts"); }
+        public void DetectContacts(rc_contact_def def) { ReactCLib.Check(Native.rc_motion_detect_contacts(_id, ref def), "rc_motion_detect_contacts"); }
+        public Int2 Contacts(int frame) { Int2 c; ReactCLib.Check(Native.rc_motion_get_contacts(_id, frame, out c), "rc_motion_get_contacts"); return c; }
+        public void SetContacts(int frame, Int2 contact) { ReactCLib.Check(Native.rc_motion_set_contacts(_id, frame, ref contact), "rc_motion_set_contacts"); }
+
+        public void MapBody(int slot, string jointName) { ReactCLib.Check(Native.rc_motion_map_body(_id, slot, jointName), "rc_motion_map_body"); }
+        public int BodyJoint(int slot) { int j; return GetInt(Native.rc_motion_get_body_joint(_id, slot, out j), j, "rc_motion_get_body_joint"); }
+
+        /// <summary>True if sampling poses works; otherwise reason says why.</summary>
+        public bool IsMapped(out string reason)
+        {
+            int ready;
+            ReactCLib.Check(Native.rc_motion_is_mapped(_id, out ready), "rc_motion_is_mapped");
+            reason = ready != 0 ? "" : ReactCLib.LastError;
+            return ready != 0;
+        }
+
+        public rc_proportions FitProportions(out float height)
+        {
+            rc_proportions p;
+            ReactCLib.Check(Native.rc_motion_fit_proportions(_id, out p, out height), "rc_motion_fit_proportions");
+            return p;
+        }
+
+        public void SetTarget(float height) { ReactCLib.Check(Native.rc_motion_set_target(_id, height, IntPtr.Zero), "rc_motion_set_target"); }
+        public void SetTarget(float height, rc_proportions proportions) { ReactCLib.Check(Native.rc_motion_set_target(_id, height, ref proportions), "rc_motion_set_target"); }
+
+        public Quat[] PoseToJoints(rc_pose pose, out Vec3 rootTranslation)
+        {
+            int j = JointCount, n;
+            var rotations = new Quat[j];
+            ReactCLib.Check(Native.rc_motion_pose_to_joints(_id, ref pose, rotations, out rootTranslation, j, out n), "rc_motion_pose_to_joints");
+            return rotations;
+        }
+
+        public float[] PoseToChannels(rc_pose pose)
+        {
+            int c = ChannelCount, n;
+            var values = new float[c];
+            ReactCLib.Check(Native.rc_motion_pose_to_channels(_id, ref pose, values, c, out n), "rc_motion_pose_to_channels");
+            return values;
+        }
+
+        public void AppendPose(rc_pose pose) { ReactCLib.Check(Native.rc_motion_append_pose(_id, ref pose), "rc_motion_append_pose"); }
+        public void AppendFrame(float[] values) { ReactCLib.Check(Native.rc_motion_append_frame(_id, values, values.Length), "rc_motion_append_frame"); }
+
+        public void Dispose()
+        {
+            if (_disposed) return;
+            _disposed = true;
+            if (Native.rc_motion_is_valid(_id) != 0) ReactCLib.Check(Native.rc_motion_destroy(_id), "rc_motion_destroy");
+        }
+    }
+}

@@ -1,0 +1,790 @@
+// Tests of the C# binding (bindings/csharp) against the native library, run under Mono:
+//   mcs -out:Tests.exe tests/csharp/Tests.cs bindings/csharp/ReactC.Native.cs bindings/csharp/ReactC.cs
+//   cp build/libreact_c.so .  &&  mono Tests.exe --repo . --lib build/libreact_c.so
+// The last line printed is "N passed, N failed" (", N skipped" after it when some were); the
+// exit code is 1 when any test failed.
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Reflection;
+using System.Reflection.Emit;
+using System.Runtime.InteropServices;
+using System.Text;
+using System.Text.RegularExpressions;
+using ReactC;
+
+class SkipException : Exception { public SkipException(string why) : base(why) { } }
+
+static class Tests
+{
+    static string Repo = ".";
+    static string LibPath = "";
+    const float Dt = 1f / 60f;
+
+    // ---------------------------------------------------------------------------------------
+    // harness
+    // ---------------------------------------------------------------------------------------
+
+    static void Assert(bool ok, string what) { if (!ok) throw new Exception("assertion failed: " + what); }
+    static void Eq<T>(T want, T got, string what)
+    {
+        if (!EqualityComparer<T>.Default.Equals(want, got)) throw new Exception(what + ": expected " + want + ", got " + got);
+    }
+    static void Near(double want, double got, double tol, string what)
+    {
+        if (!(Math.Abs(want - got) <= tol)) throw new Exception(what + ": expected " + want + " +- " + tol + ", got " + got);
+    }
+
+    /// <summary>The call must throw ReactCException with this code and a message.</summary>
+    static ReactCException Throws(int code, Action call, string what)
+    {
+        try { call(); }
+        catch (ReactCException e)
+        {
+            if (e.Code != code) throw new Exception(what + ": expected " + ReactCLib.ResultString(code) + ", got " + e.Message);
+            Assert(e.CodeName == ReactCLib.ResultString(code), what + ": code name");
+            Assert(e.NativeMessage.Length > 0, what + ": the library gave no message");
+            return e;
+        }
+        throw new Exception(what + ": no exception (expected " + ReactCLib.ResultString(code) + ")");
+    }
+
+    /// <summary>A raw call's result must be this code (and set a message).</summary>
+    static void Code(int code, int result, string what)
+    {
+        if (result != code) throw new Exception(what + ": expected " + ReactCLib.ResultString(code) + ", got " + ReactCLib.ResultString(result) + " " + ReactCLib.LastError);
+        if (code < 0) Assert(ReactCLib.LastError.Length > 0, what + ": no message");
+    }
+
+    static byte[] Bytes<T>(T value) where T : struct
+    {
+        int n = Marshal.SizeOf(typeof(T));
+        var buf = new byte[n];
+        IntPtr p = Marshal.AllocHGlobal(n);
+        try { Marshal.StructureToPtr(value, p, false); Marshal.Copy(p, buf, 0, n); }
+        finally { Marshal.FreeHGlobal(p); }
+        return buf;
+    }
+
+    static bool SameBytes<T>(T a, T b) where T : struct { return Bytes(a).SequenceEqual(Bytes(b)); }
+
+    static void Run(World w, float seconds) { for (int i = 0; i < (int)Math.Round(seconds / Dt); ++i) w.Step(Dt); }
+
+    static string HeaderText()
+    {
+        string inc = Path.Combine(Repo, "include");
+        if (!Directory.Exists(inc)) throw new SkipException("no include/ at " + Repo + " (pass --repo)");
+        var sb = new StringBuilder();
+        foreach (string f in Directory.GetFiles(inc, "react_c*.h").OrderBy(x => x)) sb.Append(File.ReadAllText(f)).Append('\n');
+        return sb.ToString();
+    }
+
+    static string StripComments(string code)
+    {
+        code = Regex.Replace(code, @"/\*.*?\*/", " ", RegexOptions.Singleline);
+        return Regex.Replace(code, @"//[^\n]*", " ");
+    }
+
+    static Dictionary<string, List<string>> HeaderStructs()
+    {
+        var result = new Dictionary<string, List<string>>();
+        string code = StripComments(HeaderText());
+        foreach (Match m in Regex.Matches(code, @"typedef\s+struct\s+(rc_\w+)\s*\{(.*?)\}\s*(rc_\w+)\s*;", RegexOptions.Singleline))
+        {
+            var fields = new List<string>();
+            foreach (string d in m.Groups[2].Value.Split(';'))
+            {
+                string decl = Regex.Replace(d.Trim(), @"\[[^\]]*\]", "");
+                if (decl.Length == 0) continue;
+                var words = Regex.Matches(decl, @"\w+");
+                fields.Add(words[words.Count - 1].Value);
+            }
+            result[m.Groups[3].Value] = fields;
+        }
+        return result;
+    }
+
+    static string RunProcess(string file, string args)
+    {
+        var psi = new ProcessStartInfo(file, args) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+        using (var p = Process.Start(psi))
+        {
+            string output = p.StandardOutput.ReadToEnd();
+            string err = p.StandardError.ReadToEnd();
+            p.WaitForExit();
+            if (p.ExitCode != 0) throw new Exception(file + " " + args + " failed: " + err);
+            return output;
+        }
+    }
+
+    static Type[] MirroredStructs()
+    {
+        return typeof(Native).Assembly.GetTypes()
+            .Where(t => t.IsValueType && t.Name.StartsWith("rc_", StringComparison.Ordinal) && t.Namespace == "ReactC")
+            .OrderBy(t => t.Name).ToArray();
+    }
+
+    static string[] NativeFunctionNames()
+    {
+        return typeof(Native).GetMethods(BindingFlags.Public | BindingFlags.Static)
+            .Where(m => (m.Attributes & MethodAttributes.PinvokeImpl) != 0)
+            .Select(m => m.Name).Distinct().OrderBy(n => n).ToArray();
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // layout and coverage
+    // ---------------------------------------------------------------------------------------
+
+    static void TestStructLayoutsAgainstNative()
+    {
+        var unknown = new List<string>();
+        foreach (Type t in MirroredStructs())
+        {
+            int size = ReactCLib.StructSize(t.Name);
+            if (size == -1) { unknown.Add(t.Name); continue; }
+            Eq(size, Marshal.SizeOf(t), "sizeof " + t.Name);
+            foreach (FieldInfo f in t.GetFields(BindingFlags.Public | BindingFlags.Instance))
+            {
+                int off = ReactCLib.StructOffset(t.Name, f.Name);
+                Assert(off != -1, "the library does not know " + t.Name + "." + f.Name);
+                Eq(off, (int)Marshal.OffsetOf(t, f.Name), "offsetof " + t.Name + "." + f.Name);
+            }
+        }
+        if (unknown.Count > 0)
+            Console.WriteLine("  note: rc_struct_size does not know " + string.Join(", ", unknown) +
+                              " (src/abi_layout.c); checked against the C compiler instead");
+    }
+
+    static void TestStructLayoutsAgainstCompiler()
+    {
+        var structs = HeaderStructs();
+        Assert(structs.ContainsKey("rc_pose"), "header parser");
+        string cc = new[] { "/usr/bin/cc", "/usr/bin/gcc", "/usr/bin/clang" }.FirstOrDefault(File.Exists);
+        if (cc == null) throw new SkipException("no C compiler");
+        var src = new StringBuilder("#include <stdio.h>\n#include <stddef.h>\n#include \"react_c.h\"\n");
+        foreach (string h in Directory.GetFiles(Path.Combine(Repo, "include"), "react_c_*.h"))
+            src.Append("#include \"" + Path.GetFileName(h) + "\"\n");
+        src.Append("int main(void) {\n");
+        foreach (var s in structs)
+        {
+            src.AppendFormat("printf(\"{0} - %zu\\n\", sizeof({0}));\n", s.Key);
+            foreach (string f in s.Value) src.AppendFormat("printf(\"{0} {1} %zu\\n\", offsetof({0}, {1}));\n", s.Key, f);
+        }
+        src.Append("return 0; }\n");
+        string dir = Path.Combine(Path.GetTempPath(), "rc_cs_layout_" + Process.GetCurrentProcess().Id);
+        Directory.CreateDirectory(dir);
+        string c = Path.Combine(dir, "layout.c"), exe = Path.Combine(dir, "layout");
+        File.WriteAllText(c, src.ToString());
+        RunProcess(cc, "-std=c11 -I \"" + Path.Combine(Repo, "include") + "\" \"" + c + "\" -o \"" + exe + "\"");
+        string output = RunProcess(exe, "");
+        Directory.Delete(dir, true);
+        var types = MirroredStructs().ToDictionary(t => t.Name);
+        int checkedCount = 0;
+        foreach (string line in output.Split('\n'))
+        {
+            string[] p = line.Split(' ');
+            if (p.Length != 3) continue;
+            Assert(types.ContainsKey(p[0]), "no C# mirror of " + p[0]);
+            int want = int.Parse(p[2]);
+            int got = p[1] == "-" ? Marshal.SizeOf(types[p[0]]) : (int)Marshal.OffsetOf(types[p[0]], p[1]);
+            Eq(want, got, p[0] + "." + p[1]);
+            checkedCount++;
+        }
+        Assert(checkedCount > 100, "few fields checked");
+    }
+
+    static void TestEveryHeaderStructIsMirroredInOrder()
+    {
+        var types = MirroredStructs().ToDictionary(t => t.Name);
+        var missing = new List<string>();
+        foreach (var s in HeaderStructs())
+        {
+            if (!types.ContainsKey(s.Key)) { missing.Add(s.Key); continue; }
+            string[] mine = types[s.Key].GetFields(BindingFlags.Public | BindingFlags.Instance).Select(f => f.Name).ToArray();
+            Assert(mine.SequenceEqual(s.Value), s.Key + ": header fields " + string.Join(",", s.Value) + ", C# " + string.Join(",", mine));
+        }
+        Assert(missing.Count == 0, "header structs with no C# mirror: " + string.Join(", ", missing));
+        foreach (Type t in MirroredStructs())
+            foreach (FieldInfo f in t.GetFields(BindingFlags.Public | BindingFlags.Instance))
+                Assert(f.FieldType != typeof(bool) && f.FieldType != typeof(char) && !f.FieldType.IsArray,
+                       t.Name + "." + f.Name + " is not blittable");
+    }
+
+    static void TestEveryExportedFunctionIsBound()
+    {
+        if (LibPath.Length == 0 || !File.Exists(LibPath)) throw new SkipException("pass --lib PATH to check the exports");
+        string nm = new[] { "/usr/bin/nm", "/bin/nm" }.FirstOrDefault(File.Exists);
+        if (nm == null) throw new SkipException("nm is not installed");
+        var exported = new SortedSet<string>();
+        foreach (string line in RunProcess(nm, "-D --defined-only \"" + LibPath + "\"").Split('\n'))
+        {
+            string[] p = line.Split(new[] { ' ' }, StringSplitOptions.RemoveEmptyEntries);
+            if (p.Length >= 3 && (p[1] == "T" || p[1] == "W" || p[1] == "i") && p[2].StartsWith("rc_", StringComparison.Ordinal))
+                exported.Add(p[2].Split('@')[0]);
+        }
+        Assert(exported.Count > 40, "few exports found");
+        var missing = exported.Except(NativeFunctionNames()).ToList();
+        Assert(missing.Count == 0, missing.Count + " exported function(s) not bound in bindings/csharp/ReactC.Native.cs: " + string.Join(", ", missing));
+    }
+
+    static void TestEveryHeaderFunctionIsBound()
+    {
+        string code = StripComments(HeaderText());
+        var declared = new SortedSet<string>();
+        foreach (Match m in Regex.Matches(code, @"\bRC_API\b[^;{}()]*?\b(rc_\w+)\s*\(")) declared.Add(m.Groups[1].Value);
+        Assert(declared.Contains("rc_world_step"), "header parser");
+        var bound = NativeFunctionNames();
+        var missing = declared.Except(bound).ToList();
+        Assert(missing.Count == 0, missing.Count + " function(s) declared in include/ not bound in C#: " + string.Join(", ", missing));
+        var extra = bound.Except(declared).ToList();
+        Assert(extra.Count == 0, "bound but not declared (removed from the ABI?): " + string.Join(", ", extra));
+    }
+
+    static void TestEveryDefineIsMirrored()
+    {
+        var consts = typeof(RC).GetFields(BindingFlags.Public | BindingFlags.Static)
+            .Where(f => f.IsLiteral && f.FieldType == typeof(int)).ToDictionary(f => f.Name, f => (int)f.GetRawConstantValue());
+        var wrong = new List<string>();
+        foreach (Match m in Regex.Matches(HeaderText(), @"^\s*#define\s+RC_(\w+)\s+\(?(-?\d+)\)?\s*(?:$|/)", RegexOptions.Multiline))
+        {
+            int v;
+            string name = m.Groups[1].Value;
+            if (!consts.TryGetValue(name, out v) || v != int.Parse(m.Groups[2].Value)) wrong.Add(name);
+        }
+        Assert(wrong.Count == 0, "RC_* defines not mirrored in class RC: " + string.Join(", ", wrong));
+    }
+
+    // Every native function is reached from some test: a walk over the IL of the test methods
+    // and everything they call in this assembly (wrappers, lambdas), collecting Native targets.
+    static void TestEveryBoundFunctionIsCalled()
+    {
+        var opcodes = new Dictionary<short, OpCode>();
+        foreach (FieldInfo f in typeof(OpCodes).GetFields(BindingFlags.Public | BindingFlags.Static))
+        {
+            var op = (OpCode)f.GetValue(null);
+            opcodes[op.Value] = op;
+        }
+        Module module = typeof(Tests).Module;
+        var seen = new HashSet<MethodBase>();
+        var called = new HashSet<string>();
+        var work = new Stack<MethodBase>(typeof(Tests).GetMethods(BindingFlags.NonPublic | BindingFlags.Static)
+                                         .Where(m => m.Name.StartsWith("Test", StringComparison.Ordinal) && m.Name != "TestEveryBoundFunctionIsCalled"));
+        while (work.Count > 0)
+        {
+            MethodBase m = work.Pop();
+            if (!seen.Add(m)) continue;
+            if (m.DeclaringType == typeof(Native)) { called.Add(m.Name); continue; }
+            MethodBody body = m.GetMethodBody();
+            if (body == null || m.Module != module) continue;
+            byte[] il = body.GetILAsByteArray();
+            Type[] targs = m.DeclaringType.IsGenericType ? m.DeclaringType.GetGenericArguments() : null;
+            Type[] margs = m.IsGenericMethod ? ((MethodInfo)m).GetGenericArguments() : null;
+            for (int i = 0; i < il.Length;)
+            {
+                short value = il[i] == 0xFE ? (short)(0xFE00 | il[i + 1]) : il[i];
+                i += il[i] == 0xFE ? 2 : 1;
+                OpCode op = opcodes[value];
+                int size;
+                switch (op.OperandType)
+                {
+                    case OperandType.InlineNone: size = 0; break;
+                    case OperandType.ShortInlineBrTarget: case OperandType.ShortInlineI: case OperandType.ShortInlineVar: size = 1; break;
+                    case OperandType.InlineVar: size = 2; break;
+                    case OperandType.InlineI8: case OperandType.InlineR: size = 8; break;
+                    case OperandType.InlineSwitch: size = 4 + 4 * BitConverter.ToInt32(il, i); break;
+                    default: size = 4; break;
+                }
+                if (op.OperandType == OperandType.InlineMethod)
+                {
+                    try
+                    {
+                        MethodBase target = module.ResolveMethod(BitConverter.ToInt32(il, i), targs, margs);
+                        work.Push(target);
+                        // a delegate's target (lambdas) and a property's accessors are reached too
+                    }
+                    catch (ArgumentException) { }
+                }
+                i += size;
+            }
+        }
+        var never = NativeFunctionNames().Where(n => !called.Contains(n)).ToList();
+        Assert(never.Count == 0, "bound functions that no test calls: " + string.Join(", ", never));
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // library-wide calls
+    // ---------------------------------------------------------------------------------------
+
+    static void TestVersionAndNames()
+    {
+        Eq((uint)RC.VERSION, ReactCLib.Version, "rc_version");
+        Eq(RC.VERSION_MAJOR + "." + RC.VERSION_MINOR + "." + RC.VERSION_PATCH, ReactCLib.VersionString, "rc_version_string");
+        Assert(ReactCLib.BuildInfo.Contains("ODE"), "rc_build_info mentions ODE");
+        foreach (FieldInfo f in typeof(RC).GetFields().Where(f => f.IsLiteral && (f.Name == "OK" || f.Name.StartsWith("ERR_"))))
+            Eq("RC_" + f.Name, ReactCLib.ResultString((int)f.GetRawConstantValue()), "rc_result_string");
+        Eq("RC_ERR_UNKNOWN_RESULT", ReactCLib.ResultString(999), "unknown code");
+        // the body and joint constants name what the library calls them
+        foreach (FieldInfo f in typeof(RC).GetFields().Where(f => f.IsLiteral && f.FieldType == typeof(int)))
+        {
+            string n = f.Name;
+            bool body = n.StartsWith("BODY_") && n != "BODY_COUNT", joint = n.StartsWith("JOINT_") && n != "JOINT_COUNT";
+            if (!body && !joint) continue;
+            string words = n.Substring(body ? 5 : 6).ToLowerInvariant();
+            if (words.StartsWith("l_")) words = "left_" + words.Substring(2);
+            else if (words.StartsWith("r_")) words = "right_" + words.Substring(2);
+            int value = (int)f.GetRawConstantValue();
+            Eq(words, body ? ReactCLib.BodyName(value) : ReactCLib.JointName(value), n);
+            if (body) Eq(value, ReactCLib.BodyFromName(words), "rc_body_from_name " + words);
+        }
+        Eq(RC.BODY_ABDOMEN, ReactCLib.BodyFromName("belly"), "alias belly");
+        Eq(RC.BODY_L_FOREARM, ReactCLib.BodyFromName("left_hand"), "alias left_hand");
+        Eq("", ReactCLib.BodyName(RC.BODY_COUNT), "body name out of range");
+        Eq("", ReactCLib.JointName(-1), "joint name out of range");
+        Eq(-1, ReactCLib.BodyParent(RC.BODY_PELVIS), "pelvis parent");
+        Eq(RC.BODY_L_SHIN, ReactCLib.BodyParent(RC.BODY_L_FOOT), "foot parent");
+        Eq(-1, ReactCLib.BodyParent(99), "parent out of range");
+        for (int j = 0; j < RC.JOINT_COUNT; ++j)
+        {
+            int dof = ReactCLib.JointDof(j);
+            Assert(dof == 1 || dof == 2, "dof");
+            float[] l = ReactCLib.JointLimits(j);
+            Assert(l[0] <= 0 && 0 <= l[1], "limits contain 0");
+            if (dof == 1) Assert(l[2] == 0 && l[3] == 0, "1-DOF second pair is 0");
+        }
+        Eq(0, ReactCLib.JointDof(RC.JOINT_COUNT), "dof out of range");
+    }
+
+    static void TestDefaults()
+    {
+        rc_world_def wd = ReactCLib.DefaultWorldDef();
+        Eq((uint)Marshal.SizeOf(typeof(rc_world_def)), wd.struct_size, "world def size");
+        Near(-9.81, wd.gravity.y, 1e-5, "gravity");
+        rc_character_def cd = ReactCLib.DefaultCharacterDef();
+        Eq((uint)Marshal.SizeOf(typeof(rc_character_def)), cd.struct_size, "character def size");
+        Eq((uint)Marshal.SizeOf(typeof(rc_params)), cd.@params.struct_size, "params size in def");
+        Assert(SameBytes(cd.@params, ReactCLib.DefaultParams()), "def params = default params");
+        Eq((uint)Marshal.SizeOf(typeof(rc_contact_def)), ReactCLib.DefaultContactDef().struct_size, "contact def size");
+        rc_motion_load_def ld = ReactCLib.DefaultMotionLoadDef();
+        Eq((uint)Marshal.SizeOf(typeof(rc_motion_load_def)), ld.struct_size, "motion load def size");
+        rc_proportions p = ReactCLib.ResolveProportions(cd);
+        Assert(p.thigh > 0.3f && p.pelvis_height > 0.8f, "resolved proportions");
+        rc_pose bind = ReactCLib.BindPose();
+        Eq(RC.CONTACT_ON, bind.foot_contact.left, "bind contact");
+        Eq(1f, bind.joint_rotations[RC.JOINT_L_KNEE].w, "bind identity");
+        Assert(ReactCLib.BindPose(1.2f).root_position.y < bind.root_position.y, "smaller bind pose");
+    }
+
+    static void TestLogCallback()
+    {
+        var got = new List<string>();
+        ReactCLib.SetLogCallback((level, msg) => { lock (got) got.Add(level + ":" + msg); }, RC.LOG_DEBUG);
+        try
+        {
+            Throws(RC.ERR_UNKNOWN_NAME, () => ReactCLib.BodyFromName("tail"), "unknown body");
+            Assert(got.Any(s => s.StartsWith(RC.LOG_DEBUG + ":") && s.Contains("tail")), "debug message for the failure");
+            got.Clear();
+            using (var w = new World()) w.Step(1f); // beyond max_substeps: a warning
+            Assert(got.Any(s => s.StartsWith(RC.LOG_WARNING + ":") && s.Contains("dropped")), "warning for dropped time");
+            // a throwing callback does not unwind into the library
+            ReactCLib.SetLogCallback((level, msg) => { throw new InvalidOperationException("boom"); }, RC.LOG_DEBUG);
+            var stderr = Console.Error;
+            Console.SetError(TextWriter.Null);
+            try { Throws(RC.ERR_UNKNOWN_NAME, () => ReactCLib.BodyFromName("tail"), "callback throws"); }
+            finally { Console.SetError(stderr); }
+        }
+        finally { ReactCLib.SetLogCallback(null, RC.LOG_WARNING); }
+        got.Clear();
+        Throws(RC.ERR_UNKNOWN_NAME, () => ReactCLib.BodyFromName("tail"), "after off");
+        Eq(0, got.Count, "no messages after turning logging off");
+        Throws(RC.ERR_INVALID_ARGUMENT, () => ReactCLib.SetLogCallback(null, 9), "bad level");
+        // raw: NULL user data is fine
+        Code(RC.OK, Native.rc_set_log_callback(null, IntPtr.Zero, RC.LOG_ERROR), "raw off");
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // worlds and characters
+    // ---------------------------------------------------------------------------------------
+
+    static void TestWorldLifecycle()
+    {
+        World w = new World();
+        Assert(w.IsValid && !w.Id.IsNull, "valid");
+        Eq(0.0, w.Time, "time 0");
+        Eq(0, w.CharacterCount, "no characters");
+        Eq(8, w.Step(Dt), "substeps in 1/60 s");
+        Near(8 * ReactCLib.DefaultWorldDef().substep, w.Time, 1e-6, "time");
+        w.SetGravity(new Vec3(0, -1.62f, 0));
+        Character a = w.AddCharacter();
+        rc_character_def d = ReactCLib.DefaultCharacterDef();
+        d.user_data = 7;
+        d.position = new Vec3(2, 0, 0);
+        Character b = w.AddCharacter(d);
+        Eq(2, w.CharacterCount, "two characters");
+        Eq(7u, b.UserData, "user data");
+        Eq(w.Id.index1, b.WorldId.index1, "world of character");
+        Assert(b.World == w, "World property");
+        b.Dispose();
+        b.Dispose();
+        Eq(1, w.CharacterCount, "one left");
+        Assert(!b.IsValid, "disposed character invalid");
+        w.Dispose();
+        Assert(!w.IsValid && !a.IsValid, "world and its characters gone");
+        w.Dispose();
+        a.Dispose(); // no-op
+        Throws(RC.ERR_INVALID_HANDLE, () => w.Step(Dt), "step after dispose");
+        Throws(RC.ERR_INVALID_HANDLE, () => { var t = w.Time; }, "time after dispose");
+        Throws(RC.ERR_INVALID_HANDLE, () => w.AddCharacter(), "add after dispose");
+        Throws(RC.ERR_INVALID_HANDLE, () => a.GetPose(), "pose after world dispose");
+        Code(RC.ERR_INVALID_HANDLE, Native.rc_world_destroy(w.Id), "destroy twice");
+
+        var worlds = new[] { new World(), new World() };
+        World.StepAll(worlds, 0.1f);
+        Near(0.1, worlds[1].Time, 1.01 * ReactCLib.DefaultWorldDef().substep, "step all");
+        worlds[0].Dispose();
+        int failed;
+        var ids = new[] { worlds[0].Id, worlds[1].Id };
+        Code(RC.ERR_INVALID_HANDLE, Native.rc_worlds_step(ids, 2, 0.1f, out failed), "step all stale");
+        Eq(0, failed, "failed index");
+        Throws(RC.ERR_INVALID_HANDLE, () => World.StepAll(worlds, 0.1f), "StepAll stale");
+        worlds[1].Dispose();
+        // NULL out_substeps is allowed
+        using (var w2 = new World()) Code(RC.OK, Native.rc_world_step(w2.Id, Dt, IntPtr.Zero), "step NULL substeps");
+    }
+
+    static void TestCharacterQueries()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            Eq(RC.BODY_COUNT, c.BodyCount, "body count");
+            rc_transform[] t = c.GetBodyTransforms();
+            Assert(t[RC.BODY_HEAD].position.y > 1.4f && t[RC.BODY_L_FOOT].position.y < 0.2f, "standing");
+            Assert(t[RC.BODY_L_THIGH].position.x > 0 && t[RC.BODY_R_THIGH].position.x < 0, "left is +X");
+            var copy = new rc_transform[RC.BODY_COUNT];
+            c.GetBodyTransforms(copy);
+            Assert(SameBytes(copy[5], t[5]), "two transform calls agree");
+            Vec3[] sizes = c.GetBodySizes();
+            Assert(sizes.All(v => v.x > 0 && v.y > 0 && v.z > 0), "sizes");
+            Near(ReactCLib.DefaultCharacterDef().mass, c.GetBodyMasses().Sum(), 1e-2, "masses add up");
+            rc_character_state s = c.State;
+            Eq(RC.PHASE_KINEMATIC, s.phase, "kinematic at start");
+            Eq(RC.STEP_NONE, s.step_phase, "not stepping");
+            Assert(s.com.y > 0.8f && s.com.y < 1.2f, "com height");
+            Eq(0, c.PollEvents().Count, "no events at start");
+            rc_params p = c.Params;
+            p.c_v = 0.42f;
+            p.max_steps = 3;
+            c.Params = p;
+            Near(0.42, c.Params.c_v, 1e-6, "params round trip");
+            Eq(3, c.Params.max_steps, "max_steps");
+        }
+    }
+
+    static void TestKinematicPassThroughIsExact()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            var quats = new[] { new Quat(0, 0, 0, 1), new Quat(1, 0, 0, 0), new Quat(0, 1, 0, 0), new Quat(0.5f, 0.5f, 0.5f, 0.5f), new Quat(-0.5f, 0.5f, -0.5f, 0.5f) };
+            var pose = new rc_pose();
+            pose.root_position = new Vec3(1.25f, 0.875f, -2.5f);
+            pose.root_rotation = quats[2];
+            for (int j = 0; j < RC.JOINT_COUNT; ++j) pose.joint_rotations[j] = quats[(j * 3) % quats.Length];
+            pose.foot_contact = new Int2(RC.CONTACT_OFF, RC.CONTACT_UNKNOWN);
+            c.SetTargetPose(ref pose);
+            Assert(SameBytes(pose, c.GetPose()), "pose out = pose in");
+            for (int i = 0; i < 10; ++i)
+            {
+                w.Step(Dt);
+                Eq(RC.PHASE_KINEMATIC, c.Phase, "still kinematic");
+                Assert(SameBytes(pose, c.GetPose()), "pose out = pose in after steps");
+            }
+            // bulk calls
+            Character d = w.AddCharacter();
+            var both = new[] { c, d };
+            rc_pose[] poses = Character.GetPoses(both);
+            Assert(SameBytes(pose, poses[0]), "bulk get");
+            poses[1].root_position.z = 4f;
+            Character.SetTargetPoses(both, poses);
+            Eq(4f, d.GetPose().root_position.z, "bulk set");
+        }
+    }
+
+    static void TestPushesReactAndFall()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            Run(w, 0.2f);
+            c.ApplyForce(RC.BODY_ABDOMEN, new Vec3(0, 0, 300f), 0.1f); // 30 N*s
+            w.Step(Dt);
+            Eq(RC.PHASE_REACTING, c.Phase, "a push starts the reaction");
+            List<rc_event> ev = c.PollEvents();
+            Assert(ev.Count > 0 && ev[0].type == RC.EVENT_REACT, "REACT event");
+            Eq("REACT", RC.EventName(ev[0].type), "event name");
+        }
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            c.ApplyForce(ReactCLib.BodyFromName("belly"), new Vec3(0, 0, 2000f), 0.1f); // 200 N*s
+            Run(w, 3f);
+            rc_character_state s = c.State;
+            Eq("FALLEN", RC.PhaseName(s.phase), "a 200 N*s push ends fallen");
+            Assert(s.tilt > c.Params.fall_tilt, "tilted past fall_tilt");
+            Assert(s.com.z > 0.3f, "fell the way it was pushed");
+            Assert(c.PollEvents().Any(e => e.type == RC.EVENT_FELL), "FELL event");
+            Throws(RC.ERR_WRONG_STATE, () => c.Activate(false), "activate while fallen");
+            c.Reset();
+            Eq(RC.PHASE_KINEMATIC, c.Phase, "reset");
+            c.Activate(false);
+            Eq(RC.PHASE_REACTING, c.Phase, "activate");
+            c.Reset();
+            c.Activate(true);
+            Eq(RC.PHASE_FALLEN, c.Phase, "activate limp");
+            c.Reset();
+            c.ApplyImpulse(RC.BODY_CHEST, new Vec3(0, 0, 5f));
+            c.ApplyImpulse(RC.BODY_CHEST, new Vec3(0, 0, 1f), new Vec3(0, 0.05f, 0), RC.SPACE_LOCAL);
+            c.ApplyForce(RC.BODY_PELVIS, new Vec3(10, 0, 0), c.GetBodyTransforms()[0].position, RC.SPACE_WORLD, 0.05f);
+            w.Step(Dt);
+            Eq(RC.PHASE_REACTING, c.Phase, "impulse reacts");
+        }
+    }
+
+    static void TestErrors()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            float nan = float.NaN, inf = float.PositiveInfinity;
+            // NULL
+            rc_world_id wid;
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_world_create(IntPtr.Zero, out wid), "world def NULL");
+            Assert(wid.IsNull, "failed create leaves a null handle");
+            rc_character_id cid;
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_create(w.Id, IntPtr.Zero, out cid), "character def NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_set_target_pose(c.Id, IntPtr.Zero), "pose NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_apply_force(c.Id, 0, IntPtr.Zero, IntPtr.Zero, 0, 0.1f), "force NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_bind_pose(1.75f, IntPtr.Zero), "bind pose NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_get_state(c.Id, IntPtr.Zero), "state NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_joint_limits(0, null), "limits NULL");
+            int body;
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_body_from_name(null, out body), "name NULL");
+            int n;
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_get_body_transforms(c.Id, null, 14, out n), "transforms NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_poll_events(c.Id, null, 3, out n), "events NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_worlds_step(null, 1, Dt, out n), "worlds NULL");
+            // stale and forged handles
+            var forged = new rc_character_id { index1 = c.Id.index1, generation = c.Id.generation + 1 };
+            Code(RC.ERR_INVALID_HANDLE, Native.rc_character_reset(forged), "forged generation");
+            Code(RC.ERR_INVALID_HANDLE, Native.rc_character_reset(new rc_character_id()), "null handle");
+            Code(RC.ERR_INVALID_HANDLE, Native.rc_world_step(new rc_world_id { index1 = 100000, generation = 1 }, Dt, out n), "index out of range");
+            Eq(0, Native.rc_world_is_valid(new rc_world_id()), "null world not valid");
+            Character gone = w.AddCharacter();
+            gone.Dispose();
+            var pose = ReactCLib.BindPose();
+            Throws(RC.ERR_INVALID_HANDLE, () => gone.SetTargetPose(ref pose), "set pose on disposed");
+            Throws(RC.ERR_INVALID_HANDLE, () => gone.ApplyForce(0, new Vec3(1, 0, 0), 0.1f), "force on disposed");
+            Throws(RC.ERR_INVALID_HANDLE, () => { var st = gone.State; }, "state of disposed");
+            Throws(RC.ERR_INVALID_HANDLE, () => gone.PollEvents(), "events of disposed");
+            Throws(RC.ERR_INVALID_HANDLE, () => { var u = gone.UserData; }, "user data of disposed");
+            Code(RC.ERR_INVALID_HANDLE, Native.rc_character_destroy(gone.Id), "destroy twice");
+            // not finite
+            Throws(RC.ERR_NOT_FINITE, () => w.Step(nan), "dt NaN");
+            Throws(RC.ERR_NOT_FINITE, () => w.SetGravity(new Vec3(0, nan, 0)), "gravity NaN");
+            Throws(RC.ERR_NOT_FINITE, () => c.ApplyForce(0, new Vec3(nan, 0, 0), 0.1f), "force NaN");
+            Throws(RC.ERR_NOT_FINITE, () => c.ApplyImpulse(0, new Vec3(0, 0, inf)), "impulse inf");
+            Throws(RC.ERR_NOT_FINITE, () => ReactCLib.BindPose(nan), "height NaN");
+            var bad = ReactCLib.BindPose();
+            bad.joint_rotations[4] = new Quat(nan, 0, 0, 1);
+            Throws(RC.ERR_NOT_FINITE, () => c.SetTargetPose(ref bad), "pose NaN");
+            rc_character_def d = ReactCLib.DefaultCharacterDef();
+            d.height = nan;
+            Throws(RC.ERR_NOT_FINITE, () => w.AddCharacter(d), "def height NaN");
+            // out of range
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.Step(-1f), "dt < 0");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.Step(11f), "dt > 10");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.ApplyForce(RC.BODY_COUNT, new Vec3(1, 0, 0), 0.1f), "body out of range");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.ApplyForce(0, new Vec3(1, 0, 0), 0f), "duration 0");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.ApplyForce(0, new Vec3(1, 0, 0), Vec3Zero(), 5, 0.1f), "bad point space");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => ReactCLib.JointLimits(RC.JOINT_COUNT), "joint out of range");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => ReactCLib.BindPose(9f), "height out of range");
+            d = ReactCLib.DefaultCharacterDef();
+            d.mass = 1f;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddCharacter(d), "mass out of range");
+            rc_world_def wd = ReactCLib.DefaultWorldDef();
+            wd.substep = 1f;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => new World(wd), "substep out of range");
+            bad = ReactCLib.BindPose();
+            bad.joint_rotations[2] = new Quat(0, 0, 0, 0);
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.SetTargetPose(ref bad), "zero quaternion");
+            bad = ReactCLib.BindPose();
+            bad.foot_contact.left = 4;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.SetTargetPose(ref bad), "bad contact flag");
+            rc_params p = c.Params;
+            p.fall_tilt = 10f;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.Params = p, "fall_tilt out of range");
+            Code(RC.ERR_INVALID_ARGUMENT, Native.rc_character_activate(c.Id, 2), "go_limp 2");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => Character.SetTargetPoses(new[] { c }, new[] { bad }), "bulk with bad pose");
+            // other codes
+            Throws(RC.ERR_UNKNOWN_NAME, () => ReactCLib.BodyFromName("tail"), "unknown body");
+            Code(RC.ERR_BUFFER_TOO_SMALL, Native.rc_character_get_body_transforms(c.Id, new rc_transform[5], 5, out n), "small buffer");
+            Eq(RC.BODY_COUNT, n, "count reported with small buffer");
+            Code(RC.ERR_BUFFER_TOO_SMALL, Native.rc_character_get_body_sizes(c.Id, new Vec3[13], 13, out n), "small sizes buffer");
+            Code(RC.ERR_BUFFER_TOO_SMALL, Native.rc_character_get_body_masses(c.Id, new float[13], 13, out n), "small masses buffer");
+            wd = ReactCLib.DefaultWorldDef();
+            wd.struct_size = 4;
+            Throws(RC.ERR_BAD_DEF, () => new World(wd), "bad struct_size");
+            d = ReactCLib.DefaultCharacterDef();
+            d.struct_size = 0;
+            Throws(RC.ERR_BAD_DEF, () => ReactCLib.ResolveProportions(d), "bad def size");
+            wd = ReactCLib.DefaultWorldDef();
+            wd.thread_count = 2;
+            Throws(RC.ERR_UNSUPPORTED, () => new World(wd), "thread_count 2");
+            var e = Throws(RC.ERR_INVALID_ARGUMENT, () => w.Step(-1f), "message");
+            Eq("rc_world_step", e.Function, "function name");
+            Assert(e.NativeMessage.Contains("dt"), "message names the argument");
+            Assert(ReactCLib.LastError.Length > 0, "last error kept");
+            w.Step(Dt);
+            Eq("", ReactCLib.LastError, "last error cleared by success");
+        }
+    }
+
+    static Vec3 Vec3Zero() { return new Vec3(0, 0, 0); }
+
+    // ---------------------------------------------------------------------------------------
+    // motion
+    // ---------------------------------------------------------------------------------------
+
+    static string SkeletonPath() { return Path.Combine(Path.Combine(Path.Combine(Repo, "tests"), "csharp"), "humanoid_skeleton.bvh"); }
+
+    static void TestMotion()
+    {
+        string text = File.ReadAllText(SkeletonPath());
+        using (Motion m = Motion.FromText(text))
+        using (Motion f = Motion.Load(SkeletonPath()))
+        {
+            Assert(m.IsValid && f.IsValid, "loaded");
+            Eq(1, m.FrameCount, "frames");
+            Eq(19, m.JointCount, "joints");
+            Eq(6 + 3 * 18, m.ChannelCount, "channels");
+            Near(1.0 / 60, m.FrameTime, 1e-6, "frame time");
+            Near(m.FrameTime, m.Duration, 1e-6, "duration");
+            Eq(false, m.HasReferenceFrame, "reference frame");
+            Eq(RC.SKELETON_UNITY, m.SkeletonConvention, "convention");
+            Eq("Hips", m.JointName(0), "joint name");
+            Eq(0, m.FindJoint("hips"), "find joint");
+            Eq(-1, m.JointParent(0), "root parent");
+            Assert(m.JointOffset(1).y > 0, "spine offset");
+            int first;
+            int[] ch = m.JointChannels(1, out first);
+            Eq(3, ch.Length, "spine channels");
+            Eq(6, first, "spine first channel");
+            Eq(m.ChannelCount, m.Frame(0).Length, "frame values");
+            string reason;
+            Assert(m.IsMapped(out reason), "mapped: " + reason);
+            Eq(m.FindJoint("LeftFoot"), m.BodyJoint(RC.BODY_L_FOOT), "body joint");
+            float height;
+            rc_proportions p = m.FitProportions(out height);
+            Near(ReactCLib.DefaultCharacterDef().height, height, 2e-3, "fitted height");
+            Near(ReactCLib.ResolveProportions(ReactCLib.DefaultCharacterDef()).thigh, p.thigh, 1e-3, "fitted thigh");
+            m.SetTarget(0f);
+            m.SetTarget(1.75f, p);
+            rc_retarget_error err;
+            rc_pose pose = m.SamplePose(0.0, RC.LOOP_NONE, out err);
+            for (int j = 0; j < RC.JOINT_COUNT; ++j) Near(1.0, pose.joint_rotations[j].w, 1e-5, "identity joint " + j);
+            Assert(err.max_error < 1e-4f, "no retarget error");
+            Assert(SameBytes(pose, m.SamplePose(0.0, RC.LOOP_WRAP)), "sample without error");
+            Quat[] rot;
+            Vec3[] trans;
+            m.SampleJoints(0.0, RC.LOOP_NONE, out rot, out trans);
+            Eq(19, rot.Length, "sampled joints");
+            rc_retarget_error[] errs;
+            Eq(1, m.Poses(out errs).Length, "all poses");
+            m.DetectContacts();
+            m.DetectContacts(ReactCLib.DefaultContactDef());
+            Eq(RC.CONTACT_ON, m.Contacts(0).left, "contact");
+            m.SetContacts(0, new Int2(RC.CONTACT_OFF, RC.CONTACT_ON));
+            Eq(RC.CONTACT_OFF, m.Contacts(0).left, "set contact");
+            m.MapBody(RC.BODY_HEAD, "Chest");
+            Assert(!m.IsMapped(out reason) && reason.Length > 0, "conflicting map");
+            Throws(RC.ERR_WRONG_STATE, () => m.SamplePose(0, RC.LOOP_NONE), "sample unmapped");
+            m.MapBody(RC.BODY_HEAD, "Head");
+            Eq(RC.SKELETON_CUSTOM, m.SkeletonConvention, "custom");
+            Throws(RC.ERR_UNKNOWN_NAME, () => m.MapBody(RC.BODY_HEAD, "Tail"), "map unknown joint");
+
+            using (Motion rec = Motion.Recording(f, 1f / 60))
+            using (var w = new World())
+            {
+                Character c = w.AddCharacter();
+                c.ApplyForce(RC.BODY_ABDOMEN, new Vec3(0, 0, 400), 0.1f);
+                for (int i = 0; i < 10; ++i) { w.Step(Dt); rec.AppendPose(c.GetPose()); }
+                Vec3 root;
+                Eq(19, rec.PoseToJoints(c.GetPose(), out root).Length, "pose to joints");
+                float[] values = rec.PoseToChannels(c.GetPose());
+                rec.AppendFrame(values);
+                Eq(11, rec.FrameCount, "recorded frames");
+                string saved = rec.ToText(1f);
+                Assert(saved.StartsWith("HIERARCHY") && saved.Contains("Frames: 11"), "BVH text");
+                string path = Path.Combine(Path.GetTempPath(), "rc_cs_rec_" + Process.GetCurrentProcess().Id + ".bvh");
+                rec.Save(path, 1f);
+                Eq(saved, File.ReadAllText(path), "file = memory text");
+                using (Motion again = Motion.Load(path, ReactCLib.DefaultMotionLoadDef()))
+                {
+                    Eq(11, again.FrameCount, "reloaded");
+                    again.DropFrames(0, 1);
+                    Eq(10, again.FrameCount, "dropped");
+                }
+                using (Motion again = Motion.FromText(saved, ReactCLib.DefaultMotionLoadDef())) Eq(11, again.FrameCount, "from text with def");
+                File.Delete(path);
+                Throws(RC.ERR_INVALID_ARGUMENT, () => rec.AppendFrame(new float[3]), "short frame");
+            }
+            Throws(RC.ERR_IO, () => Motion.Load("/nonexistent/x.bvh"), "missing file");
+            Throws(RC.ERR_PARSE, () => Motion.FromText("HIERARCHY\nROOT Hips\n{\n"), "malformed");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => m.Frame(5), "frame out of range");
+            Throws(RC.ERR_NOT_FINITE, () => m.SamplePose(double.NaN, RC.LOOP_NONE), "t NaN");
+            int len;
+            Code(RC.ERR_BUFFER_TOO_SMALL, Native.rc_motion_save_bvh_memory(m.Id, 1f, new byte[8], 8, out len), "small text buffer");
+            Assert(len > 8, "length reported");
+        }
+        Motion d = Motion.FromText(File.ReadAllText(SkeletonPath()));
+        d.Dispose();
+        Assert(!d.IsValid, "disposed motion");
+        Throws(RC.ERR_INVALID_HANDLE, () => { var x = d.FrameCount; }, "motion after dispose");
+        Code(RC.ERR_INVALID_HANDLE, Native.rc_motion_destroy(d.Id), "destroy motion twice");
+    }
+
+    // ---------------------------------------------------------------------------------------
+
+    static int Main(string[] args)
+    {
+        for (int i = 0; i + 1 < args.Length; ++i)
+        {
+            if (args[i] == "--repo") Repo = args[i + 1];
+            if (args[i] == "--lib") LibPath = args[i + 1];
+        }
+        Console.WriteLine("react_c C# tests: library " + ReactCLib.VersionString + ", repo " + Path.GetFullPath(Repo));
+        var tests = typeof(Tests).GetMethods(BindingFlags.NonPublic | BindingFlags.Static)
+            .Where(m => m.Name.StartsWith("Test", StringComparison.Ordinal) && m.GetParameters().Length == 0)
+            .OrderBy(m => m.MetadataToken).ToList();
+        int passed = 0, failed = 0, skipped = 0;
+        foreach (MethodInfo t in tests)
+        {
+            try
+            {
+                t.Invoke(null, null);
+                passed++;
+                Console.WriteLine("PASS " + t.Name);
+            }
+            catch (TargetInvocationException e)
+            {
+                if (e.InnerException is SkipException) { skipped++; Console.WriteLine("SKIP " + t.Name + ": " + e.InnerException.Message); }
+                else { failed++; Console.WriteLine("FAIL " + t.Name + ": " + e.InnerException); }
+            }
+        }
+        Console.WriteLine(skipped > 0 ? string.Format("{0} passed, {1} failed, {2} skipped", passed, failed, skipped)
+                                      : string.Format("{0} passed, {1} failed", passed, failed));
+        return failed > 0 ? 1 : 0;
+    }
+}
