@@ -66,6 +66,10 @@ target_compile_definitions(react_c PRIVATE
   RC_ODE_VERSION_TEXT="${RC_ODE_VERSION}" RC_ODE_PRECISION_TEXT="${RC_ODE_PRECISION}"
   RC_BUILD_TYPE_TEXT="${CMAKE_BUILD_TYPE}")
 
+if(RC_BUILD_TESTS OR RC_BUILD_SAMPLES OR RC_BUILD_BENCH)
+  add_subdirectory(scenarios)
+  add_subdirectory(tools)
+endif()
 if(RC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -434,6 +434,10 @@ typedef struct rc_character_state {
     rc_assist assist;
     float root_offset[3];     ///< where the character moved: root position minus the target's
     float root_yaw_offset;    ///< heading minus the target's heading (rad)
+    float assist_impulse[4];  ///< since the reaction began: |head|, |foot|, |pin| force impulses
+                              ///  (N*s) and |yaw torque| impulse (N*m*s)
+    int32_t legs_touching;    ///< 1 if a left-leg body touched a right-leg body in the last substep
+    float last_step_length;   ///< horizontal lift-to-plant distance of the last planted step (m)
 } rc_character_state;
 
 RC_API int32_t rc_character_get_state(rc_character_id character,

@@ -16,7 +16,7 @@ _Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 21), "rc_param
 _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2), "rc_character_def.params");
 _Static_assert(sizeof(rc_character_def) == offsetof(rc_character_def, params) + sizeof(rc_params), "rc_character_def");
 _Static_assert(sizeof(rc_assist) == 4 * 14, "rc_assist");
-_Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4), "rc_character_state");
+_Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4 + 4 + 1 + 1), "rc_character_state");
 _Static_assert(sizeof(rc_event) == 32 && offsetof(rc_event, time) == 8, "rc_event");
 
 typedef struct field { const char* s; const char* f; int32_t off; } field;
@@ -56,6 +56,7 @@ static const field k_fields[] = {
     F(rc_character_state, foot_target), F(rc_character_state, tilt), F(rc_character_state, heading),
     F(rc_character_state, phase_time), F(rc_character_state, foot_contact), F(rc_character_state, ground_contacts),
     F(rc_character_state, assist), F(rc_character_state, root_offset), F(rc_character_state, root_yaw_offset),
+    F(rc_character_state, assist_impulse), F(rc_character_state, legs_touching), F(rc_character_state, last_step_length),
     F(rc_event, type), F(rc_event, value), F(rc_event, time), F(rc_event, position), F(rc_event, pad_),
 };
 

@@ -58,6 +58,7 @@ struct rc_character {
 
     rc_character_state state;
     uint32_t ground_contacts;        /* gathered by the collision callback this substep */
+    int32_t legs_touching;           /* a left-leg body touched a right-leg body this substep */
     uint32_t other_contacts;         /* bodies touching another character or a dynamic body */
     float kinematic_push;            /* largest contact depth from a dynamic body while kinematic */
 

@@ -127,6 +127,7 @@ void rc_controller_update_state(rc_character* c)
     st->tilt = rc_character_tilt(c);
     st->heading = rc_character_heading(c);
     st->ground_contacts = c->ground_contacts;
+    st->legs_touching = c->legs_touching;
     st->foot_contact[RC_LEFT] = (c->ground_contacts >> RC_BODY_L_FOOT) & 1u;
     st->foot_contact[RC_RIGHT] = (c->ground_contacts >> RC_BODY_R_FOOT) & 1u;
     const dReal* p = dBodyGetPosition(c->body[RC_BODY_PELVIS]);
@@ -245,6 +246,8 @@ void rc_controller_activate(rc_character* c, int go_limp)
         rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
         c->gain_scale = 1.0f;
         memset(&c->state.assist, 0, sizeof c->state.assist);
+        memset(c->state.assist_impulse, 0, sizeof c->state.assist_impulse);
+        c->state.last_step_length = 0.0f;
         c->state.step_count = 0;
         c->want_fall = 0;
         c->blend_start = 0;

@@ -342,6 +342,11 @@ void rc_stepping_apply(rc_character* c, float h)
         if (m > cap) f[0] *= cap / m, f[2] *= cap / m;
         add_assist(c, k_foot[leg], f, as->pin_force, &as->peak_pin);
     }
+    float* imp = c->state.assist_impulse;
+    imp[0] += glm_vec3_norm(as->head_force) * h;
+    imp[1] += glm_vec3_norm(as->foot_force) * h;
+    imp[2] += glm_vec3_norm(as->pin_force) * h;
+    imp[3] += fabsf(as->yaw_torque) * h;
 }
 
 static float horizontal_speed_rel(const rc_character* c)
@@ -363,6 +368,7 @@ static void plant(rc_character* c)
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
     c->step_lengths_sum += len;
+    c->state.last_step_length = len;
     s->last_leg = leg;
     s->leg = -1;
     s->first = 0;

@@ -110,10 +110,17 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
     int dyn_a = ba && !dBodyIsKinematic(ba), dyn_b = bb && !dBodyIsKinematic(bb);
     if (ta && tb && ta->owner == tb->owner && (ta->owner->no_collide[ta->body] >> tb->body & 1u)) return;
+    /* the legs of one character: left thigh, shin, foot against right (for the leg-cross measure) */
+    const uint32_t left_leg = (1u << RC_BODY_L_THIGH) | (1u << RC_BODY_L_SHIN) | (1u << RC_BODY_L_FOOT);
+    const uint32_t right_leg = (1u << RC_BODY_R_THIGH) | (1u << RC_BODY_R_SHIN) | (1u << RC_BODY_R_FOOT);
+    int legs_pair = ta && tb && ta->owner == tb->owner &&
+                    (((left_leg >> ta->body & 1u) && (right_leg >> tb->body & 1u)) ||
+                     ((right_leg >> ta->body & 1u) && (left_leg >> tb->body & 1u)));
 
     dContact contact[RC_MAX_CONTACTS_PER_PAIR];
     int n = dCollide(a, b, RC_MAX_CONTACTS_PER_PAIR, &contact[0].geom, sizeof(dContact));
     if (n <= 0) return;
+    if (legs_pair) ta->owner->legs_touching = 1;
 
     /* Bookkeeping first: ground contacts and kinematic characters touched by dynamic bodies. */
     if (ta && !tb) ta->owner->ground_contacts |= 1u << ta->body;
@@ -166,6 +173,7 @@ int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
         for (int32_t i = 0; i < w->character_count; ++i) {
             rc_character* c = w->characters[i];
             c->ground_contacts = 0;
+            c->legs_touching = 0;
             c->other_contacts = 0;
             c->kinematic_push = 0.0f;
             rc_controller_pre_substep(c, s, n, (float)h);

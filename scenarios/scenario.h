@@ -1,0 +1,81 @@
+/* Push scenarios and their measures (../shared/design/EVALUATION.md), in one place for the
+ * evaluation tool, the CTest scenario suite, the samples and the benchmarks. Public ABI only. */
+#ifndef RC_SCENARIO_H
+#define RC_SCENARIO_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "react_c.h"
+
+#define RC_SCN_MAX_STEPS 64
+#define RC_SCN_MAX_PUSHES 4
+
+typedef enum { RC_SCN_STAND = 0, RC_SCN_WALK = 1, RC_SCN_RUN = 2 } rc_scn_motion;
+typedef enum { RC_ONSET_NONE = 0, RC_ONSET_LEFT_STRIKE = 1, RC_ONSET_MID_STANCE = 2, RC_ONSET_RIGHT_STRIKE = 3 } rc_scn_onset;
+
+/* One push: a body part, a direction in the heading frame at its onset (deg about +Y: 0 =
+ * forward, 90 = toward the character's left), a force magnitude and duration, a delay after the
+ * case's onset. */
+typedef struct rc_scn_push {
+    char part[24];
+    float dir_deg;
+    float force_n;
+    float duration_s;
+    float delay_s;
+} rc_scn_push;
+
+typedef struct rc_scn_case {
+    char name[48];          /* "" for a matrix case; "successive", "sustained" */
+    rc_scn_motion motion;
+    int32_t onset;          /* rc_scn_onset */
+    int32_t placement;      /* RC_PLACEMENT_* */
+    rc_scn_push pushes[RC_SCN_MAX_PUSHES];
+    int32_t push_count;
+    float impulse_ns;       /* of the (first) push, for tables */
+    float height, mass;     /* the character: 0 = defaults (1.75 m, 70 kg) */
+} rc_scn_case;
+
+typedef struct rc_scn_result {
+    int32_t recovered, fell, steps;
+    float first_lift_s;      /* -1 if no foot lifted to step */
+    float step_lengths_m[RC_SCN_MAX_STEPS];
+    int32_t step_length_count;
+    float max_step_length_m, mean_step_length_m;
+    float max_tilt_deg, yaw_deg;
+    int32_t leg_cross;
+    float foot_slide_m;
+    float assist_peak[4];    /* head N, foot N, pin N, yaw N*m */
+    float assist_impulse[4]; /* N*s, N*s, N*s, N*m*s */
+    float body_weight_n;
+    float return_err_deg;    /* -1 if it never returned */
+    float recover_time_s;    /* from the force's end to KINEMATIC; -1 if never */
+    float cpu_us_per_step;
+    int32_t substeps;
+    int32_t error;           /* RC_OK, or the first failing call's code */
+} rc_scn_result;
+
+/* Per-frame callback (Nullable) for pictures and BVH recordings: called after every frame. */
+typedef void (*rc_scn_frame_fn)(void* user, double t, rc_character_id c, const rc_character_state* st);
+
+typedef struct rc_scn_env {
+    const char* shared_dir; /* where mocap/cmu/ lives (../shared) */
+    float frame_dt;         /* 1/60 */
+    float after_s;          /* simulated time after the last force ends: 6 s */
+} rc_scn_env;
+
+const char* rc_scn_motion_name(rc_scn_motion m);
+const char* rc_scn_onset_name(int32_t onset);
+/* Body and local point for a part name: pelvis, belly, chest, head, right/left_shoulder. */
+int32_t rc_scn_part_body(const char* part, int32_t* body, int32_t* at_top);
+/* A single push of impulse_ns over 0.1 s (the matrix cases). */
+rc_scn_case rc_scn_make(rc_scn_motion motion, const char* part, float dir_deg, float impulse_ns, int32_t onset,
+                        int32_t placement);
+rc_scn_case rc_scn_successive(int32_t placement);
+rc_scn_case rc_scn_sustained(int32_t placement);
+/* Runs one case; returns RC_OK or an error code (result->error too). */
+int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* out, rc_scn_frame_fn fn, void* user);
+/* Writes one case's JSON object (no trailing comma). */
+void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r);
+
+#endif

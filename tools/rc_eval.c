@@ -1,0 +1,198 @@
+/* rc_eval: runs the push scenarios of EVALUATION.md and writes the JSON report and the
+ * direction x impulse tables. One command regenerates docs/eval/ (scripts/eval.sh also draws
+ * the push matrix picture from the JSON).
+ *
+ *   rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both]
+ *           [--json FILE] [--txt FILE] [--shared DIR]
+ *
+ * Adding cases: append to build_suite() below (rc_scn_make / rc_scn_successive / ...). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scenario.h"
+
+static const char* k_parts[] = {"pelvis", "belly", "chest", "head", "right_shoulder", "left_shoulder"};
+static const float k_impulses[] = {10, 20, 30, 40, 60, 80, 100, 150, 200};
+#define N_PARTS 6
+#define N_IMP 9
+#define N_DIR 8
+
+typedef struct suite {
+    rc_scn_case* cases;
+    int count, cap;
+} suite;
+
+static void add(suite* s, rc_scn_case c)
+{
+    if (s->count == s->cap) {
+        s->cap = s->cap ? 2 * s->cap : 256;
+        s->cases = realloc(s->cases, (size_t)s->cap * sizeof *s->cases);
+        if (!s->cases) exit(2);
+    }
+    s->cases[s->count++] = c;
+}
+
+static void build_suite(suite* s, const char* which, int placement)
+{
+    int quick = strcmp(which, "quick") == 0;
+    int stand_only = strcmp(which, "stand") == 0;
+    /* stand: the whole push matrix (quick: two parts, fewer impulses) */
+    for (int p = 0; p < N_PARTS; ++p) {
+        if (quick && p != 1 && p != 2) continue;
+        for (int d = 0; d < N_DIR; ++d)
+            for (int i = 0; i < N_IMP; ++i) {
+                if (quick && !(i == 1 || i == 3 || i == 4 || i == 8)) continue;
+                add(s, rc_scn_make(RC_SCN_STAND, k_parts[p], 45.0f * (float)d, k_impulses[i], RC_ONSET_NONE, placement));
+            }
+    }
+    if (stand_only) return;
+    /* walk: chest, 30 N*s, 4 directions x 3 onsets; run: chest, 20 N*s */
+    for (int m = RC_SCN_WALK; m <= RC_SCN_RUN; ++m)
+        for (int d = 0; d < 4; ++d)
+            for (int o = RC_ONSET_LEFT_STRIKE; o <= RC_ONSET_RIGHT_STRIKE; ++o)
+                add(s, rc_scn_make((rc_scn_motion)m, "chest", 90.0f * (float)d, m == RC_SCN_WALK ? 30.0f : 20.0f, o, placement));
+    add(s, rc_scn_successive(placement));
+    add(s, rc_scn_sustained(placement));
+}
+
+static char cell(const rc_scn_result* r)
+{
+    if (r->error) return 'E';
+    if (r->fell) return 'F';
+    if (r->recovered) return 'R';
+    return '?'; /* neither: still reacting when the time ran out */
+}
+
+static void write_tables(FILE* f, const suite* s, const rc_scn_result* res, int placement)
+{
+    const char* pname = placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper";
+    for (int p = 0; p < N_PARTS; ++p) {
+        int any = 0;
+        for (int k = 0; k < s->count; ++k)
+            any |= s->cases[k].motion == RC_SCN_STAND && !s->cases[k].name[0] && s->cases[k].placement == placement &&
+                   strcmp(s->cases[k].pushes[0].part, k_parts[p]) == 0;
+        if (!any) continue;
+        fprintf(f, "\nstand, %s, placement %s: R = recovered, F = fell, ? = still reacting at 6 s; digit = steps\n",
+                k_parts[p], pname);
+        fprintf(f, "%8s", "dir\\N*s");
+        for (int i = 0; i < N_IMP; ++i) fprintf(f, "%6.0f", (double)k_impulses[i]);
+        fprintf(f, "\n");
+        for (int d = 0; d < N_DIR; ++d) {
+            fprintf(f, "%8d", 45 * d);
+            for (int i = 0; i < N_IMP; ++i) {
+                int found = -1;
+                for (int k = 0; k < s->count; ++k) {
+                    const rc_scn_case* c = &s->cases[k];
+                    if (c->motion == RC_SCN_STAND && !c->name[0] && c->placement == placement &&
+                        strcmp(c->pushes[0].part, k_parts[p]) == 0 && (int)c->pushes[0].dir_deg == 45 * d &&
+                        c->impulse_ns == k_impulses[i])
+                        found = k;
+                }
+                if (found < 0) fprintf(f, "%6s", ".");
+                else fprintf(f, "%5c%d", cell(&res[found]), res[found].steps > 9 ? 9 : (int)res[found].steps);
+            }
+            fprintf(f, "\n");
+        }
+    }
+    for (int m = RC_SCN_WALK; m <= RC_SCN_RUN; ++m) {
+        int n = 0, rec = 0;
+        for (int k = 0; k < s->count; ++k)
+            if (s->cases[k].motion == (rc_scn_motion)m && !s->cases[k].name[0] && s->cases[k].placement == placement)
+                n++, rec += res[k].recovered;
+        if (!n) continue;
+        fprintf(f, "\n%s, chest, placement %s: %d of %d recovered\n", rc_scn_motion_name((rc_scn_motion)m), pname, rec, n);
+        for (int k = 0; k < s->count; ++k) {
+            const rc_scn_case* c = &s->cases[k];
+            if (c->motion != (rc_scn_motion)m || c->name[0] || c->placement != placement) continue;
+            fprintf(f, "  dir %3.0f  onset %-18s  %c  steps %d\n", (double)c->pushes[0].dir_deg, rc_scn_onset_name(c->onset),
+                    cell(&res[k]), (int)res[k].steps);
+        }
+    }
+    for (int k = 0; k < s->count; ++k) {
+        if (!s->cases[k].name[0] || s->cases[k].placement != placement) continue;
+        fprintf(f, "\n%s (placement %s): %c, %d steps, max tilt %.1f deg\n", s->cases[k].name, pname, cell(&res[k]),
+                (int)res[k].steps, (double)res[k].max_tilt_deg);
+    }
+}
+
+int main(int argc, char** argv)
+{
+    const char* which = "default";
+    const char* json_path = NULL;
+    const char* txt_path = NULL;
+    const char* placement = "both";
+    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f};
+    for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--suite") && i + 1 < argc) which = argv[++i];
+        else if (!strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+        else if (!strcmp(argv[i], "--txt") && i + 1 < argc) txt_path = argv[++i];
+        else if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[++i];
+        else if (!strcmp(argv[i], "--placement") && i + 1 < argc) placement = argv[++i];
+        else {
+            fprintf(stderr, "usage: rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both] "
+                            "[--json FILE] [--txt FILE] [--shared DIR]\n");
+            return 2;
+        }
+    }
+    suite s = {0};
+    if (strcmp(placement, "capture_point") != 0) build_suite(&s, which, RC_PLACEMENT_PAPER);
+    if (strcmp(placement, "paper") != 0) build_suite(&s, which, RC_PLACEMENT_CAPTURE_POINT);
+    rc_scn_result* res = calloc((size_t)s.count, sizeof *res);
+    int errors = 0;
+    for (int k = 0; k < s.count; ++k) {
+        if (rc_scn_run(&env, &s.cases[k], &res[k], NULL, NULL) != RC_OK) {
+            ++errors;
+            fprintf(stderr, "case %d: %s: %s\n", k, rc_result_string(res[k].error), rc_last_error());
+        }
+        if ((k + 1) % 50 == 0) fprintf(stderr, "rc_eval: %d/%d cases\n", k + 1, s.count);
+    }
+    FILE* jf = json_path ? fopen(json_path, "w") : NULL;
+    if (json_path && !jf) {
+        fprintf(stderr, "cannot write %s\n", json_path);
+        return 1;
+    }
+    if (jf) {
+        fprintf(jf, "{\"version\": 1, \"library\": \"%s\", \"cases\": [\n", rc_build_info());
+        for (int k = 0; k < s.count; ++k) {
+            fprintf(jf, "  ");
+            rc_scn_write_json(jf, &s.cases[k], &res[k]);
+            fprintf(jf, "%s\n", k + 1 < s.count ? "," : "");
+        }
+        /* summary per motion and placement */
+        fprintf(jf, "], \"summary\": {");
+        int first = 1;
+        for (int pl = 0; pl < 2; ++pl)
+            for (int m = 0; m < 3; ++m) {
+                int n = 0, rec = 0, fell = 0, cross = 0;
+                float slide = 0, head = 0;
+                for (int k = 0; k < s.count; ++k) {
+                    if (s.cases[k].placement != pl || s.cases[k].motion != (rc_scn_motion)m) continue;
+                    n++, rec += res[k].recovered, fell += res[k].fell, cross += res[k].leg_cross;
+                    if (res[k].foot_slide_m > slide) slide = res[k].foot_slide_m;
+                    float hf = res[k].assist_peak[0] / res[k].body_weight_n;
+                    if (hf > head) head = hf;
+                }
+                if (!n) continue;
+                fprintf(jf, "%s\"%s/%s\": {\"cases\": %d, \"recovered\": %d, \"fell\": %d, \"leg_cross\": %d, "
+                            "\"max_foot_slide_m\": %.4f, \"max_head_force_fraction_of_weight\": %.4f}",
+                        first ? "" : ", ", rc_scn_motion_name((rc_scn_motion)m), pl ? "capture_point" : "paper", n, rec,
+                        fell, cross, (double)slide, (double)head);
+                first = 0;
+            }
+        fprintf(jf, "}}\n");
+        fclose(jf);
+    }
+    FILE* tf = txt_path ? fopen(txt_path, "w") : stdout;
+    if (!tf) tf = stdout;
+    fprintf(tf, "react_c push matrix (%s)\n", rc_build_info());
+    if (strcmp(placement, "capture_point") != 0) write_tables(tf, &s, res, RC_PLACEMENT_PAPER);
+    if (strcmp(placement, "paper") != 0) write_tables(tf, &s, res, RC_PLACEMENT_CAPTURE_POINT);
+    if (tf != stdout) {
+        fclose(tf);
+        write_tables(stdout, &s, res, RC_PLACEMENT_PAPER);
+    }
+    free(res);
+    free(s.cases);
+    return errors ? 1 : 0;
+}
