@@ -65,6 +65,18 @@ namespace ReactC
         public override string ToString() { return string.Format("({0:0.###}, {1:0.###}, {2:0.###}, {3:0.###})", x, y, z, w); }
     }
 
+    /// <summary>float[4] that is not a quaternion.</summary>
+    [Serializable, StructLayout(LayoutKind.Sequential)]
+    public struct Float4
+    {
+        public float v0, v1, v2, v3;
+        public float this[int i]
+        {
+            get { switch (i) { case 0: return v0; case 1: return v1; case 2: return v2; case 3: return v3; default: throw new IndexOutOfRangeException(); } }
+            set { switch (i) { case 0: v0 = value; break; case 1: v1 = value; break; case 2: v2 = value; break; case 3: v3 = value; break; default: throw new IndexOutOfRangeException(); } }
+        }
+    }
+
     /// <summary>int32_t[2] indexed by RC_LEFT (0) and RC_RIGHT (1).</summary>
     [Serializable, StructLayout(LayoutKind.Sequential)]
     public struct Int2
@@ -276,6 +288,9 @@ namespace ReactC
         public rc_assist assist;
         public Vec3 root_offset;
         public float root_yaw_offset;
+        public Float4 assist_impulse; // |head|, |foot|, |pin| force impulses (N*s), |yaw torque| impulse (N*m*s)
+        public int legs_touching;
+        public float last_step_length;
     }
 
     [StructLayout(LayoutKind.Sequential)]

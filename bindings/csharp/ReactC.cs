@@ -606,5 +606,75 @@ namespace ReactC
             _disposed = true;
             if (Native.rc_motion_is_valid(_id) != 0) ReactCLib.Check(Native.rc_motion_destroy(_id), "rc_motion_destroy");
         }
+
+        /// <summary>BVH text of a one-frame bind-pose skeleton with Unity Humanoid joint names that
+        /// matches the ragdoll of these proportions (rc_motion_fit_proportions gives them back):
+        /// a source skeleton for Recording() when there is no clip. Same as the Python binding's
+        /// react_c.humanoid_skeleton_bvh().</summary>
+        public static string HumanoidSkeletonBvh(rc_proportions p, float frameTime)
+        {
+            var inv = System.Globalization.CultureInfo.InvariantCulture;
+            var sb = new StringBuilder("HIERARCHY\n");
+            int channels = 0;
+            Action<string, string, float, float, float, int, bool> joint = (kind, name, x, y, z, depth, root) =>
+            {
+                string ind = new string('\t', depth);
+                sb.Append(ind).Append(kind).Append(' ').Append(name).Append('\n').Append(ind).Append("{\n");
+                sb.Append(ind).Append(string.Format(inv, "\tOFFSET {0:F6} {1:F6} {2:F6}\n", x, y, z));
+                sb.Append(ind).Append(root ? "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                                           : "\tCHANNELS 3 Zrotation Xrotation Yrotation\n");
+                channels += root ? 6 : 3;
+            };
+            Action<float, float, float, int> end = (x, y, z, depth) =>
+            {
+                string ind = new string('\t', depth);
+                sb.Append(ind).Append("End Site\n").Append(ind).Append("{\n");
+                sb.Append(ind).Append(string.Format(inv, "\tOFFSET {0:F6} {1:F6} {2:F6}\n", x, y, z)).Append(ind).Append("}\n");
+            };
+            Action<int> close = depth => sb.Append(new string('\t', depth)).Append("}\n");
+
+            joint("ROOT", "Hips", 0, 0, 0, 0, true);
+            joint("JOINT", "Spine", 0, p.pelvis_depth, 0, 1, false);
+            joint("JOINT", "Chest", 0, p.abdomen, 0, 2, false);
+            joint("JOINT", "Neck", 0, p.chest, 0, 3, false);
+            joint("JOINT", "Head", 0, 0.25f * p.neck_head, 0, 4, false);
+            end(0, 0.75f * p.neck_head, 0, 5);
+            close(4);
+            close(3);
+            foreach (var side in new[] { "Left", "Right" })
+            {
+                float sx = side == "Left" ? 1f : -1f;
+                joint("JOINT", side + "UpperArm", sx * 0.5f * p.shoulder_width, p.chest - p.shoulder_drop, 0, 3, false);
+                joint("JOINT", side + "LowerArm", 0, -p.upper_arm, 0, 4, false);
+                joint("JOINT", side + "Hand", 0, -p.forearm * 2f / 3f, 0, 5, false); // the fitter's wrist
+                end(0, -p.forearm / 3f, 0, 6);
+                close(5);
+                close(4);
+                close(3);
+            }
+            close(2);
+            close(1);
+            foreach (var side in new[] { "Left", "Right" })
+            {
+                float sx = side == "Left" ? 1f : -1f;
+                float front = p.foot_length - p.heel;
+                joint("JOINT", side + "UpperLeg", sx * 0.5f * p.hip_width, 0, 0, 1, false);
+                joint("JOINT", side + "LowerLeg", 0, -p.thigh, 0, 2, false);
+                joint("JOINT", side + "Foot", 0, -p.shin, 0, 3, false);
+                // the fitter takes the toe tip to sit a fifth of the front foot above the sole
+                joint("JOINT", side + "Toes", 0, -(p.ankle_height - 0.2f * front), 0.75f * front, 4, false);
+                end(0, 0, 0.25f * front, 5);
+                close(4);
+                close(3);
+                close(2);
+                close(1);
+            }
+            close(0);
+            var values = new float[channels];
+            values[1] = p.pelvis_height; // Hips Yposition: the hip joints' standing height
+            sb.Append("MOTION\nFrames: 1\n").Append(string.Format(inv, "Frame Time: {0:F7}\n", frameTime));
+            for (int i = 0; i < values.Length; ++i) sb.Append(i > 0 ? " " : "").Append(values[i].ToString("F6", inv));
+            return sb.Append('\n').ToString();
+        }
     }
 }

@@ -748,6 +748,18 @@ static class Tests
             Code(RC.ERR_BUFFER_TOO_SMALL, Native.rc_motion_save_bvh_memory(m.Id, 1f, new byte[8], 8, out len), "small text buffer");
             Assert(len > 8, "length reported");
         }
+        // the binding's own skeleton generator (for recording without a clip)
+        rc_character_def cd = ReactCLib.DefaultCharacterDef();
+        using (Motion g = Motion.FromText(Motion.HumanoidSkeletonBvh(ReactCLib.ResolveProportions(cd), 1f / 30)))
+        {
+            string why;
+            Eq(19, g.JointCount, "generated skeleton joints");
+            Assert(g.IsMapped(out why), "generated skeleton maps: " + why);
+            Near(1.0 / 30, g.FrameTime, 1e-6, "generated frame time");
+            float gh;
+            g.FitProportions(out gh);
+            Near(cd.height, gh, 2e-3, "generated skeleton fits the ragdoll's height");
+        }
         Motion d = Motion.FromText(File.ReadAllText(SkeletonPath()));
         d.Dispose();
         Assert(!d.IsValid, "disposed motion");

@@ -223,6 +223,9 @@ class rc_character_state(_Struct):
         ("assist", rc_assist),
         ("root_offset", Vec3),
         ("root_yaw_offset", c_float),
+        ("assist_impulse", c_float * 4),
+        ("legs_touching", c_int32),
+        ("last_step_length", c_float),
     ]
 
 
