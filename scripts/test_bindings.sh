@@ -1,0 +1,159 @@
+#!/usr/bin/env bash
+# Tests the Python and C# bindings and samples against a built library:
+#
+#   bash scripts/test_bindings.sh BUILD_DIR      (e.g. build, where libreact_c.so is)
+#
+#  1. pytest on tests/python (its summary line is printed)
+#  2. pip install of bindings/python into a temporary target; the installed package must find
+#     the library bundled next to itself (REACT_C_LIBRARY unset)
+#  3. the C# tests (tests/csharp/Tests.cs) compiled with mcs and run with mono ("N passed, N failed")
+#  4. the Unity helpers' tests, compiled against the compile-only UnityEngine stand-in
+#     (tests/csharp/UnityStub, not Unity), and the Unity sample compiled against it
+#  5. the Python and C# samples, run headless; their output files must exist and be non-empty
+#
+# Everything it writes goes to BUILD_DIR/test_bindings/ (sample outputs included, for a look).
+# The last line totals every test and check: "bindings: N passed, M failed". Exit code 1 if any
+# failed. Needs python3 with pytest, numpy, matplotlib; mono-mcs and mono-runtime; nm; a C
+# compiler (scripts/setup.sh installs them).
+set -uo pipefail
+
+if [ $# -lt 1 ]; then
+  echo "usage: bash scripts/test_bindings.sh BUILD_DIR" >&2
+  exit 2
+fi
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$(cd "$1" 2>/dev/null && pwd)" || { echo "test_bindings: no build directory '$1'" >&2; exit 2; }
+case "$(uname -s)" in
+  Darwin) libname=libreact_c.dylib ;;
+  *) libname=libreact_c.so ;;
+esac
+lib="$build/$libname"
+if [ ! -f "$lib" ]; then
+  echo "test_bindings: $lib not found: build the library first" >&2
+  exit 2
+fi
+py="${PYTHON:-python3}"
+out="$build/test_bindings"
+rm -rf "$out"
+mkdir -p "$out/cs" "$out/unity" "$out/samples/python" "$out/samples/csharp"
+export REACT_C_LIBRARY="$lib"
+export PYTHONDONTWRITEBYTECODE=1
+export LD_LIBRARY_PATH="$build${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+
+passed=0
+failed=0
+check() { # name, then a command: one check
+  local name="$1"; shift
+  if "$@"; then
+    echo "test_bindings: ok: $name"; passed=$((passed + 1))
+  else
+    echo "test_bindings: FAILED: $name"; failed=$((failed + 1))
+  fi
+}
+count_line() { # adds "N passed, M failed" from a log's last such line to the totals
+  local line p f
+  line="$(grep -E '[0-9]+ (passed|failed)' "$1" | tail -n 1)"
+  p="$(echo "$line" | grep -oE '[0-9]+ passed' | grep -oE '[0-9]+' || true)"
+  f="$(echo "$line" | grep -oE '[0-9]+ (failed|errors?)' | awk '{ s += $1 } END { print s + 0 }')"
+  passed=$((passed + ${p:-0}))
+  failed=$((failed + ${f:-0}))
+}
+nonempty() { # files that must exist and be non-empty
+  local ok=0 f
+  for f in "$@"; do
+    if [ -s "$f" ]; then echo "  $f ($(wc -c < "$f") bytes)"; else echo "  missing or empty: $f"; ok=1; fi
+  done
+  return $ok
+}
+
+echo "== react_c bindings against $lib"
+
+# 1. pytest ---------------------------------------------------------------------------------
+echo "== pytest tests/python"
+( cd "$repo" && "$py" -m pytest -q -p no:cacheprovider tests/python ) > "$out/pytest.log" 2>&1
+rc=$?
+tail -n 15 "$out/pytest.log" | grep -vE '^\s*$' | tail -n 8
+count_line "$out/pytest.log"
+if [ $rc -ne 0 ] && ! grep -qE '[0-9]+ failed' "$out/pytest.log"; then
+  echo "test_bindings: pytest exited $rc (see $out/pytest.log)"; failed=$((failed + 1))
+fi
+
+# 2. pip install ------------------------------------------------------------------------------
+echo "== pip install bindings/python (library bundled)"
+pip_check() {
+  rm -rf "$out/pip-src" "$out/pip-site"
+  cp -r "$repo/bindings/python" "$out/pip-src"   # build out of the source tree: no build/ left there
+  "$py" -m pip install -q --disable-pip-version-check --target "$out/pip-site" "$out/pip-src" > "$out/pip.log" 2>&1 ||
+    { tail -n 20 "$out/pip.log"; return 1; }
+  ( cd "$out" && env -u REACT_C_LIBRARY PYTHONPATH="$out/pip-site" "$py" -c '
+import sys, react_c
+assert react_c.library_path.startswith(sys.argv[1]), react_c.library_path
+with react_c.World() as w:
+    w.add_character(); w.step(1 / 60)
+print("  installed react_c", react_c.version_string(), "loads", react_c.library_path)
+' "$out/pip-site" )
+}
+check "pip install ./bindings/python" pip_check
+
+# 3. C# tests -------------------------------------------------------------------------------
+echo "== C# tests (mcs + mono)"
+cp "$lib" "$out/cs/libreact_c.so" 2>/dev/null || cp "$lib" "$out/cs/$libname"
+if mcs -nologo -warnaserror+ -out:"$out/cs/Tests.exe" "$repo/tests/csharp/Tests.cs" \
+     "$repo/bindings/csharp/ReactC.Native.cs" "$repo/bindings/csharp/ReactC.cs" > "$out/cs/build.log" 2>&1; then
+  ( cd "$out/cs" && mono Tests.exe --repo "$repo" --lib "$lib" ) > "$out/cs/tests.log" 2>&1
+  rc=$?
+  grep -E '^(FAIL|SKIP|  note)' "$out/cs/tests.log" | cut -c1-400
+  tail -n 1 "$out/cs/tests.log"
+  count_line "$out/cs/tests.log"
+  if [ $rc -ne 0 ] && ! tail -n 1 "$out/cs/tests.log" | grep -qE '[1-9][0-9]* failed'; then
+    echo "test_bindings: Tests.exe exited $rc (see $out/cs/tests.log)"; failed=$((failed + 1))
+  fi
+else
+  cat "$out/cs/build.log"; echo "test_bindings: FAILED: compiling the C# tests"; failed=$((failed + 1))
+fi
+
+# 4. Unity helpers and sample against the stand-in --------------------------------------------
+echo "== Unity helpers and sample (compile-only UnityEngine stand-in)"
+cp "$out/cs/"lib* "$out/unity/"
+if mcs -nologo -target:library -out:"$out/unity/UnityEngine.dll" "$repo/tests/csharp/UnityStub/UnityEngine.cs" > "$out/unity/build.log" 2>&1 &&
+   mcs -nologo -warnaserror+ -define:UNITY_5_3_OR_NEWER -r:"$out/unity/UnityEngine.dll" -out:"$out/unity/UnityTests.exe" \
+     "$repo/tests/csharp/UnityTests.cs" "$repo"/bindings/csharp/*.cs >> "$out/unity/build.log" 2>&1; then
+  ( cd "$out/unity" && mono UnityTests.exe ) > "$out/unity/tests.log" 2>&1
+  rc=$?
+  grep -E '^FAIL' "$out/unity/tests.log" | cut -c1-400
+  tail -n 1 "$out/unity/tests.log"
+  count_line "$out/unity/tests.log"
+  if [ $rc -ne 0 ] && ! tail -n 1 "$out/unity/tests.log" | grep -qE '[1-9][0-9]* failed'; then
+    echo "test_bindings: UnityTests.exe exited $rc"; failed=$((failed + 1))
+  fi
+else
+  cat "$out/unity/build.log"; echo "test_bindings: FAILED: compiling the Unity helper tests"; failed=$((failed + 1))
+fi
+check "Unity sample compiles (samples/unity/*.cs)" \
+  mcs -nologo -warnaserror+ -target:library -define:UNITY_5_3_OR_NEWER -r:"$out/unity/UnityEngine.dll" \
+    -out:"$out/unity/ReactiveHumanoidSample.dll" "$repo"/bindings/csharp/*.cs "$repo"/samples/unity/*.cs
+
+# 5. samples --------------------------------------------------------------------------------
+echo "== samples"
+py_sample() {
+  ( cd "$out" && MPLBACKEND=Agg "$py" "$repo/samples/python/push_demo.py" "$out/samples/python" ) > "$out/samples/python.log" 2>&1 ||
+    { tail -n 20 "$out/samples/python.log"; return 1; }
+  sed -n 2p "$out/samples/python.log"
+  nonempty "$out/samples/python/push_demo.gif" "$out/samples/python/push_demo_filmstrip.png" \
+           "$out/samples/python/push_demo.bvh" "$out/samples/python/push_demo_timeline.csv"
+}
+check "samples/python/push_demo.py" py_sample
+cs_sample() {
+  mcs -nologo -warnaserror+ -out:"$out/samples/csharp/PushDemo.exe" "$repo/samples/csharp/PushDemo.cs" \
+    "$repo/bindings/csharp/ReactC.Native.cs" "$repo/bindings/csharp/ReactC.cs" || return 1
+  cp "$out/cs/"lib* "$out/samples/csharp/"
+  ( cd "$out/samples/csharp" && mono PushDemo.exe "$out/samples/csharp" ) > "$out/samples/csharp.log" 2>&1 ||
+    { tail -n 20 "$out/samples/csharp.log"; return 1; }
+  grep -E '^events:' "$out/samples/csharp.log" | cut -c1-200
+  nonempty "$out/samples/csharp/push_demo_cs.bvh" "$out/samples/csharp/push_demo_cs_timeline.csv"
+}
+check "samples/csharp/PushDemo.cs" cs_sample
+
+echo "== outputs in $out"
+echo "bindings: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
