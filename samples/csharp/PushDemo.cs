@@ -4,7 +4,7 @@
 //
 //   mcs -out:PushDemo.exe samples/csharp/PushDemo.cs bindings/csharp/ReactC.Native.cs bindings/csharp/ReactC.cs
 //   cp build/libreact_c.so .   # or LD_LIBRARY_PATH=build
-//   mono PushDemo.exe [OUT_DIR] [IMPULSE_NS]        (defaults: out, 40)
+//   mono PushDemo.exe [OUT_DIR] [IMPULSE_NS]        (defaults: out, 25)
 //
 // Writes OUT_DIR/push_demo_cs.bvh and OUT_DIR/push_demo_cs_timeline.csv.
 using System;
@@ -18,8 +18,8 @@ static class PushDemo
     static int Main(string[] args)
     {
         string outDir = args.Length > 0 ? args[0] : "out";
-        float impulse = args.Length > 1 ? float.Parse(args[1], CultureInfo.InvariantCulture) : 40f;
-        const float dt = 1f / 60f, duration = 0.1f, pushAt = 0.3f, seconds = 4f;
+        float impulse = args.Length > 1 ? float.Parse(args[1], CultureInfo.InvariantCulture) : 25f;
+        const float dt = 1f / 60f, duration = 0.1f, pushAt = 0.3f, seconds = 5f;
         var inv = CultureInfo.InvariantCulture;
         Directory.CreateDirectory(outDir);
         Console.WriteLine("react_c " + ReactCLib.VersionString + "; " + ReactCLib.BuildInfo);
