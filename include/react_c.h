@@ -9,8 +9,9 @@
  *  - Handles are value structs (index + generation); the zero handle is null; a destroyed or
  *    stale handle is reported as RC_ERR_INVALID_HANDLE, never dereferenced.
  *  - Def and params structs start with struct_size; get them from rc_default_*() and change the
- *    fields you need. A struct from an older header (smaller struct_size) is accepted: the fields
- *    it lacks take their defaults.
+ *    fields you need. Fields are only ever appended: a struct from an older released header (a
+ *    smaller struct_size) is accepted and the fields it lacks take their defaults (0.1.0 is the
+ *    first release, so today the only smaller size accepted is rc_params' 0.1 core block).
  *  - Threads: calls on one world and its characters must not overlap. Different worlds may be
  *    used from different threads; bit-exact determinism is guaranteed for a world stepped while no
  *    other world is stepping (ODE's constraint shuffling shares one seed per process).
@@ -375,7 +376,8 @@ RC_API int32_t rc_characters_get_poses(const rc_character_id* characters, rc_pos
 RC_API int32_t rc_character_get_body_transforms(rc_character_id character,
                                                 rc_transform* out_transforms, int32_t capacity,
                                                 int32_t* out_count);
-/// Each body's collision box: half extents (m) in its own frame. Same size query as above.
+/// Each body's collision box: half extents (m) in its own frame, 3 floats per body. capacity
+/// counts bodies (the buffer holds 3 * capacity floats). Same size query as above.
 RC_API int32_t rc_character_get_body_sizes(rc_character_id character, float* out_half_extents,
                                            int32_t capacity, int32_t* out_count);
 /// Each body's mass (kg). Same size query as above.

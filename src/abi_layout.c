@@ -58,6 +58,12 @@ static const field k_fields[] = {
     F(rc_character_state, assist), F(rc_character_state, root_offset), F(rc_character_state, root_yaw_offset),
     F(rc_character_state, assist_impulse), F(rc_character_state, legs_touching), F(rc_character_state, last_step_length),
     F(rc_event, type), F(rc_event, value), F(rc_event, time), F(rc_event, position), F(rc_event, pad_),
+    F(rc_contact_def, struct_size), F(rc_contact_def, height_on), F(rc_contact_def, height_off),
+    F(rc_contact_def, speed_on), F(rc_contact_def, speed_off), F(rc_contact_def, min_frames),
+    F(rc_motion_load_def, struct_size), F(rc_motion_load_def, scale), F(rc_motion_load_def, first_frame),
+    F(rc_motion_load_def, contact),
+    F(rc_retarget_error, joint_error), F(rc_retarget_error, mean_error), F(rc_retarget_error, max_error),
+    F(rc_retarget_error, worst_joint),
 };
 
 static const struct { const char* s; int32_t size; } k_sizes[] = {
@@ -67,6 +73,8 @@ static const struct { const char* s; int32_t size; } k_sizes[] = {
     {"rc_proportions", sizeof(rc_proportions)}, {"rc_params", sizeof(rc_params)},
     {"rc_character_def", sizeof(rc_character_def)}, {"rc_assist", sizeof(rc_assist)},
     {"rc_character_state", sizeof(rc_character_state)}, {"rc_event", sizeof(rc_event)},
+    {"rc_contact_def", sizeof(rc_contact_def)}, {"rc_motion_load_def", sizeof(rc_motion_load_def)},
+    {"rc_retarget_error", sizeof(rc_retarget_error)},
 };
 
 RC_API int32_t rc_struct_size(const char* struct_name)

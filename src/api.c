@@ -225,8 +225,8 @@ RC_API rc_params rc_default_params(void)
     p.lift_hip = 0.6f;
     p.lift_knee = 1.0f;
     p.place_time = 0.5f;
-    p.foot_force_rate = 4000.0f;
-    p.foot_force_max = 400.0f;
+    p.foot_force_rate = 1000.0f;
+    p.foot_force_max = 80.0f;
     p.head_force_gain = 300.0f;
     p.head_force_max = 150.0f;
     p.pin_force_max = 600.0f;

@@ -12,9 +12,19 @@ static void test_fall_onto_standing_character(void)
     float f[3] = {0, 0, 1200.0f}; /* A is pushed hard toward B */
     CHECK_OK(rc_character_apply_force(a, RC_BODY_CHEST, f, NULL, RC_SPACE_WORLD, 0.1f));
     int b_reacted_at = -1;
+    float closest = 1e9f; /* torso to torso, over the whole scene */
     for (int frame = 0; frame < 120; ++frame) {
         CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
         if (b_reacted_at < 0 && scene_state(b).phase != RC_PHASE_KINEMATIC) b_reacted_at = frame;
+        rc_transform ta[RC_BODY_COUNT], tb[RC_BODY_COUNT];
+        CHECK_OK(rc_character_get_body_transforms(a, ta, RC_BODY_COUNT, &n));
+        CHECK_OK(rc_character_get_body_transforms(b, tb, RC_BODY_COUNT, &n));
+        for (int i = RC_BODY_PELVIS; i <= RC_BODY_HEAD; ++i)
+            for (int k = RC_BODY_PELVIS; k <= RC_BODY_HEAD; ++k) {
+                float d[3];
+                glm_vec3_sub(ta[i].position, tb[k].position, d);
+                closest = fminf(closest, glm_vec3_norm(d));
+            }
     }
     CHECK_MSG(b_reacted_at >= 0, "B never left KINEMATIC although A fell into it");
     CHECK_OK(rc_character_get_body_transforms(b, b1, RC_BODY_COUNT, &n));
@@ -27,8 +37,11 @@ static void test_fall_onto_standing_character(void)
     }
     printf("B reacted at frame %d, its bodies moved up to %.3f m\n", b_reacted_at, (double)moved);
     CHECK(moved > 0.05f);
-    /* A did not pass through B: A's head stays on its side of B's chest plane */
-    CHECK(a1[RC_BODY_HEAD].position[2] < b1[RC_BODY_CHEST].position[2] + 0.05f);
+    /* the trunks never passed into each other: trunk boxes are at least ~0.16 m deep, so two
+     * centres closer than that would overlap (measured closest distance printed) */
+    printf("closest trunk-to-trunk centre distance: %.3f m\n", (double)closest);
+    CHECK(closest > 0.15f);
+    (void)a1;
     CHECK_OK(rc_world_destroy(w));
 }
 

@@ -4,6 +4,9 @@
  *
  *   rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both]
  *           [--json FILE] [--txt FILE] [--shared DIR]
+ *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P]
+ *           one case, every frame's body transforms, COM and foot target as CSV (for the
+ *           filmstrips of scripts/render_trace.py)
  *
  * Adding cases: append to build_suite() below (rc_scn_make / rc_scn_successive / ...). */
 #include <stdio.h>
@@ -116,6 +119,72 @@ static void write_tables(FILE* f, const suite* s, const rc_scn_result* res, int 
     }
 }
 
+typedef struct trace_ctx {
+    FILE* f;
+    float ext[3 * RC_BODY_COUNT];
+    int header;
+} trace_ctx;
+
+static void trace_frame(void* user, double t, rc_character_id c, const rc_character_state* st)
+{
+    trace_ctx* tc = user;
+    rc_transform tr[RC_BODY_COUNT];
+    int32_t n;
+    if (!tc->header) {
+        rc_character_get_body_sizes(c, tc->ext, RC_BODY_COUNT, &n);
+        fprintf(tc->f, "t,phase,step_phase,leg,steps,com_x,com_y,com_z,target_x,target_z,tilt,heading");
+        for (int i = 0; i < RC_BODY_COUNT; ++i)
+            fprintf(tc->f, ",%s_px,%s_py,%s_pz,%s_qx,%s_qy,%s_qz,%s_qw,%s_hx,%s_hy,%s_hz", rc_body_name(i), rc_body_name(i),
+                    rc_body_name(i), rc_body_name(i), rc_body_name(i), rc_body_name(i), rc_body_name(i), rc_body_name(i),
+                    rc_body_name(i), rc_body_name(i));
+        fprintf(tc->f, "\n");
+        tc->header = 1;
+    }
+    rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
+    fprintf(tc->f, "%.4f,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f", t, (int)st->phase, (int)st->step_phase,
+            (int)st->stepping_leg, (int)st->step_count, (double)st->com[0], (double)st->com[1], (double)st->com[2],
+            (double)st->foot_target[0], (double)st->foot_target[2], (double)st->tilt, (double)st->heading);
+    for (int i = 0; i < RC_BODY_COUNT; ++i)
+        fprintf(tc->f, ",%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f", (double)tr[i].position[0],
+                (double)tr[i].position[1], (double)tr[i].position[2], (double)tr[i].rotation[0], (double)tr[i].rotation[1],
+                (double)tr[i].rotation[2], (double)tr[i].rotation[3], (double)tc->ext[3 * i], (double)tc->ext[3 * i + 1],
+                (double)tc->ext[3 * i + 2]);
+    fprintf(tc->f, "\n");
+}
+
+static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
+{
+    /* --trace MOTION PART DIR IMPULSE [ONSET] --out FILE [--placement P] */
+    if (i + 4 >= argc) return 2;
+    const char* motion = argv[i + 1];
+    rc_scn_motion m = !strcmp(motion, "walk") ? RC_SCN_WALK : !strcmp(motion, "run") ? RC_SCN_RUN : RC_SCN_STAND;
+    const char* part = argv[i + 2];
+    float dir = (float)atof(argv[i + 3]), imp = (float)atof(argv[i + 4]);
+    int onset = m == RC_SCN_STAND ? RC_ONSET_NONE : RC_ONSET_MID_STANCE;
+    const char* out = "trace.csv";
+    int placement = RC_PLACEMENT_PAPER;
+    for (int k = i + 5; k < argc; ++k) {
+        if (!strcmp(argv[k], "--out") && k + 1 < argc) out = argv[++k];
+        else if (!strcmp(argv[k], "--placement") && k + 1 < argc)
+            placement = !strcmp(argv[++k], "capture_point") ? RC_PLACEMENT_CAPTURE_POINT : RC_PLACEMENT_PAPER;
+        else if (!strcmp(argv[k], "--shared") && k + 1 < argc) env->shared_dir = argv[++k];
+        else onset = atoi(argv[k]);
+    }
+    rc_scn_case sc;
+    if (!strcmp(motion, "successive")) sc = rc_scn_successive(placement);
+    else if (!strcmp(motion, "sustained")) sc = rc_scn_sustained(placement);
+    else sc = rc_scn_make(m, part, dir, imp, onset, placement);
+    trace_ctx tc = {0};
+    tc.f = fopen(out, "w");
+    if (!tc.f) return 1;
+    rc_scn_result r;
+    int32_t e = rc_scn_run(env, &sc, &r, trace_frame, &tc);
+    fclose(tc.f);
+    rc_scn_write_json(stdout, &sc, &r);
+    printf("\n");
+    return e == RC_OK ? 0 : 1;
+}
+
 int main(int argc, char** argv)
 {
     const char* which = "default";
@@ -123,6 +192,10 @@ int main(int argc, char** argv)
     const char* txt_path = NULL;
     const char* placement = "both";
     rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f};
+    for (int i = 1; i < argc; ++i)
+        if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
+    for (int i = 1; i < argc; ++i)
+        if (!strcmp(argv[i], "--trace")) return run_trace(argc, argv, i, &env);
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--suite") && i + 1 < argc) which = argv[++i];
         else if (!strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];

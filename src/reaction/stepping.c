@@ -172,6 +172,20 @@ static void plan_target(rc_character* c, int leg)
     c->state.foot_target[1] = ground_y(c);
 }
 
+/* Double support holds the stance the feet were planted in: the ankle (and knee) angles at
+ * that moment. The pre-force ankles would stand the shins up straight again, which a wider
+ * stance cannot do without pushing the body around. */
+static void take_settle(rc_character* c)
+{
+    for (int leg = 0; leg < 2; ++leg) {
+        float a[2], r[2];
+        rc_character_joint_angles(c, k_ankle[leg], a, r);
+        c->step.settle_ankle[leg][0] = a[0], c->step.settle_ankle[leg][1] = a[1];
+        rc_character_joint_angles(c, k_knee[leg], a, r);
+        c->step.settle_knee[leg] = a[0];
+    }
+}
+
 static void begin_step(rc_character* c, int leg)
 {
     rc_step_state* s = &c->step;
@@ -217,6 +231,11 @@ void rc_stepping_begin(rc_character* c)
         }
     }
     s->first = 1;
+    take_settle(c);
+    for (int leg = 0; leg < 2; ++leg) { /* before any step: the pre-force stance */
+        memcpy(s->settle_ankle[leg], s->pre_hold[k_ankle[leg]], sizeof s->settle_ankle[leg]);
+        s->settle_knee[leg] = s->pre_hold[k_knee[leg]][0];
+    }
 }
 
 void rc_stepping_new_force(rc_character* c, const float force[3])
@@ -260,18 +279,37 @@ void rc_stepping_apply(rc_character* c, float h)
         /* 4.3: the support leg is extended (knee nearly straight) and carries the pelvis. */
         stance_hip(c, leg);
         if (stepping) c->hold[k_knee[leg]][0] = fminf(s->pre_hold[k_knee[leg]][0], 0.05f);
-        /* a foot on the ground keeps the ankle of the pre-force posture: its torque is what
-         * holds the body over the feet (ankle strategy); a foot in the air is kept flat */
-        if (!on_ground(c, leg)) flat_ankle(c, leg);
+        /* In double support the ankles keep the pre-force posture: their torque holds the body
+         * over the feet (ankle strategy) and absorbs small pushes without a step. While a leg
+         * steps, the support ankle only keeps its foot flat (4.3): the body pivots over it like
+         * an inverted pendulum toward the step, which brings the swing foot down to the ground. */
+        if (stepping || !on_ground(c, leg)) {
+            flat_ankle(c, leg);
+        } else {
+            memcpy(c->hold[k_ankle[leg]], s->settle_ankle[leg], sizeof c->hold[k_ankle[leg]]);
+            c->hold[k_knee[leg]][0] = fminf(s->settle_knee[leg], 0.5f);
+        }
     }
     if (stepping) {
         int leg = s->leg;
         if (c->state.step_phase == RC_STEP_LIFT) {
-            /* 4.3: hip and knee to a lifted posture; the hip's flexion is taken against the
-             * upright pelvis so the thigh comes up in the world, not with a leaning trunk. */
-            c->hold[k_hip[leg]][0] = -p->lift_hip;
-            c->hold[k_hip[leg]][1] = s->pre_hold[k_hip[leg]][1];
-            c->hold[k_knee[leg]][0] = p->lift_knee;
+            /* 4.3: hip and knee to a lifted posture. The paper's posture flexes the hip and the
+             * knee; here the lifted foot is also moved a third of the way toward the target, so
+             * that a step backward or sideways does not first swing the foot forward. */
+            float foot[3], goal[3];
+            rc_body_pos(c, k_foot[leg], foot);
+            const float hs = c->def.height / 1.75f;
+            const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
+            float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2];
+            float hh = rc_character_heading(c);
+            float px = s->lift_from[0] + 0.33f * (s->target[0] - s->lift_from[0]);
+            float pz = s->lift_from[2] + 0.33f * (s->target[2] - s->lift_from[2]);
+            goal[0] = px - fwd * sinf(hh);
+            goal[1] = ground_y(c) + c->desc.dims.ankle_height + 0.1f * hs * p->lift_knee;
+            goal[2] = pz - fwd * cosf(hh);
+            swing_leg_ik(c, leg, goal);
+            /* the knee bends at least as the paper's lifted posture asks */
+            c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], 0.5f * p->lift_knee);
         } else {
             /* 4.4: the foot travels to the target, coming down as it arrives. */
             float foot[3], goal[3];
@@ -289,6 +327,22 @@ void rc_stepping_apply(rc_character* c, float h)
             goal[1] = ground_y(c) + c->desc.dims.ankle_height + clearance;
             goal[2] = s->target[2] - fwd * cosf(hh);
             swing_leg_ik(c, leg, goal);
+            /* With a straight support leg the swing foot reaches the ground only right under
+             * the hip; a step of length d needs the hip lower by about h - sqrt(L^2 - d^2). The
+             * support knee yields that much (a knee bend t lowers the hip by ~L t^2 / 4). */
+            {
+                float hip[3];
+                hip_world(c, leg, hip);
+                float L = 0.98f * (c->desc.dims.thigh + c->desc.dims.shin);
+                float dxz = dist_xz(hip, goal);
+                float reach_y = dxz < L ? sqrtf(L * L - dxz * dxz) : 0.0f;
+                float drop = (hip[1] - (goal[1] - 0.01f)) - reach_y;
+                if (drop > 0) {
+                    int st = 1 - leg;
+                    float bend = fminf(0.8f, 2.0f * sqrtf(drop / L));
+                    c->hold[k_knee[st]][0] = fmaxf(c->hold[k_knee[st]][0], bend);
+                }
+            }
             /* the gradually increasing guide force toward the target */
             s->guide = fminf(s->guide + p->foot_force_rate * scale * h, p->foot_force_max * scale);
             float dir[3] = {s->target[0] - foot[0], 0.0f, s->target[2] - foot[2]};
@@ -367,6 +421,7 @@ static void plant(rc_character* c)
     float len = dist_xz(s->pin[leg], s->lift_from);
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
+    take_settle(c);
     c->step_lengths_sum += len;
     c->state.last_step_length = len;
     s->last_leg = leg;
@@ -493,10 +548,8 @@ void rc_stepping_post(rc_character* c, float h)
     case RC_STEP_LIFT: {
         int leg = s->leg;
         if (!down[leg] || foot_height(c, leg) > 0.01f) s->lifted = 1;
-        float a[2], r[2], k[2];
-        rc_character_joint_angles(c, k_hip[leg], a, r);
-        rc_character_joint_angles(c, k_knee[leg], k, r);
-        int reached = fabsf(a[0] + p->lift_hip) < 0.1f && fabsf(k[0] - p->lift_knee) < 0.15f;
+        /* the lift ends on time, or when the foot is up (hip and knee at their targets) */
+        int reached = s->lifted && foot_height(c, leg) > 0.06f * c->def.height / 1.75f;
         if (!s->recovering) plan_target(c, leg); /* the target tracks the COM while the foot lifts */
         if (c->step_time >= p->lift_time || reached) {
             c->state.step_phase = RC_STEP_PLACE;
