@@ -156,7 +156,9 @@ RC_API int32_t rc_motion_sample_joints(rc_motion_id motion, double t, int32_t lo
 typedef struct rc_retarget_error {
     float joint_error[RC_JOINT_COUNT]; ///< angle between the joint's source rotation (relative to the
                                        ///  retargeted parent) and its projection onto the joint's DOF
-                                       ///  clamped to Table 1 limits
+                                       ///  clamped to Table 1 limits. Knees and elbows: against the
+                                       ///  source's lower bone relative to its upper bone (the turn of
+                                       ///  the limb's plane is in the hip's / shoulder's error)
     float mean_error;                  ///< mean of joint_error
     float max_error;                   ///< largest joint_error
     int32_t worst_joint;               ///< RC_JOINT_* with max_error
@@ -164,8 +166,11 @@ typedef struct rc_retarget_error {
 
 /// Samples the motion at time t (s) and retargets it to the ragdoll: root_position = the pelvis body
 /// origin, root_rotation = the pelvis's world rotation, and per joint the child-relative-to-parent
-/// rotation, projected onto its 1 or 2 DOF and clamped to Table 1. The ragdoll is the one set by
-/// rc_motion_set_target (default: fitted to the source). foot_contact comes from the contact flags
+/// rotation, projected onto its 1 or 2 DOF and clamped to Table 1. The limbs are aimed by their
+/// ends: a knee (elbow) takes the source's bend, and the hip (shoulder) points the hip-to-ankle
+/// (shoulder-to-wrist) line along the source's, so the feet and hands land where the source's do
+/// (up to the difference in bone lengths) although the 2-DOF joints have no twist. The ragdoll is
+/// the one set by rc_motion_set_target (default: fitted to the source). foot_contact comes from the contact flags
 /// of the nearest frame. Nullable: out_error. RC_ERR_WRONG_STATE if the mapping is incomplete.
 RC_API int32_t rc_motion_sample_pose(rc_motion_id motion, double t, int32_t loop, rc_pose* out_pose,
                                      rc_retarget_error* out_error);

@@ -10,6 +10,7 @@
 #include "motion/contacts.h"
 
 #define RAD2DEG 57.29577951308232
+#define PI_F 3.14159265358979f
 #define SLOT_OK(map, s) ((map)->joint[s] >= 0)
 
 static float len3(const float v[3]) { return sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
@@ -222,14 +223,6 @@ static void mat_to_quat(float m[3][3], float q[4])
     rc_quat_normalize_checked(q);
 }
 
-static void quat_to_mat(const float q[4], float m[3][3])
-{
-    float x = q[0], y = q[1], z = q[2], w = q[3];
-    m[0][0] = 1 - 2 * (y * y + z * z), m[0][1] = 2 * (x * y - z * w), m[0][2] = 2 * (x * z + y * w);
-    m[1][0] = 2 * (x * y + z * w), m[1][1] = 1 - 2 * (x * x + z * z), m[1][2] = 2 * (y * z - x * w);
-    m[2][0] = 2 * (x * z - y * w), m[2][1] = 2 * (y * z + x * w), m[2][2] = 1 - 2 * (x * x + y * y);
-}
-
 /* Orthonormal frame with columns (p, s, p x s), s from axis made perpendicular to p. */
 static void frame_of(const float p[3], const float axis[3], float f[3][3])
 {
@@ -277,26 +270,52 @@ static int foot_from_stance(const rc_clip* clip, const rc_skeleton_map* m, int s
     float(*wp)[3] = (float(*)[3])malloc((size_t)n * sizeof *wp);
     int used = 0;
     float acc_f[3] = {0, 0, 0}, acc_u[3] = {0, 0, 0};
+    /* Only frames where the character stands: the hips at least 60% of the leg above the ankle.
+     * A contact flag alone also marks a foot lying still on the ground after a fall (a recorded
+     * ragdoll), which is not flat. */
+    const int32_t hip = m->joint[side == 0 ? RC_BODY_L_THIGH : RC_BODY_R_THIGH];
+    const int32_t knee = m->joint[side == 0 ? RC_BODY_L_SHIN : RC_BODY_R_SHIN];
+    float(*fa)[3] = NULL, (*fu)[3] = NULL;
+    int32_t cap = 0;
     if (q && p && wq && wp) {
+        rc_clip_bind_positions(clip, wp);
+        const float leg = dist(wp[hip], wp[knee]) + dist(wp[knee], wp[foot]);
         int32_t first = rc_clip_has_reference_frame(clip) ? 1 : 0;
         int32_t stride = clip->frame_count / 2000 + 1; /* a bounded cost on long clips */
-        for (int32_t f = first; f < clip->frame_count; f += stride) {
+        cap = (clip->frame_count - first) / stride + 1;
+        fa = (float(*)[3])malloc((size_t)cap * sizeof *fa);
+        fu = (float(*)[3])malloc((size_t)cap * sizeof *fu);
+        for (int32_t f = first; fa && fu && f < clip->frame_count && used < cap; f += stride) {
             if (clip->contacts[2 * f + side] != RC_CONTACT_ON) continue;
             const float* row = clip->data + (size_t)f * (size_t)clip->channel_count;
             for (int32_t j = 0; j < n; ++j) rc_clip_joint_local(clip, row, j, q[j], p[j]);
             rc_clip_fk(clip, (const float(*)[4])q, (const float(*)[3])p, wq, wp);
-            float w[3], inv[4], h[3], upv[3] = {0, 1, 0}, a[3], b[3];
+            if (wp[hip][1] - wp[foot][1] < 0.6f * leg) continue;
+            float w[3], inv[4], h[3], upv[3] = {0, 1, 0};
             rc_qrot(wq[foot], seg, w);
             h[0] = w[0], h[1] = 0.0f, h[2] = w[2];
             if (!norm3(h)) continue;
             rc_qconj(wq[foot], inv);
-            rc_qrot(inv, h, a);   /* the flat forward direction, in the foot's bind frame */
-            rc_qrot(inv, upv, b); /* and the world's up */
-            for (int k = 0; k < 3; ++k) acc_f[k] += a[k], acc_u[k] += b[k];
+            rc_qrot(inv, h, fa[used]);   /* the flat forward direction, in the foot's bind frame */
+            rc_qrot(inv, upv, fu[used]); /* and the world's up */
+            for (int k = 0; k < 3; ++k) acc_f[k] += fa[used][k], acc_u[k] += fu[used][k];
             used++;
         }
     }
-    free(q), free(p), free(wq), free(wp);
+    /* Then again without the outliers (a foot on its edge or toes): frames whose up is more than
+     * 25 deg from the mean. */
+    if (used >= 3 && norm3(acc_u) && norm3(acc_f)) {
+        float mu[3] = {acc_u[0], acc_u[1], acc_u[2]};
+        int kept = 0;
+        memset(acc_f, 0, sizeof acc_f), memset(acc_u, 0, sizeof acc_u);
+        for (int i = 0; i < used; ++i) {
+            if (dot3(fu[i], mu) < 0.906f) continue;
+            for (int k = 0; k < 3; ++k) acc_f[k] += fa[i][k], acc_u[k] += fu[i][k];
+            kept++;
+        }
+        used = kept;
+    }
+    free(q), free(p), free(wq), free(wp), free(fa), free(fu);
     if (used < 3 || !norm3(acc_f) || !norm3(acc_u)) return 0;
     /* corr maps the ragdoll foot frame (forward +Z, up +Y) to (acc_f, acc_u). */
     float fr[3][3], fs[3][3], mm[3][3];
@@ -308,6 +327,11 @@ static int foot_from_stance(const rc_clip* clip, const rc_skeleton_map* m, int s
     mat_to_quat(mm, corr);
     return 1;
 }
+
+/* The limbs: root joint (2 DOF), its body, then the middle hinge drives body upper + 1. */
+static const struct { int32_t joint, upper; } k_limbs[4] = {
+    {RC_JOINT_L_HIP, RC_BODY_L_THIGH}, {RC_JOINT_R_HIP, RC_BODY_R_THIGH},
+    {RC_JOINT_L_SHOULDER, RC_BODY_L_UPPER_ARM}, {RC_JOINT_R_SHOULDER, RC_BODY_R_UPPER_ARM}};
 
 void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float target_height,
                          const rc_proportions* target, rc_retarget* rt)
@@ -382,6 +406,36 @@ void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float ta
             for (int k = 0; k < 3; ++k) ps[k] = pr[0] * left[k] + pr[1] * up[k] + pr[2] * fwd[k];
         correction(pr, ps, (const float(*)[3])axes, rt->corr[b]);
     }
+    /* The limbs placed by their ends (see rc_retarget). The solver assumes the built-in axes: the
+     * root joint about +X then +-Z, the middle hinge about +-X, the bones along -Y. */
+    for (int l = 0; l < 4; ++l) {
+        const rc_joint_desc* jr = &rt->desc.joints[k_limbs[l].joint];
+        const rc_joint_desc* jm = &rt->desc.joints[k_limbs[l].joint + 1];
+        int32_t su = J[k_limbs[l].upper], sm = J[k_limbs[l].upper + 1], se;
+        if (l < 2) {
+            se = J[k_limbs[l].upper + 2];
+        } else {
+            se = J[l == 2 ? RC_SLOT_L_HAND : RC_SLOT_R_HAND];
+            if (se < 0 || se == sm || !rc_skeleton_is_descendant(clip, se, sm)) se = -1;
+        }
+        rt->limb_end[l] = se;
+        if (se < 0) continue;
+        float a = dist(g.wp[sm], g.wp[su]), c = dist(g.wp[se], g.wp[sm]);
+        int axes_ok = jr->dof == 2 && jm->dof == 1 && jr->axis1[0] == 1.0f && jr->axis1[1] == 0.0f && jr->axis1[2] == 0.0f &&
+                      jr->axis2[0] == 0.0f && jr->axis2[1] == 0.0f && fabsf(jr->axis2[2]) == 1.0f && fabsf(jm->axis1[0]) == 1.0f &&
+                      jm->axis1[1] == 0.0f && jm->axis1[2] == 0.0f;
+        if (!(a > 1e-4f && c > 1e-4f) || !axes_ok) continue;
+        rt->limb_src_len[l][0] = a, rt->limb_src_len[l][1] = c;
+        if (l < 2) {
+            rt->limb_len[l][0] = rt->dims.thigh, rt->limb_len[l][1] = rt->dims.shin;
+        } else {
+            /* The ragdoll's forearm runs to the finger tips: its wrist is the point that divides
+             * the arm as the source's wrist does, so the elbow and the wrist line up with the
+             * source's where the joints allow. */
+            rt->limb_len[l][0] = rt->dims.upper_arm, rt->limb_len[l][1] = rt->dims.upper_arm * c / a;
+        }
+        rt->limb_ok[l] = 1;
+    }
     free(g.wp);
     rt->ready = 1;
 }
@@ -389,6 +443,118 @@ void rc_retarget_prepare(const rc_clip* clip, const rc_skeleton_map* m, float ta
 /* ---------------------------------------------------------------------------------------------
  * Source -> ragdoll
  * ------------------------------------------------------------------------------------------- */
+
+static float wrap_pi(float a)
+{
+    while (a > PI_F) a -= 2.0f * PI_F;
+    while (a <= -PI_F) a += 2.0f * PI_F;
+    return a;
+}
+
+static float excess(float a, float lo, float hi) { return a < lo ? lo - a : (a > hi ? a - hi : 0.0f); }
+
+static int limb_of_joint(const rc_retarget* rt, int32_t j)
+{
+    for (int l = 0; l < 4; ++l)
+        if (k_limbs[l].joint == j) return rt->limb_ok[l] ? l : -1;
+    return -1;
+}
+
+/* The limb's bone vector from its root joint to its end in the root body's bind frame, for a
+ * middle hinge angle k: (0, -len0, 0) + R(hinge axis, k) (0, -len1, 0). */
+static void limb_vector(const rc_joint_desc* jm, const float len[2], float k, float u[3])
+{
+    float qk[4], down[3] = {0.0f, -len[1], 0.0f}, s[3];
+    rc_quat_axis_angle(jm->axis1, k, qk);
+    rc_qrot(qk, down, s);
+    u[0] = s[0], u[1] = s[1] - len[0], u[2] = s[2];
+}
+
+/* Places limb l: the middle hinge takes the source's bend (the angle between its two bones), and
+ * the root joint's two angles turn the limb's root-to-end vector onto the source's root-to-end
+ * direction. That is exact (no twist is needed to aim a vector with X then Z): R_x(t1) R_z(b) u =
+ * v gives sin b = -v_x / u_y (u_x = 0), then t1 from the angles in the y-z plane. Of the two
+ * solutions (b, pi - b) the one within Table 1 (or nearest to it) is used. Writes both joints,
+ * their errors and the bodies' projected world rotations; returns 0 (nothing written) for
+ * degenerate input, leaving the limb to the plain projection. */
+static int limb_place(const rc_skeleton_map* m, const rc_retarget* rt, int l, const float (*wp)[3], float P[RC_BODY_COUNT][4],
+                      float R[RC_BODY_COUNT][4], rc_pose* out, float err[RC_JOINT_COUNT])
+{
+    const int32_t jr_i = k_limbs[l].joint, up = k_limbs[l].upper, p = rc_body_parents[up];
+    const rc_joint_desc* jr = &rt->desc.joints[jr_i];
+    const rc_joint_desc* jm = &rt->desc.joints[jr_i + 1];
+    const int32_t su = m->joint[up], sm = m->joint[up + 1], se = rt->limb_end[l];
+    float d1[3], d2[3], dir[3], cr[3];
+    sub3(wp[sm], wp[su], d1);
+    sub3(wp[se], wp[sm], d2);
+    sub3(wp[se], wp[su], dir);
+    if (!norm3(d1) || !norm3(d2) || !norm3(dir)) return 0;
+    cross3(d1, d2, cr);
+    /* The bend, signed about the hinge axis as the source's upper bone carries it (a knee
+     * bent the wrong way is over-extended: the stop holds it straight). */
+    float hinge[3];
+    rc_qrot(R[up], jm->axis1, hinge);
+    float k = atan2f(len3(cr), dot3(d1, d2));
+    if (dot3(cr, hinge) < 0.0f) k = -k;
+    if (k < jm->lo[0]) k = jm->lo[0];
+    if (k > jm->hi[0]) k = jm->hi[0];
+    float u[3], v[3], inv[4];
+    limb_vector(jm, rt->limb_len[l], k, u);
+    if (!(fabsf(u[1]) > 1e-6f)) return 0;
+    rc_qconj(P[p], inv);
+    rc_qrot(inv, dir, v);
+    float d = len3(u);
+    for (int i = 0; i < 3; ++i) v[i] *= d;
+    float sb = -v[0] / u[1];
+    if (sb > 1.0f) sb = 1.0f;
+    if (sb < -1.0f) sb = -1.0f;
+    const float sigma = jr->axis2[2];
+    float best_t1 = 0.0f, best_t2 = 0.0f, best_x = 1e30f, best_n = 1e30f;
+    float qsrc[4], t1g, t2g;
+    rc_qmul(inv, R[up], qsrc);
+    rc_joint_decompose(qsrc, jr->axis1, jr->axis2, &t1g, &t2g);
+    for (int branch = 0; branch < 2; ++branch) {
+        float b = branch == 0 ? asinf(sb) : wrap_pi(PI_F - asinf(sb));
+        float wy = u[1] * cosf(b), wz = u[2];
+        float t1 = (fabsf(v[1]) + fabsf(v[2]) > 1e-7f && fabsf(wy) + fabsf(wz) > 1e-7f) ? wrap_pi(atan2f(v[2], v[1]) - atan2f(wz, wy))
+                                                                                        : 0.0f;
+        float t2 = wrap_pi(sigma * b);
+        float x = excess(t1, jr->lo[0], jr->hi[0]) + excess(t2, jr->lo[1], jr->hi[1]);
+        float n = fabsf(t1) + fabsf(t2);
+        if (x < best_x - 1e-6f || (fabsf(x - best_x) <= 1e-6f && n < best_n)) best_x = x, best_n = n, best_t1 = t1, best_t2 = t2;
+    }
+    /* Near the first axis (an arm straight out sideways) the first angle only twists the limb
+     * about its own line and is not fixed by the direction: there it comes from the plain
+     * projection of the source rotation, and the second angle is solved again for it. */
+    float rho = sqrtf(v[1] * v[1] + v[2] * v[2]) / d;
+    float wdir = rho >= 0.25f ? 1.0f : (rho <= 0.05f ? 0.0f : (rho - 0.05f) / 0.2f);
+    if (wdir < 1.0f) {
+        wdir = wdir * wdir * (3.0f - 2.0f * wdir);
+        best_t1 = wrap_pi(t1g + wdir * wrap_pi(best_t1 - t1g));
+        float qx[4], vv[3];
+        rc_quat_axis_angle(jr->axis1, -best_t1, qx);
+        rc_qrot(qx, v, vv); /* R_z(b) u should be vv: the angle from u to vv in the x-y plane */
+        best_t2 = wrap_pi(sigma * (atan2f(vv[1], vv[0]) - atan2f(u[1], u[0])));
+    }
+    if (best_t1 < jr->lo[0]) best_t1 = jr->lo[0];
+    if (best_t1 > jr->hi[0]) best_t1 = jr->hi[0];
+    if (best_t2 < jr->lo[1]) best_t2 = jr->lo[1];
+    if (best_t2 > jr->hi[1]) best_t2 = jr->hi[1];
+    float proj[4], q[4], pk[4];
+    rc_joint_compose(jr->axis1, jr->axis2, best_t1, best_t2, proj);
+    err[jr_i] = rc_quat_angle_between(proj, qsrc);
+    memcpy(out->joint_rotations[jr_i], proj, sizeof proj);
+    rc_qmul(P[p], proj, P[up]);
+    rc_joint_compose(jm->axis1, NULL, k, 0.0f, pk);
+    /* The hinge's own error: against the source's lower bone relative to its upper bone (the
+     * turn of the limb's plane that the root joint made is in the root joint's error). */
+    rc_qconj(R[up], inv);
+    rc_qmul(inv, R[up + 1], q);
+    err[jr_i + 1] = rc_quat_angle_between(pk, q);
+    memcpy(out->joint_rotations[jr_i + 1], pk, sizeof pk);
+    rc_qmul(P[up], pk, P[up + 1]);
+    return 1;
+}
 
 void rc_retarget_to_pose(const rc_clip* clip, const rc_skeleton_map* m, const rc_retarget* rt,
                          const float (*wq)[4], const float (*wp)[3], rc_pose* out, float err[RC_JOINT_COUNT])
@@ -413,6 +579,11 @@ void rc_retarget_to_pose(const rc_clip* clip, const rc_skeleton_map* m, const rc
         float inv[4], q[4], t1, t2, proj[4];
         rc_qconj(P[p], inv);
         rc_qmul(inv, R[c], q);
+        int l = limb_of_joint(rt, j);
+        if (l >= 0 && limb_place(m, rt, l, wp, P, R, out, err)) {
+            j++; /* the middle hinge is placed too */
+            continue;
+        }
         const float* a2 = jd->dof == 2 ? jd->axis2 : NULL;
         rc_joint_decompose(q, jd->axis1, a2, &t1, &t2);
         if (t1 < jd->lo[0]) t1 = jd->lo[0];
@@ -443,6 +614,26 @@ void rc_retarget_from_pose(const rc_clip* clip, const rc_skeleton_map* m, const 
         memcpy(q, pose->joint_rotations[j], sizeof q);
         if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
         rc_qmul(R[rc_body_parents[j + 1]], q, R[j + 1]);
+    }
+    /* The limbs placed by their ends: the source's bones differ in length from the ragdoll's (and
+     * between its sides), so with the same joint rotations its end would land elsewhere. The
+     * source limb is turned as a whole (its bend kept) to point its end along the ragdoll's: then
+     * rc_retarget_to_pose gives back the same hinge angle and the same root joint angles. */
+    for (int l = 0; l < 4; ++l) {
+        if (!rt->limb_ok[l]) continue;
+        const int32_t up = k_limbs[l].upper;
+        float a[3], b[3], rag[3], src[3], dq[4];
+        const float r0[3] = {0.0f, -rt->limb_len[l][0], 0.0f}, r1[3] = {0.0f, -rt->limb_len[l][1], 0.0f};
+        const float s0[3] = {0.0f, -rt->limb_src_len[l][0], 0.0f}, s1[3] = {0.0f, -rt->limb_src_len[l][1], 0.0f};
+        rc_qrot(R[up], r0, a), rc_qrot(R[up + 1], r1, b);
+        for (int k = 0; k < 3; ++k) rag[k] = a[k] + b[k];
+        rc_qrot(R[up], s0, a), rc_qrot(R[up + 1], s1, b);
+        for (int k = 0; k < 3; ++k) src[k] = a[k] + b[k];
+        cross3(src, rag, dq);
+        dq[3] = len3(src) * len3(rag) + dot3(src, rag);
+        if (!rc_quat_normalize_checked(dq) || dq[3] < 0.5f) continue;
+        rc_qmul(dq, R[up], R[up]);
+        rc_qmul(dq, R[up + 1], R[up + 1]);
     }
     const int32_t n = clip->joint_count;
     float(*W)[4] = (float(*)[4])malloc((size_t)n * sizeof *W);
@@ -501,18 +692,26 @@ void rc_quat_to_euler(const float q[4], const int8_t* axes, int32_t count, float
         rc_joint_decompose(q, E[axes[0]], E[axes[1]], &t1, &t2);
         out[0] = t1, out[1] = t2;
     } else if (count == 3) {
-        /* R = R_i(a) R_j(b) R_k(c); s = +1 for an even permutation (xyz, yzx, zxy). */
+        /* R = R_i(a) R_j(b) R_k(c); s = +1 for an even permutation (xyz, yzx, zxy). In double,
+         * and b from atan2 rather than asin: near b = +-90 deg (where a and c turn about nearly
+         * the same axis) asin in float loses ~1e-3 rad and the written frame would not read back
+         * as the same rotation. */
         int i = axes[0], j = axes[1], k = axes[2];
-        float s = ((j - i + 3) % 3 == 1) ? 1.0f : -1.0f;
-        float mtx[3][3];
-        quat_to_mat(q, mtx);
-        float sb = s * mtx[i][k];
-        if (sb > 1.0f) sb = 1.0f;
-        if (sb < -1.0f) sb = -1.0f;
-        out[1] = asinf(sb);
-        if (fabsf(sb) < 0.99999f) {
-            out[0] = atan2f(-s * mtx[j][k], mtx[k][k]);
-            out[2] = atan2f(-s * mtx[i][j], mtx[i][i]);
+        double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
+        double x = q[0], y = q[1], z = q[2], w = q[3];
+        double n2 = x * x + y * y + z * z + w * w;
+        if (n2 > 0.0) {
+            double r = 1.0 / sqrt(n2);
+            x *= r, y *= r, z *= r, w *= r;
+        }
+        double mtx[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)},
+                            {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
+                            {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
+        double cb = sqrt(mtx[i][i] * mtx[i][i] + mtx[i][j] * mtx[i][j]);
+        out[1] = (float)atan2(s * mtx[i][k], cb);
+        if (cb > 1e-7) {
+            out[0] = (float)atan2(-s * mtx[j][k], mtx[k][k]);
+            out[2] = (float)atan2(-s * mtx[i][j], mtx[i][i]);
         } else { /* gimbal lock: put the whole remaining turn on the first axis */
             float qj[4], inv[4], rest[4];
             rc_quat_axis_angle(E[j], out[1], qj);

@@ -19,6 +19,14 @@ typedef struct rc_retarget {
     rc_humanoid_desc desc;
     float pelvis_offset[3]; /* pelvis body origin minus the hip joints' midpoint (ragdoll bind frame) */
     float scale;            /* ragdoll pelvis height / source pelvis height: applied to the root path */
+    /* The four limbs (0 left leg, 1 right leg, 2 left arm, 3 right arm) are placed by their end:
+     * the limb's middle joint (knee, elbow) takes the source's bend, and the 2-DOF root joint (hip,
+     * shoulder) swings the limb so that its end (ankle, wrist) lies along the source's root-to-end
+     * line, at the distance the ragdoll's bones give. */
+    int32_t limb_ok[4];      /* 1 when the limb has usable bones (else the plain DOF projection) */
+    int32_t limb_end[4];     /* source joint of the limb's end: the foot joint, the hand slot */
+    float limb_len[4][2];    /* ragdoll: root to middle, middle to end (m) */
+    float limb_src_len[4][2]; /* source bind bones: root to middle, middle to end (m) */
 } rc_retarget;
 
 /* Fits ragdoll proportions to the source skeleton's bind offsets. Returns 1, or 0 with a message. */
