@@ -305,12 +305,17 @@ typedef struct rc_params {
     float head_force_gain;              ///< 4.4 head-upright force per metre off axis (N/m); 300
     float head_force_max;               ///< 4.4 cap of the head-upright force (N); default 150
     float pin_force_max;                ///< 4.4 cap of the planted foot's pin force (N); 600
-    float balanced_speed;               ///< 4.2 COM speed below which balance is regained (m/s);
-                                        ///  default 0.1
+    float balanced_speed;               ///< 4.2 COM speed (relative to the kinematic motion) below
+                                        ///  which the next step is the recovery step onto the
+                                        ///  kinematic motion's foot (m/s); default 0.4
     float blend_time;                   ///< hand-back blend to the kinematic motion (s); 0.5
     int32_t max_steps;                  ///< steps before giving up and falling; default 12
     int32_t placement;                  ///< RC_PLACEMENT_*; default RC_PLACEMENT_PAPER
     float capture_margin;               ///< capture-point placement margin (m); default 0.05
+    float handback_speed;               ///< COM speed (relative to the kinematic motion) below which,
+                                        ///  feet planted, control blends back (m/s); default 0.08
+    float step_delay;                   ///< shortest time from a force to the first lift (s): a
+                                        ///  person's reaction time; default 0.1
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4

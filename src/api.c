@@ -230,11 +230,13 @@ RC_API rc_params rc_default_params(void)
     p.head_force_gain = 300.0f;
     p.head_force_max = 150.0f;
     p.pin_force_max = 600.0f;
-    p.balanced_speed = 0.1f;
+    p.balanced_speed = 0.4f;
     p.blend_time = 0.5f;
     p.max_steps = 12;
     p.placement = RC_PLACEMENT_PAPER;
     p.capture_margin = 0.05f;
+    p.handback_speed = 0.08f;
+    p.step_delay = 0.1f;
     return p;
 }
 
@@ -297,6 +299,8 @@ static int32_t check_params(const char* fn, const rc_params* p)
     TRY(check_range(fn, "params.balanced_speed", p->balanced_speed, 0.0f, 10.0f));
     TRY(check_range(fn, "params.blend_time", p->blend_time, 0.0f, 10.0f));
     TRY(check_range(fn, "params.capture_margin", p->capture_margin, -1.0f, 1.0f));
+    TRY(check_range(fn, "params.handback_speed", p->handback_speed, 0.0f, 10.0f));
+    TRY(check_range(fn, "params.step_delay", p->step_delay, 0.0f, 2.0f));
     if (p->max_steps < 0 || p->max_steps > 1000)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.max_steps = %d is not in [0, 1000]", fn, (int)p->max_steps);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)

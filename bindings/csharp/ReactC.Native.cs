@@ -239,6 +239,8 @@ namespace ReactC
         public int max_steps;
         public int placement;
         public float capture_margin;
+        public float handback_speed;
+        public float step_delay;
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -33,10 +33,15 @@ int32_t rc_choose_leg(const rc_plan_input* in)
     frame(in->heading, f, l);
     float fh = sqrtf(in->force[0] * in->force[0] + in->force[2] * in->force[2]);
     /* The lateral share of the force decides when it is clear (more than ~10 degrees off the
-     * sagittal axis): the body tips that way and the leg on that side unloads. */
+     * sagittal axis). The paper (4.1): the body tips toward the force's direction, the inner
+     * leg carries it, and the leg on the side the force acted from, the outer one, comes up by
+     * itself, so that leg steps; its example is a force from behind the right shoulder, and the
+     * right leg steps. (METHOD.md's English reads the example as a force "pointing to the
+     * right"; the original says it acted from the right side.) So a force pointing to the left
+     * moves the right leg, which then crosses and eq. 5 turns the body (Fig. 7). */
     if (fh > 1e-6f) {
         float lat = dot_xz(in->force, l) / fh;
-        if (fabsf(lat) > 0.17f) return lat > 0 ? 0 : 1; /* toward the left: the left leg */
+        if (fabsf(lat) > 0.17f) return lat > 0 ? 1 : 0; /* pointing left: the right leg */
     }
     /* Sagittal (or no) force: the less loaded leg, if the loads say so. */
     float dl = in->load[0] - in->load[1];

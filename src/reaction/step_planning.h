@@ -17,9 +17,10 @@ typedef struct rc_plan_input {
 
 #define RC_LEG_NONE (-1)
 
-/* 4.1: both feet down: the leg on the force's side (its hip further along the force's lateral
- * component); a force straight ahead or behind: the leg carrying less weight, else the one
- * behind along the force. One foot down: the other leg. None: RC_LEG_NONE. */
+/* 4.1: both feet down: the outer leg, on the side the force acted from (a force pointing to
+ * the character's left moves the right leg); a force straight ahead or behind: the leg
+ * carrying less weight, else the one behind along the force. One foot down: the other leg.
+ * None: RC_LEG_NONE. */
 int32_t rc_choose_leg(const rc_plan_input* in);
 
 /* eq. 3: D0 = lambda(COM + c_v v + c_f F), the first step after a force. */

@@ -2,6 +2,8 @@
 
 #include <math.h>
 #include <string.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 #include "character/character.h"
 #include "math/pose_math.h"
@@ -183,6 +185,8 @@ static void take_settle(rc_character* c)
         c->step.settle_ankle[leg][0] = a[0], c->step.settle_ankle[leg][1] = a[1];
         rc_character_joint_angles(c, k_knee[leg], a, r);
         c->step.settle_knee[leg] = a[0];
+        rc_character_joint_angles(c, k_hip[leg], a, r);
+        c->step.settle_hip[leg][0] = a[0], c->step.settle_hip[leg][1] = a[1];
     }
 }
 
@@ -231,9 +235,11 @@ void rc_stepping_begin(rc_character* c)
         }
     }
     s->first = 1;
+    c->reaction_time = 0.0f;
     take_settle(c);
     for (int leg = 0; leg < 2; ++leg) { /* before any step: the pre-force stance */
         memcpy(s->settle_ankle[leg], s->pre_hold[k_ankle[leg]], sizeof s->settle_ankle[leg]);
+        memcpy(s->settle_hip[leg], s->pre_hold[k_hip[leg]], sizeof s->settle_hip[leg]);
         s->settle_knee[leg] = s->pre_hold[k_knee[leg]][0];
     }
 }
@@ -245,12 +251,19 @@ void rc_stepping_new_force(rc_character* c, const float force[3])
     s->first = 1;
     s->recovering = 0;
     s->quiet_time = 0.0f;
+    c->reaction_time = 0.0f;
     if (c->state.step_phase != RC_STEP_NONE && s->leg >= 0) plan_target(c, s->leg); /* re-plan */
 }
 
-static void add_assist(rc_character* c, int32_t body, const float f[3], float* store, float* peak)
+/* A helper force on a body; with `against` >= 0 the opposite force acts on that body, so the
+ * pair is internal (like a muscle) and adds no momentum to the character as a whole. */
+static void add_assist(rc_character* c, int32_t body, const float f[3], float* store, float* peak, int32_t against)
 {
     rc_body_add_force(c, body, f);
+    if (against >= 0) {
+        float r[3] = {-f[0], -f[1], -f[2]};
+        rc_body_add_force(c, against, r);
+    }
     glm_vec3_add(store, (float*)f, store);
     float m = glm_vec3_norm(store);
     if (m > *peak) *peak = m;
@@ -276,8 +289,11 @@ void rc_stepping_apply(rc_character* c, float h)
     int stepping = c->state.step_phase != RC_STEP_NONE && s->leg >= 0;
     for (int leg = 0; leg < 2; ++leg) {
         if (stepping && leg == s->leg) continue;
-        /* 4.3: the support leg is extended (knee nearly straight) and carries the pelvis. */
-        stance_hip(c, leg);
+        /* 4.3: the support leg is extended (knee nearly straight) and, on one foot, carries
+         * the pelvis upright. On two feet the legs hold the stance they were planted in, so
+         * body and legs form one frame that the feet can brace. */
+        if (stepping) stance_hip(c, leg);
+        else memcpy(c->hold[k_hip[leg]], s->settle_hip[leg], sizeof c->hold[k_hip[leg]]);
         if (stepping) c->hold[k_knee[leg]][0] = fminf(s->pre_hold[k_knee[leg]][0], 0.05f);
         /* In double support the ankles keep the pre-force posture: their torque holds the body
          * over the feet (ankle strategy) and absorbs small pushes without a step. While a leg
@@ -350,7 +366,7 @@ void rc_stepping_apply(rc_character* c, float h)
             if (n > 0.01f) {
                 float mag = s->guide * fminf(1.0f, n / 0.05f);
                 float f[3] = {mag * dir[0] / n, 0.0f, mag * dir[2] / n};
-                add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot);
+                add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot, RC_BODY_PELVIS);
             }
             /* eq. 5: the root turns while the foot travels, until the turn is made */
             if (s->tau != 0.0f) {
@@ -381,7 +397,7 @@ void rc_stepping_apply(rc_character* c, float h)
         float cap = p->head_force_max * scale;
         float k = mag > cap && mag > 0 ? cap / mag : 1.0f;
         float f[3] = {-p->head_force_gain * scale * ex * k, 0.0f, -p->head_force_gain * scale * ez * k};
-        add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head);
+        add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head, RC_BODY_PELVIS);
     }
 
     /* 4.4: a planted foot is held where it landed. */
@@ -394,7 +410,7 @@ void rc_stepping_apply(rc_character* c, float h)
         float f[3] = {-k * (foot[0] - s->pin[leg][0]) - d * v[0], 0.0f, -k * (foot[2] - s->pin[leg][2]) - d * v[2]};
         float m = sqrtf(f[0] * f[0] + f[2] * f[2]), cap = p->pin_force_max * scale;
         if (m > cap) f[0] *= cap / m, f[2] *= cap / m;
-        add_assist(c, k_foot[leg], f, as->pin_force, &as->peak_pin);
+        add_assist(c, k_foot[leg], f, as->pin_force, &as->peak_pin, -1);
     }
     float* imp = c->state.assist_impulse;
     imp[0] += glm_vec3_norm(as->head_force) * h;
@@ -421,6 +437,7 @@ static void plant(rc_character* c)
     float len = dist_xz(s->pin[leg], s->lift_from);
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
+    if (getenv("RCDBG")) fprintf(stderr, "t=%.3f PLANT leg %d at (%.2f %.2f) target (%.2f %.2f) step_time %.2f\n", c->world->time, leg, at[0], at[2], s->target[0], s->target[2], c->step_time);
     take_settle(c);
     c->step_lengths_sum += len;
     c->state.last_step_length = len;
@@ -435,7 +452,7 @@ static void plant(rc_character* c)
 
 /* Recovery (4.2): align the kinematic motion around the planted foot; if the other foot is
  * already where the aligned motion has it, hand back; else step there. */
-static void try_recover(rc_character* c)
+static void try_recover(rc_character* c, int may_hand_back)
 {
     rc_step_state* s = &c->step;
     int stance = s->last_leg >= 0 ? s->last_leg : 0;
@@ -455,7 +472,9 @@ static void try_recover(rc_character* c)
     float kin_other[3] = {ko[0] + t[0], 0.0f, ko[2] + t[2]};
     float now_other[3];
     foot_ground(c, other, now_other);
-    if (s->recovering || dist_xz(kin_other, now_other) < 0.06f * c->def.height / 1.75f) {
+    int in_place = dist_xz(kin_other, now_other) < 0.06f * c->def.height / 1.75f;
+    if (!may_hand_back && (in_place || s->recovering)) return; /* nothing to step; wait to settle */
+    if (in_place || s->recovering) {
         /* hand back: BLENDING from the simulated pose to the aligned kinematic motion */
         c->align_yaw = yaw;
         c->align_pos[0] = t[0], c->align_pos[1] = 0.0f, c->align_pos[2] = t[2];
@@ -474,7 +493,7 @@ static void try_recover(rc_character* c)
 }
 
 /* Is the capture point outside the feet's support area (shrunk by a margin)? */
-static int needs_step(const rc_character* c)
+static int needs_step(const rc_character* c, float margin_scale)
 {
     float com[3], v[3];
     rc_character_com(c, com, v);
@@ -492,16 +511,20 @@ static int needs_step(const rc_character* c)
         lo_l = fminf(lo_l, pl - e[0]), hi_l = fmaxf(hi_l, pl + e[0]);
         lo_f = fminf(lo_f, pf - e[2]), hi_f = fmaxf(hi_f, pf + e[2]);
     }
-    const float margin = 0.25f * c->desc.dims.foot_width;
+    const float margin = margin_scale * c->desc.dims.foot_width;
     float cl = cp[0] * l[0] + cp[1] * l[1], cf = cp[0] * f[0] + cp[1] * f[1];
     return cl < lo_l + margin || cl > hi_l - margin || cf < lo_f + margin || cf > hi_f - margin;
 }
+
+static float dbg_fx(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[0]; }
+static float dbg_fz(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[2]; }
 
 void rc_stepping_post(rc_character* c, float h)
 {
     rc_step_state* s = &c->step;
     const rc_params* p = &c->params;
     c->step_time += h;
+    c->reaction_time += h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};
     switch (c->state.step_phase) {
     case RC_STEP_NONE: {
@@ -512,10 +535,22 @@ void rc_stepping_post(rc_character* c, float h)
             break;
         }
         s->airborne_time = 0.0f;
+        if (c->reaction_time < p->step_delay) break; /* a person's reaction time */
         float speed = horizontal_speed_rel(c);
-        if (down[0] && down[1] && speed < p->balanced_speed && c->force_count == 0) {
-            s->quiet_time += h;
-            if (s->quiet_time > 0.25f && !needs_step(c)) try_recover(c);
+        int both = down[0] && down[1];
+        /* right after a plant, the stance gets a moment to absorb the motion: step again at
+         * once only if the capture point is well outside the feet */
+        float margin = c->state.step_count > 0 && c->step_time < 0.15f ? -0.5f : 0.25f;
+        int outside = needs_step(c, margin);
+        if (both && !outside) {
+            if (speed < p->handback_speed && c->force_count == 0) {
+                s->quiet_time += h;
+                if (s->quiet_time > 0.25f) try_recover(c, 1); /* hand back, or the recovery step */
+            } else {
+                s->quiet_time = 0.0f;
+                /* 4.2: balance is being regained: the next step goes onto the kinematic foot */
+                if (speed < p->balanced_speed && c->step_time > 0.15f && c->force_count == 0) try_recover(c, 0);
+            }
             break;
         }
         s->quiet_time = 0.0f;
@@ -523,10 +558,7 @@ void rc_stepping_post(rc_character* c, float h)
             c->want_fall = 1;
             break;
         }
-        /* Beyond the paper: in double support, step only when the feet can no longer catch the
-         * motion: the capture point (COM + v sqrt(h / g)) has left the support area. Small
-         * pushes are absorbed by the ankles and hips without a step. */
-        if (down[0] && down[1] && !needs_step(c)) break;
+        if (both && !outside) break;
         int32_t leg;
         if (s->first || s->last_leg < 0) {
             rc_plan_input in;
@@ -542,7 +574,15 @@ void rc_stepping_post(rc_character* c, float h)
             leg = 1 - s->last_leg; /* then the other leg, and so on */
             if (!down[1 - leg]) break; /* wait until the foot just planted bears weight */
         }
-        if (leg >= 0) begin_step(c, leg);
+        if (leg >= 0) {
+            if (getenv("RCDBG")) {
+                float com[3], v[3];
+                rc_character_com(c, com, v);
+                fprintf(stderr, "t=%.3f step %d leg %d speed %.2f v(%.2f %.2f) com(%.2f %.2f) L(%.2f %.2f) R(%.2f %.2f) down %d%d\n", c->world->time, c->state.step_count, leg, speed, v[0], v[2], com[0], com[2], dbg_fx(c,0), dbg_fz(c,0), dbg_fx(c,1), dbg_fz(c,1), down[0], down[1]);
+            }
+            s->recovering = 0; /* an eq. 3/4 step: balance is not there yet */
+            begin_step(c, leg);
+        }
         break;
     }
     case RC_STEP_LIFT: {
@@ -561,6 +601,10 @@ void rc_stepping_post(rc_character* c, float h)
     case RC_STEP_PLACE: {
         int leg = s->leg;
         if (!down[leg] || foot_height(c, leg) > 0.01f) s->lifted = 1;
+        /* The COM keeps moving (and, over one foot, tipping) while the foot swings: the target
+         * follows it until the foot is about to land, so the step catches the motion there is
+         * at touch-down, not the one there was at lift-off. */
+        if (!s->recovering && foot_height(c, leg) > 0.03f * c->def.height / 1.75f) plan_target(c, leg);
         float foot[3];
         rc_body_pos(c, k_foot[leg], foot);
         float remaining = dist_xz(foot, s->target);

@@ -29,6 +29,7 @@ typedef struct rc_step_state {
     float pre_hold[RC_JOINT_COUNT][2]; /* the posture just before the force */
     float settle_ankle[2][2];  /* double support: the ankles of the stance taken at the last plant */
     float settle_knee[2];
+    float settle_hip[2][2];
     float pelvis_tilt[4];     /* the pre-force pelvis rotation without its heading */
     float head_offset[3];     /* pre-force head position relative to the pelvis, heading frame */
     float start_heading;

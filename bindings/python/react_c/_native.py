@@ -174,6 +174,8 @@ class rc_params(_Struct):
         ("max_steps", c_int32),
         ("placement", c_int32),
         ("capture_margin", c_float),
+        ("handback_speed", c_float),
+        ("step_delay", c_float),
     ]
 
 
