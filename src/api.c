@@ -221,10 +221,10 @@ RC_API rc_params rc_default_params(void)
     p.c_d = 0.1f;
     p.phi_max = 0.35f;
     p.tau_max = 120.0f;
-    p.lift_time = 0.15f;
+    p.lift_time = 0.1f;
     p.lift_hip = 0.6f;
     p.lift_knee = 1.0f;
-    p.place_time = 0.5f;
+    p.place_time = 0.35f;
     p.foot_force_rate = 1000.0f;
     p.foot_force_max = 80.0f;
     p.head_force_gain = 300.0f;

@@ -4,7 +4,8 @@ set(RC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the project's sh
 
 function(rc_add_test name)
   # pose_math.c is compiled in as well: the library hides it, and tests use it to measure angles.
-  add_executable(${name} ${name}.c ${PROJECT_SOURCE_DIR}/src/math/pose_math.c)
+  add_executable(${name} ${name}.c ${PROJECT_SOURCE_DIR}/src/math/pose_math.c
+    ${PROJECT_SOURCE_DIR}/src/reaction/step_planning.c)
   target_link_libraries(${name} PRIVATE react_c m)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src ${CGLM_INCLUDE_DIR})
   target_compile_options(${name} PRIVATE ${RC_WARNINGS})

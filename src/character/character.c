@@ -461,3 +461,9 @@ void rc_character_update_aligned(rc_character* c)
     for (int k = 0; k < 3; ++k) c->aligned.root_position[k] = p[k] + c->align_pos[k];
     rc_qmul(q, c->target.root_rotation, c->aligned.root_rotation);
 }
+
+void rc_body_angvel(const rc_character* c, int32_t body, float out[3])
+{
+    const dReal* w = dBodyGetAngularVel(c->body[body]);
+    out[0] = (float)w[0], out[1] = (float)w[1], out[2] = (float)w[2];
+}

@@ -65,6 +65,7 @@ struct rc_character {
     /* the reaction (src/reaction) */
     rc_step_state step;
     float step_time;                 /* time in the current step phase (s) */
+    float reaction_time;             /* time since the reaction (or the last force) began (s) */
     float step_lengths_sum;
     int32_t want_fall;               /* the stepping controller gave up */
     int32_t blend_start;             /* the stepping controller asks to hand back */
@@ -118,6 +119,7 @@ void rc_character_update_aligned(rc_character* c);
 void rc_body_pos(const rc_character* c, int32_t body, float out[3]);
 void rc_body_vel(const rc_character* c, int32_t body, float out[3]);
 void rc_body_rot(const rc_character* c, int32_t body, float out[4]);
+void rc_body_angvel(const rc_character* c, int32_t body, float out[3]);
 /* The world position of a point given in the body's bind-pose frame offset from its centre. */
 void rc_body_point(const rc_character* c, int32_t body, const float local[3], float out[3]);
 void rc_body_add_force(rc_character* c, int32_t body, const float f[3]);

@@ -43,6 +43,9 @@ static float foot_height(const rc_character* c, int leg)
     return p[1] - c->desc.bodies[k_foot[leg]].half_extents[1] - ground_y(c);
 }
 
+static float dbg_fx(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[0]; }
+static float dbg_fz(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[2]; }
+
 /* Target angles of a joint for a desired child-relative-to-parent rotation. */
 static void joint_target(const rc_character* c, int32_t j, const float q[4], float out[2])
 {
@@ -161,6 +164,20 @@ static void plan_target(rc_character* c, int leg)
     } else {
         rc_target_next_step(com, vel, fl, fr, p->c_v, p->c_d, s->target); /* eq. 4 */
     }
+    /* Beyond the paper: a lateral capture guard. Over one foot the body tips toward the swing
+     * side, so the swing foot must land at least as far out as the capture point
+     * COM + v sqrt(h / g) (plus a margin), measured across the heading; eq. 3/4 do not see
+     * sideways speed that builds up during the swing. */
+    {
+        float hh = rc_character_heading(c);
+        float l[2] = {cosf(hh), -sinf(hh)};
+        float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / fmaxf(fabsf(c->world->def.gravity[1]), 0.1f));
+        float cp_l = (com[0] + t * vel[0]) * l[0] + (com[2] + t * vel[2]) * l[1];
+        float tg_l = s->target[0] * l[0] + s->target[2] * l[1];
+        float side = leg == 0 ? 1.0f : -1.0f, margin = 0.3f * c->desc.dims.foot_width;
+        float need = (cp_l + side * margin - tg_l) * side;
+        if (need > 0) s->target[0] += side * need * l[0], s->target[2] += side * need * l[1];
+    }
     /* A step no longer than the legs allow. */
     float reach = 0.9f * (c->desc.dims.thigh + c->desc.dims.shin);
     float dx = s->target[0] - stance[0], dz = s->target[2] - stance[2], dn = sqrtf(dx * dx + dz * dz);
@@ -200,6 +217,8 @@ static void begin_step(rc_character* c, int leg)
     s->heading_at_lift = rc_character_heading(c);
     foot_ground(c, leg, s->lift_from);
     plan_target(c, leg);
+    /* eq. 5: the turn this step asks for (its torque's sign, up to phi_max) */
+    if (s->tau != 0.0f) s->want_heading = s->heading_at_lift + (s->tau > 0 ? 1.0f : -1.0f) * c->params.phi_max * fminf(1.0f, fabsf(s->tau) / fmaxf(c->params.tau_max, 1e-3f));
     c->state.step_phase = RC_STEP_LIFT;
     c->state.stepping_leg = leg;
     c->state.phase_time = 0.0f;
@@ -217,13 +236,18 @@ void rc_stepping_begin(rc_character* c)
     float pr[4], y[4], inv[4];
     rc_body_rot(c, RC_BODY_PELVIS, pr);
     s->start_heading = rc_heading_of(pr);
+    s->want_heading = s->start_heading;
     yaw_quat(s->start_heading, y);
     rc_qconj(y, inv);
     rc_qmul(inv, pr, s->pelvis_tilt);
-    float head[3], pel[3], d[3];
+    float head[3], fl[3], fr[3], mid[3], d[3];
     rc_body_pos(c, RC_BODY_HEAD, head);
-    rc_body_pos(c, RC_BODY_PELVIS, pel);
-    glm_vec3_sub(head, pel, d);
+    foot_ground(c, 0, fl);
+    foot_ground(c, 1, fr);
+    glm_vec3_add(fl, fr, mid);
+    glm_vec3_scale(mid, 0.5f, mid);
+    glm_vec3_sub(head, mid, d);
+    d[1] = 0.0f;
     rc_qrot(inv, d, s->head_offset);
     c->state.step_phase = RC_STEP_NONE;
     c->state.stepping_leg = -1;
@@ -368,36 +392,56 @@ void rc_stepping_apply(rc_character* c, float h)
                 float f[3] = {mag * dir[0] / n, 0.0f, mag * dir[2] / n};
                 add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot, RC_BODY_PELVIS);
             }
-            /* eq. 5: the root turns while the foot travels, until the turn is made */
-            if (s->tau != 0.0f) {
-                float turned = rc_character_heading(c) - s->heading_at_lift;
-                while (turned > GLM_PIf) turned -= 2 * GLM_PIf;
-                while (turned < -GLM_PIf) turned += 2 * GLM_PIf;
-                float want = s->tau > 0 ? p->phi_max : -p->phi_max;
-                if (fabsf(turned) < fabsf(want)) {
-                    float t[3] = {0.0f, s->tau, 0.0f};
-                    rc_body_add_torque(c, RC_BODY_PELVIS, t);
-                    as->yaw_torque = s->tau;
-                    if (fabsf(s->tau) > as->peak_yaw) as->peak_yaw = fabsf(s->tau);
-                }
-            }
         }
         flat_ankle(c, leg);
     }
 
-    /* 4.4: the head is pushed toward the body's vertical axis (through the pelvis). */
+    /* 4.4, eq. 5: the root yaw torque turns the body to the heading the leg-crossing constraint
+     * asks for. Beyond the paper it also holds that heading at other times: the hips have no
+     * twist axis, so a swinging leg would otherwise spin the body on its support foot. */
     {
-        float head[3], pel[3], want[3], y[4];
-        rc_body_pos(c, RC_BODY_HEAD, head);
-        rc_body_pos(c, RC_BODY_PELVIS, pel);
-        yaw_quat(rc_character_heading(c), y);
-        rc_qrot(y, s->head_offset, want);
-        float ex = head[0] - pel[0] - want[0], ez = head[2] - pel[2] - want[2];
-        float mag = p->head_force_gain * scale * sqrtf(ex * ex + ez * ez);
-        float cap = p->head_force_max * scale;
-        float k = mag > cap && mag > 0 ? cap / mag : 1.0f;
-        float f[3] = {-p->head_force_gain * scale * ex * k, 0.0f, -p->head_force_gain * scale * ez * k};
-        add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head, RC_BODY_PELVIS);
+        float w[3];
+        rc_body_angvel(c, RC_BODY_PELVIS, w);
+        float err = s->want_heading - rc_character_heading(c);
+        while (err > GLM_PIf) err -= 2 * GLM_PIf;
+        while (err < -GLM_PIf) err += 2 * GLM_PIf;
+        float tmax = p->tau_max * scale * c->def.height / 1.75f;
+        float k = tmax / fmaxf(p->phi_max, 0.05f), d = 0.12f * k;
+        float tq = glm_clamp(k * err - d * w[1], -tmax, tmax);
+        float t[3] = {0.0f, tq, 0.0f};
+        rc_body_add_torque(c, RC_BODY_PELVIS, t);
+        as->yaw_torque = tq;
+        if (fabsf(tq) > as->peak_yaw) as->peak_yaw = fabsf(tq);
+    }
+
+    /* 4.4: a force on the head toward the vertical axis through the body's support keeps the
+     * upper body up and "stops gravity from toppling it": the one helper that holds the body
+     * as a whole, so it is capped (head_force_max) and reported. The axis passes through the
+     * feet on the ground (their midpoint, or the support foot), offset as the head was over
+     * the feet before the force. */
+    {
+        float head[3], sup[3] = {0, 0, 0}, want[3], y[4];
+        int n = 0;
+        for (int leg = 0; leg < 2; ++leg) {
+            if (stepping && leg == s->leg) continue;
+            if (!on_ground(c, leg) && stepping) continue;
+            float f[3];
+            foot_ground(c, leg, f);
+            glm_vec3_add(sup, f, sup);
+            n++;
+        }
+        if (n > 0) {
+            glm_vec3_scale(sup, 1.0f / (float)n, sup);
+            rc_body_pos(c, RC_BODY_HEAD, head);
+            yaw_quat(rc_character_heading(c), y);
+            rc_qrot(y, s->head_offset, want);
+            float ex = head[0] - sup[0] - want[0], ez = head[2] - sup[2] - want[2];
+            float g = p->head_force_gain * scale, cap = p->head_force_max * scale;
+            float mag = g * sqrtf(ex * ex + ez * ez);
+            float k = mag > cap && mag > 0 ? cap / mag : 1.0f;
+            float f[3] = {-g * ex * k, 0.0f, -g * ez * k};
+            add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head, -1);
+        }
     }
 
     /* 4.4: a planted foot is held where it landed. */
@@ -437,7 +481,7 @@ static void plant(rc_character* c)
     float len = dist_xz(s->pin[leg], s->lift_from);
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
-    if (getenv("RCDBG")) fprintf(stderr, "t=%.3f PLANT leg %d at (%.2f %.2f) target (%.2f %.2f) step_time %.2f\n", c->world->time, leg, at[0], at[2], s->target[0], s->target[2], c->step_time);
+    if (getenv("RCDBG")) fprintf(stderr, "t=%.3f PLANT leg %d at (%.2f %.2f) target (%.2f %.2f) step_time %.2f heading %.1f recovering %d stance (%.2f %.2f)\n", c->world->time, leg, at[0], at[2], s->target[0], s->target[2], c->step_time, rc_character_heading(c)*57.3, s->recovering, dbg_fx(c, 1-leg), dbg_fz(c, 1-leg));
     take_settle(c);
     c->step_lengths_sum += len;
     c->state.last_step_length = len;
@@ -515,9 +559,6 @@ static int needs_step(const rc_character* c, float margin_scale)
     float cl = cp[0] * l[0] + cp[1] * l[1], cf = cp[0] * f[0] + cp[1] * f[1];
     return cl < lo_l + margin || cl > hi_l - margin || cf < lo_f + margin || cf > hi_f - margin;
 }
-
-static float dbg_fx(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[0]; }
-static float dbg_fz(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[2]; }
 
 void rc_stepping_post(rc_character* c, float h)
 {
@@ -604,7 +645,7 @@ void rc_stepping_post(rc_character* c, float h)
         /* The COM keeps moving (and, over one foot, tipping) while the foot swings: the target
          * follows it until the foot is about to land, so the step catches the motion there is
          * at touch-down, not the one there was at lift-off. */
-        if (!s->recovering && foot_height(c, leg) > 0.03f * c->def.height / 1.75f) plan_target(c, leg);
+        if (!s->recovering && foot_height(c, leg) > 0.015f * c->def.height / 1.75f) plan_target(c, leg);
         float foot[3];
         rc_body_pos(c, k_foot[leg], foot);
         float remaining = dist_xz(foot, s->target);

@@ -33,6 +33,7 @@ typedef struct rc_step_state {
     float pelvis_tilt[4];     /* the pre-force pelvis rotation without its heading */
     float head_offset[3];     /* pre-force head position relative to the pelvis, heading frame */
     float start_heading;
+    float want_heading;       /* the heading the root yaw torque holds (eq. 5 turns it) */
     rc_pose blend_from;       /* BLENDING: the simulated pose it starts from */
 } rc_step_state;
 
