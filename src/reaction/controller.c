@@ -74,9 +74,12 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     }
     /* The bodies sit on the previous goal; they travel to the new one over this step's
      * substeps, with the velocities that motion implies (over the engine's frame time). */
+    if (c->phase == RC_PHASE_BLENDING) { /* blending advances per substep (pre_substep) */
+        c->target_changed = 0;
+        return;
+    }
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
-    if (c->phase == RC_PHASE_BLENDING) c->blend_elapsed += dt;
-    if (c->target_changed || c->phase == RC_PHASE_BLENDING) kinematic_goal(c, c->target_bodies);
+    if (c->target_changed) kinematic_goal(c, c->target_bodies);
     c->target_changed = 0;
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         for (int k = 0; k < 3; ++k)
@@ -87,8 +90,19 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
 
 void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
 {
-    (void)h;
     if (c->dynamic) return;
+    if (c->phase == RC_PHASE_BLENDING) {
+        /* the blend moves on by one substep, independent of how the engine splits its frames */
+        memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+        c->blend_elapsed += h;
+        kinematic_goal(c, c->target_bodies);
+        for (int i = 0; i < RC_BODY_COUNT; ++i) {
+            for (int k = 0; k < 3; ++k) c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / h;
+            angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, h, c->kin_ang[i]);
+        }
+        rc_character_place(c, c->prev_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
+        return;
+    }
     rc_transform t[RC_BODY_COUNT];
     for (int i = 0; i < RC_BODY_COUNT; ++i)
         interpolate(&c->prev_bodies[i], &c->target_bodies[i], (float)s / (float)n, &t[i]);
