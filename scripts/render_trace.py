@@ -80,6 +80,38 @@ def draw(ax, r, view, alpha=1.0):
                     alpha=0.55 * alpha, lw=0)
 
 
+def draw_strip(axes_rows, rows, n, title=""):
+    """One filmstrip into two rows of axes (side, top): n frames evenly spaced over rows."""
+    n = max(2, n)
+    idx = [round(i * (len(rows) - 1) / (n - 1)) for i in range(n)]
+    zs = [r["com_z"] for r in rows] + [r["target_z"] for r in rows if int(r["step_phase"]) > 0]
+    xs = [-r["com_x"] for r in rows] + [-r["target_x"] for r in rows if int(r["step_phase"]) > 0]
+    zmid, xmid = 0.5 * (min(zs) + max(zs)), 0.5 * (min(xs) + max(xs))
+    half = max(1.0, 0.5 * (max(zs) - min(zs)) + 0.6, 0.5 * (max(xs) - min(xs)) + 0.6)
+    for k, i in enumerate(idx):
+        r = rows[i]
+        for row, view in enumerate(("side", "top")):
+            ax = axes_rows[row][k]
+            draw(ax, r, view)
+            if view == "side":
+                ax.axhline(0, color="#888", lw=1)
+                ax.set_xlim(zmid - half, zmid + half)
+                ax.set_ylim(-0.05, 1.95)
+                ax.set_title("%.2f s\n%s, %d steps" % (r["t"], PHASES[int(r["phase"])], int(r["steps"])), fontsize=8)
+            else:
+                ax.plot([-q["com_x"] for q in rows[: i + 1]], [q["com_z"] for q in rows[: i + 1]], color="#2ca02c",
+                        lw=1)
+                if int(r["step_phase"]) > 0:
+                    ax.plot([-r["target_x"]], [r["target_z"]], marker="x", color="k", ms=7, mew=2)
+                ax.set_xlim(xmid - half, xmid + half)
+                ax.set_ylim(zmid - half, zmid + half)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+    axes_rows[0][0].set_ylabel((title + "\n" if title else "") + "side (forward ->)", fontsize=8)
+    axes_rows[1][0].set_ylabel("top (COM path, x = foot target)", fontsize=8)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("trace")
@@ -92,36 +124,8 @@ def main():
     if args.until > 0:
         rows = [r for r in rows if r["t"] <= args.until] or rows
     n = max(2, args.frames)
-    idx = [round(i * (len(rows) - 1) / (n - 1)) for i in range(n)]
     fig, axes = plt.subplots(2, n, figsize=(2.1 * n, 5.6), gridspec_kw={"height_ratios": [1.4, 1]})
-    xs = [r["com_z"] for r in rows] + [r["target_z"] for r in rows]
-    zmin, zmax = min(xs) - 0.6, max(xs) + 0.6
-    xx = [-r["com_x"] for r in rows]
-    xmin, xmax = min(xx) - 0.7, max(xx) + 0.7
-    for k, i in enumerate(idx):
-        r = rows[i]
-        for row, view in enumerate(("side", "top")):
-            ax = axes[row][k]
-            draw(ax, r, view)
-            if view == "side":
-                ax.axhline(0, color="#888", lw=1)
-                ax.set_xlim(zmin, zmax)
-                ax.set_ylim(-0.05, 1.95)
-                ax.set_title("%.2f s\n%s, %d steps" % (r["t"], PHASES[int(r["phase"])], int(r["steps"])), fontsize=8)
-            else:
-                ax.plot([-q["com_x"] for q in rows[: i + 1]], [q["com_z"] for q in rows[: i + 1]], color="#2ca02c",
-                        lw=1)
-                if int(r["step_phase"]) > 0:
-                    ax.plot([-r["target_x"]], [r["target_z"]], marker="x", color="k", ms=7, mew=2)
-                ax.set_xlim(xmin, xmax)
-                ax.set_ylim(zmin, zmax)
-            ax.set_aspect("equal")
-            ax.set_xticks([])
-            ax.set_yticks([])
-    axes[0][0].set_ylabel("side (forward ->)", fontsize=8)
-    axes[1][0].set_ylabel("top (COM path, x = foot target)", fontsize=8)
-    if args.title:
-        fig.suptitle(args.title, fontsize=10)
+    draw_strip(axes, rows, n, args.title)
     fig.tight_layout()
     fig.savefig(args.out, dpi=90)
 

@@ -3,15 +3,22 @@
  * the push matrix picture from the JSON).
  *
  *   rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both]
- *           [--json FILE] [--txt FILE] [--shared DIR]
+ *           [--json FILE] [--txt FILE] [--shared DIR] [--jobs N]
  *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P]
  *           one case, every frame's body transforms, COM and foot target as CSV (for the
  *           filmstrips of scripts/render_trace.py)
  *
  * Adding cases: append to build_suite() below (rc_scn_make / rc_scn_successive / ...). */
+#define _DEFAULT_SOURCE
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#define RC_EVAL_FORK 1
+#endif
 
 #include "scenario.h"
 
@@ -137,6 +144,9 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
             fprintf(tc->f, ",%s_px,%s_py,%s_pz,%s_qx,%s_qy,%s_qz,%s_qw,%s_hx,%s_hy,%s_hz", rc_body_name(i), rc_body_name(i),
                     rc_body_name(i), rc_body_name(i), rc_body_name(i), rc_body_name(i), rc_body_name(i), rc_body_name(i),
                     rc_body_name(i), rc_body_name(i));
+        fprintf(tc->f, ",root_px,root_py,root_pz,root_qx,root_qy,root_qz,root_qw");
+        for (int j = 0; j < RC_JOINT_COUNT; ++j)
+            fprintf(tc->f, ",%s_qx,%s_qy,%s_qz,%s_qw", rc_joint_name(j), rc_joint_name(j), rc_joint_name(j), rc_joint_name(j));
         fprintf(tc->f, "\n");
         tc->header = 1;
     }
@@ -149,6 +159,14 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
                 (double)tr[i].position[1], (double)tr[i].position[2], (double)tr[i].rotation[0], (double)tr[i].rotation[1],
                 (double)tr[i].rotation[2], (double)tr[i].rotation[3], (double)tc->ext[3 * i], (double)tc->ext[3 * i + 1],
                 (double)tc->ext[3 * i + 2]);
+    rc_pose pose;
+    rc_character_get_pose(c, &pose);
+    fprintf(tc->f, ",%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f", (double)pose.root_position[0], (double)pose.root_position[1],
+            (double)pose.root_position[2], (double)pose.root_rotation[0], (double)pose.root_rotation[1],
+            (double)pose.root_rotation[2], (double)pose.root_rotation[3]);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j)
+        fprintf(tc->f, ",%.6f,%.6f,%.6f,%.6f", (double)pose.joint_rotations[j][0], (double)pose.joint_rotations[j][1],
+                (double)pose.joint_rotations[j][2], (double)pose.joint_rotations[j][3]);
     fprintf(tc->f, "\n");
 }
 
@@ -191,6 +209,7 @@ int main(int argc, char** argv)
     const char* json_path = NULL;
     const char* txt_path = NULL;
     const char* placement = "both";
+    int jobs = 1;
     rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f};
     for (int i = 1; i < argc; ++i)
         if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
@@ -202,6 +221,7 @@ int main(int argc, char** argv)
         else if (!strcmp(argv[i], "--txt") && i + 1 < argc) txt_path = argv[++i];
         else if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[++i];
         else if (!strcmp(argv[i], "--placement") && i + 1 < argc) placement = argv[++i];
+        else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) jobs = atoi(argv[++i]);
         else {
             fprintf(stderr, "usage: rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both] "
                             "[--json FILE] [--txt FILE] [--shared DIR]\n");
@@ -211,14 +231,39 @@ int main(int argc, char** argv)
     suite s = {0};
     if (strcmp(placement, "capture_point") != 0) build_suite(&s, which, RC_PLACEMENT_PAPER);
     if (strcmp(placement, "paper") != 0) build_suite(&s, which, RC_PLACEMENT_CAPTURE_POINT);
-    rc_scn_result* res = calloc((size_t)s.count, sizeof *res);
+    size_t bytes = (size_t)s.count * sizeof(rc_scn_result);
+    rc_scn_result* res = NULL;
     int errors = 0;
-    for (int k = 0; k < s.count; ++k) {
-        if (rc_scn_run(&env, &s.cases[k], &res[k], NULL, NULL) != RC_OK) {
-            ++errors;
-            fprintf(stderr, "case %d: %s: %s\n", k, rc_result_string(res[k].error), rc_last_error());
+#ifdef RC_EVAL_FORK
+    /* cases are independent: worker processes fill a shared results array */
+    if (jobs > 1) {
+        res = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+        if (res == MAP_FAILED) res = NULL;
+    }
+    if (res) {
+        for (int j = 0; j < jobs; ++j) {
+            pid_t pid = fork();
+            if (pid == 0) {
+                for (int k = j; k < s.count; k += jobs) rc_scn_run(&env, &s.cases[k], &res[k], NULL, NULL);
+                _exit(0);
+            }
         }
-        if ((k + 1) % 50 == 0) fprintf(stderr, "rc_eval: %d/%d cases\n", k + 1, s.count);
+        while (wait(NULL) > 0) {
+        }
+        for (int k = 0; k < s.count; ++k)
+            if (res[k].error) ++errors, fprintf(stderr, "case %d: %s\n", k, rc_result_string(res[k].error));
+    } else
+#endif
+    {
+        jobs = 1;
+        res = calloc((size_t)s.count, sizeof *res);
+        for (int k = 0; k < s.count; ++k) {
+            if (rc_scn_run(&env, &s.cases[k], &res[k], NULL, NULL) != RC_OK) {
+                ++errors;
+                fprintf(stderr, "case %d: %s: %s\n", k, rc_result_string(res[k].error), rc_last_error());
+            }
+            if ((k + 1) % 50 == 0) fprintf(stderr, "rc_eval: %d/%d cases\n", k + 1, s.count);
+        }
     }
     FILE* jf = json_path ? fopen(json_path, "w") : NULL;
     if (json_path && !jf) {
@@ -265,7 +310,11 @@ int main(int argc, char** argv)
         fclose(tf);
         write_tables(stdout, &s, res, RC_PLACEMENT_PAPER);
     }
-    free(res);
+#ifdef RC_EVAL_FORK
+    if (jobs > 1) munmap(res, bytes);
+    else
+#endif
+        free(res);
     free(s.cases);
     return errors ? 1 : 0;
 }
