@@ -19,6 +19,8 @@ foreach(src ${RC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   rc_add_test(${name})
 endforeach()
+# the scenario suite runs cases through the shared scenario runner
+target_link_libraries(test_scenarios PRIVATE rc_scenarios)
 
 # The symbol check: only rc_* is exported and ODE is linked in, not loaded.
 add_test(NAME exported_symbols

@@ -1,0 +1,100 @@
+/* The reduced scenario suite: representative push cases through the same scenario runner as
+ * the evaluation tool, asserting the measures of EVALUATION.md against the targets of the
+ * reaction-controller issue. Only targets the controller meets today are asserted here; the
+ * full matrix and the targets not yet met are in docs/eval/report.txt. */
+#include "scenario.h"
+#include "test_util.h"
+
+static rc_scn_env g_env = {RC_SHARED_DIR, 1.0f / 60.0f, 6.0f};
+
+static rc_scn_result run(rc_scn_case c)
+{
+    rc_scn_result r;
+    int32_t e = rc_scn_run(&g_env, &c, &r, NULL, NULL);
+    CHECK_MSG(e == RC_OK, "case %s %s %.0f %.0f: %s", rc_scn_motion_name(c.motion), c.pushes[0].part,
+              (double)c.pushes[0].dir_deg, (double)c.impulse_ns, rc_result_string(e));
+    printf("%-6s %-6s dir %3.0f %5.0f N*s: %s, %d steps, longest %.3f m, first lift %.3f s, yaw %.1f deg, "
+           "leg_cross %d, slide %.4f m, head %.1f%% of weight\n",
+           rc_scn_motion_name(c.motion), c.pushes[0].part, (double)c.pushes[0].dir_deg, (double)c.impulse_ns,
+           r.recovered ? "recovered" : r.fell ? "fell" : "still reacting", (int)r.steps, (double)r.max_step_length_m,
+           (double)r.first_lift_s, (double)r.yaw_deg, (int)r.leg_cross, (double)r.foot_slide_m,
+           (double)(100.0f * r.assist_peak[0] / r.body_weight_n));
+    return r;
+}
+
+static void test_push_from_behind(void)
+{
+    /* stand, belly, from behind: recovers, no leg crossing, planted feet hold, the first step
+     * lifts within [0.1, 0.4] s, and the hand-back matches the animation */
+    rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 0.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    CHECK(r.recovered);
+    CHECK(r.steps >= 1);
+    CHECK(r.leg_cross == 0);
+    CHECK(r.foot_slide_m <= 0.02f);
+    CHECK(r.first_lift_s >= 0.1f && r.first_lift_s <= 0.4f);
+    CHECK(r.return_err_deg >= 0.0f && r.return_err_deg <= 5.0f);
+}
+
+static void test_bigger_push_longer_steps(void)
+{
+    /* Fig. 6: a larger push, longer (and more) steps; 1 cm tolerance */
+    const float impulses[] = {20, 40, 60};
+    float last_len = 0;
+    int last_steps = 0;
+    for (int i = 0; i < 3; ++i) {
+        rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 0.0f, impulses[i], RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+        CHECK(r.recovered);
+        CHECK_MSG(r.max_step_length_m + 0.01f >= last_len, "%g N*s: longest step %g m after %g m",
+                  (double)impulses[i], (double)r.max_step_length_m, (double)last_len);
+        CHECK(r.steps >= last_steps);
+        last_len = r.max_step_length_m;
+        last_steps = r.steps;
+    }
+}
+
+static void test_side_push_turns(void)
+{
+    /* Fig. 7: side pushes turn the character by at least 10 degrees, both ways */
+    rc_scn_result l = run(rc_scn_make(RC_SCN_STAND, "chest", 90.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 270.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    CHECK(l.recovered && r.recovered);
+    CHECK(fabsf(l.yaw_deg) >= 10.0f);
+    CHECK(fabsf(r.yaw_deg) >= 10.0f);
+    CHECK(l.yaw_deg * r.yaw_deg < 0.0f); /* opposite pushes, opposite turns */
+}
+
+static void test_too_strong_falls(void)
+{
+    /* 200 N*s: no invisible hand holds it up, from any side */
+    for (int d = 0; d < 4; ++d) {
+        rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, d % 2 ? "chest" : "belly", 90.0f * (float)d, 200.0f,
+                                          RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+        CHECK(r.fell && !r.recovered);
+    }
+}
+
+static void test_capture_point_placement(void)
+{
+    rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 0.0f, 60.0f, RC_ONSET_NONE, RC_PLACEMENT_CAPTURE_POINT));
+    CHECK(r.recovered);
+    CHECK(r.steps >= 1);
+}
+
+static void test_sustained_push(void)
+{
+    /* 60 N for 2 s at the chest: it keeps its balance through the push */
+    rc_scn_result r = run(rc_scn_sustained(RC_PLACEMENT_PAPER));
+    CHECK(r.recovered);
+    CHECK(r.steps >= 1);
+}
+
+int main(void)
+{
+    test_push_from_behind();
+    test_bigger_push_longer_steps();
+    test_side_push_turns();
+    test_too_strong_falls();
+    test_capture_point_placement();
+    test_sustained_push();
+    return test_finish("test_scenarios");
+}
