@@ -516,7 +516,8 @@ static void try_recover(rc_character* c, int may_hand_back)
     float kin_other[3] = {ko[0] + t[0], 0.0f, ko[2] + t[2]};
     float now_other[3];
     foot_ground(c, other, now_other);
-    int in_place = dist_xz(kin_other, now_other) < 0.06f * c->def.height / 1.75f;
+    float kin_speed = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
+    int in_place = dist_xz(kin_other, now_other) < 0.06f * c->def.height / 1.75f || kin_speed > 0.3f;
     if (!may_hand_back && (in_place || s->recovering)) return; /* nothing to step; wait to settle */
     if (in_place || s->recovering) {
         /* hand back: BLENDING from the simulated pose to the aligned kinematic motion */
@@ -579,6 +580,15 @@ void rc_stepping_post(rc_character* c, float h)
         if (c->reaction_time < p->step_delay) break; /* a person's reaction time */
         float speed = horizontal_speed_rel(c);
         int both = down[0] && down[1];
+        /* A moving animation (a walk, a run) is rejoined on the go: once the body moves with it
+         * again (within balanced_speed) and the foot it just planted is one the animation has
+         * on the ground, the animation is re-aligned around that foot and blended back in. */
+        float kin_speed = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
+        if (kin_speed > 0.3f && s->last_leg >= 0 && down[s->last_leg] && speed < p->balanced_speed &&
+            c->force_count == 0 && c->step_time > 0.05f && c->target.foot_contact[s->last_leg] != RC_CONTACT_OFF) {
+            try_recover(c, 1);
+            break;
+        }
         /* right after a plant, the stance gets a moment to absorb the motion: step again at
          * once only if the capture point is well outside the feet */
         float margin = c->state.step_count > 0 && c->step_time < 0.15f ? -0.5f : 0.25f;
