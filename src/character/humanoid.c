@@ -144,7 +144,7 @@ void rc_humanoid_build(float h, float mass, const rc_proportions* d, rc_humanoid
     const float elbow_y = shoulder_y - d->upper_arm;
     const float hand_y = elbow_y - d->forearm;
     const float hx = 0.5f * d->hip_width, sx = 0.5f * d->shoulder_width;
-    const float thigh_r = 0.14f * d->thigh, shin_r = 0.11f * d->shin;
+    const float thigh_r = 0.12f * d->thigh, shin_r = 0.10f * d->shin;
     const float arm_r = 0.12f * d->upper_arm, fore_r = 0.075f * d->forearm;
     const float torso_hz = 0.34f * d->hip_width + 0.5f * thigh_r;
 

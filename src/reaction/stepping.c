@@ -146,6 +146,20 @@ static float dist_xz(const float a[3], const float b[3])
     return sqrtf(dx * dx + dz * dz);
 }
 
+/* The swing foot's path keeps clear of the support foot: a goal closer than the gap across
+ * the heading is moved out to its own side (a swinging foot that brushes the support ankle
+ * would catch on it). */
+static void clear_of_stance(const rc_character* c, int leg, float goal[3])
+{
+    float st[3];
+    foot_ground(c, 1 - leg, st);
+    float hh = rc_character_heading(c);
+    float l[2] = {cosf(hh), -sinf(hh)};
+    float side = leg == 0 ? 1.0f : -1.0f, gap = 0.8f * c->desc.dims.hip_width;
+    float lat = ((goal[0] - st[0]) * l[0] + (goal[2] - st[2]) * l[1]) * side;
+    if (lat < gap) goal[0] += side * (gap - lat) * l[0], goal[2] += side * (gap - lat) * l[1];
+}
+
 /* Where the stepping foot goes (4.2), with the leg-crossing constraint (eq. 5). */
 static void plan_target(rc_character* c, int leg)
 {
@@ -156,13 +170,19 @@ static void plan_target(rc_character* c, int leg)
     foot_ground(c, 0, fl);
     foot_ground(c, 1, fr);
     foot_ground(c, 1 - leg, stance);
+    /* Beyond the paper: with a moving animation (a walk) the equations see the velocity relative
+     * to it, and the target moves on with the animation by the time the foot lands (about half a
+     * stance), so the character keeps walking instead of stopping dead. */
+    const float lead = 0.18f;
+    float base[3] = {com[0] + lead * c->kin_com_vel[0], com[1], com[2] + lead * c->kin_com_vel[2]};
+    for (int k = 0; k < 3; k += 2) vel[k] -= c->kin_com_vel[k];
     if (p->placement == RC_PLACEMENT_CAPTURE_POINT) {
         float hgt = com[1] - ground_y(c);
-        rc_target_capture_point(com, vel, hgt, fabsf(c->world->def.gravity[1]), p->capture_margin, s->target);
+        rc_target_capture_point(base, vel, hgt, fabsf(c->world->def.gravity[1]), p->capture_margin, s->target);
     } else if (s->first) {
-        rc_target_first_step(com, vel, s->force_seen, p->c_v, p->c_f, s->target); /* eq. 3 */
+        rc_target_first_step(base, vel, s->force_seen, p->c_v, p->c_f, s->target); /* eq. 3 */
     } else {
-        rc_target_next_step(com, vel, fl, fr, p->c_v, p->c_d, s->target); /* eq. 4 */
+        rc_target_next_step(base, vel, fl, fr, p->c_v, p->c_d, s->target); /* eq. 4 */
     }
     /* Beyond the paper: a lateral capture guard. Over one foot the body tips toward the swing
      * side, so the swing foot must land at least as far out as the capture point
@@ -347,6 +367,7 @@ void rc_stepping_apply(rc_character* c, float h)
             goal[0] = px - fwd * sinf(hh);
             goal[1] = ground_y(c) + c->desc.dims.ankle_height + 0.1f * hs * p->lift_knee;
             goal[2] = pz - fwd * cosf(hh);
+            clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
             /* the knee bends at least as the paper's lifted posture asks */
             c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], 0.5f * p->lift_knee);
@@ -366,6 +387,7 @@ void rc_stepping_apply(rc_character* c, float h)
             goal[0] = s->target[0] - fwd * sinf(hh);
             goal[1] = ground_y(c) + c->desc.dims.ankle_height + clearance;
             goal[2] = s->target[2] - fwd * cosf(hh);
+            clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
             /* With a straight support leg the swing foot reaches the ground only right under
              * the hip; a step of length d needs the hip lower by about h - sqrt(L^2 - d^2). The
