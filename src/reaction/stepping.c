@@ -401,7 +401,13 @@ void rc_stepping_apply(rc_character* c, float h)
                 float drop = (hip[1] - (goal[1] - 0.01f)) - reach_y;
                 if (drop > 0) {
                     int st = 1 - leg;
-                    float bend = fminf(0.8f, 2.0f * sqrtf(drop / L));
+                    /* falling backward, a bent support knee would sit the body down onto it: it
+                     * yields less there */
+                    float cm[3], cv[3];
+                    rc_character_com(c, cm, cv);
+                    float fv = cv[0] * sinf(hh) + cv[2] * cosf(hh), sp = sqrtf(cv[0] * cv[0] + cv[2] * cv[2]);
+                    float cap = fv < -0.7f * sp ? 0.25f : 0.8f;
+                    float bend = fminf(cap, 2.0f * sqrtf(drop / L));
                     c->hold[k_knee[st]][0] = fmaxf(c->hold[k_knee[st]][0], bend);
                 }
             }
