@@ -570,8 +570,21 @@ static int needs_step(const rc_character* c, float margin_scale)
 {
     float com[3], v[3];
     rc_character_com(c, com, v);
-    float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / fmaxf(fabsf(c->world->def.gravity[1]), 0.1f));
+    float g = fmaxf(fabsf(c->world->def.gravity[1]), 0.1f);
+    float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / g);
     float cp[2] = {com[0] + t * v[0], com[2] + t * v[2]};
+    /* A push still acting needs the centre of pressure moved by F h / (m g) (h: its height over
+     * the ground) to be resisted by the feet; where that leaves the feet, a sustained push is
+     * stepped into instead of leaned on. */
+    float m = c->def.mass;
+    for (int32_t i = 0; i < c->force_count; ++i) {
+        const rc_timed_force* f = &c->forces[i];
+        float at[3];
+        rc_body_point(c, f->body, f->local_point, at);
+        float hgt = fmaxf(at[1] - ground_y(c), 0.0f);
+        cp[0] += f->force[0] * hgt / (m * g);
+        cp[1] += f->force[2] * hgt / (m * g);
+    }
     /* the support area in the heading frame: between the feet laterally, heel to toe */
     float h = rc_character_heading(c);
     float f[2] = {sinf(h), cosf(h)}, l[2] = {cosf(h), -sinf(h)};
