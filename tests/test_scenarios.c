@@ -24,9 +24,9 @@ static rc_scn_result run(rc_scn_case c)
 
 static void test_push_from_behind(void)
 {
-    /* stand, belly, from behind: recovers, no leg crossing, planted feet hold, the first step
-     * lifts within [0.1, 0.4] s, and the hand-back matches the animation */
-    rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 0.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    /* stand, chest, from behind: recovers by stepping, no leg crossing, planted feet hold, the
+     * first step lifts within [0.1, 0.4] s, and the hand-back matches the animation */
+    rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "chest", 0.0f, 60.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
     CHECK(r.recovered);
     CHECK(r.steps >= 1);
     CHECK(r.leg_cross == 0);
@@ -55,9 +55,10 @@ static void test_bigger_push_longer_steps(void)
 static void test_side_push_turns(void)
 {
     /* Fig. 7: side pushes turn the character by at least 10 degrees, both ways */
-    rc_scn_result l = run(rc_scn_make(RC_SCN_STAND, "chest", 90.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    rc_scn_result l = run(rc_scn_make(RC_SCN_STAND, "belly", 90.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
     rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 270.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
     CHECK(l.recovered && r.recovered);
+    CHECK(l.leg_cross == 0 && r.leg_cross == 0);
     CHECK(fabsf(l.yaw_deg) >= 10.0f);
     CHECK(fabsf(r.yaw_deg) >= 10.0f);
     CHECK(l.yaw_deg * r.yaw_deg < 0.0f); /* opposite pushes, opposite turns */
@@ -82,10 +83,10 @@ static void test_capture_point_placement(void)
 
 static void test_sustained_push(void)
 {
-    /* 60 N for 2 s at the chest: it keeps its balance through the push */
+    /* 60 N for 2 s at the chest: it keeps stepping through the push, at least 3 steps */
     rc_scn_result r = run(rc_scn_sustained(RC_PLACEMENT_PAPER));
     CHECK(r.recovered);
-    CHECK(r.steps >= 1);
+    CHECK(r.steps >= 3);
 }
 
 int main(void)

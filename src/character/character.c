@@ -156,7 +156,7 @@ void rc_character_apply_pd(rc_character* c, float dt)
         const rc_joint_desc* jd = &c->desc.joints[j];
         float a[2], r[2];
         rc_character_joint_angles(c, j, a, r);
-        float kp = c->kp[j] * c->gain_scale, kv = c->kv[j] * c->gain_scale, cap = c->max_torque[j];
+        float kp = c->kp[j] * c->gain_scale, kv = c->kv[j] * c->gain_scale * c->kv_mult[j], cap = c->max_torque[j];
         float d = kv + dt * kp;
         for (int k = 0; k < jd->dof; ++k) {
             if (!(d > 1e-6f)) {
@@ -404,6 +404,7 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
     }
 
     c->gain_scale = 1.0f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
     c->phase = RC_PHASE_KINEMATIC;
     rc_character_set_dynamic(c, 0);
     return RC_OK;

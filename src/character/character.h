@@ -52,6 +52,7 @@ struct rc_character {
     float kin_lin[RC_BODY_COUNT][3], kin_ang[RC_BODY_COUNT][3]; /* the animation's velocities */
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
+    float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */
 
     rc_timed_force forces[RC_MAX_TIMED_FORCES];
     int32_t force_count;

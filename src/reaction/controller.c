@@ -163,6 +163,7 @@ static void set_phase(rc_character* c, int32_t phase)
 static void fall(rc_character* c)
 {
     set_phase(c, RC_PHASE_FALLEN);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
     c->gain_scale = c->params.fallen_gain_scale;
     /* A limp body buckles: with the knees straight on their stops the legs would stay up as
      * props, so the weak drives aim the knees and hips a little bent and gravity does the rest. */
@@ -293,6 +294,7 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     c->target_changed = 0;
     c->force_count = 0;
     c->gain_scale = 1.0f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
     c->want_fall = 0;
     c->blend_start = 0;
     set_phase(c, RC_PHASE_KINEMATIC);

@@ -343,6 +343,9 @@ void rc_stepping_apply(rc_character* c, float h)
          * over the feet (ankle strategy) and absorbs small pushes without a step. While a leg
          * steps, the support ankle only keeps its foot flat (4.3): the body pivots over it like
          * an inverted pendulum toward the step, which brings the swing foot down to the ground. */
+        /* planted in double support the ankles are damped more: they soak up a push without
+         * springing the body back into a second, needless step */
+        c->kv_mult[k_ankle[leg]] = stepping ? 1.0f : 2.5f;
         if (stepping || !on_ground(c, leg)) {
             flat_ankle(c, leg);
         } else {
@@ -352,6 +355,7 @@ void rc_stepping_apply(rc_character* c, float h)
     }
     if (stepping) {
         int leg = s->leg;
+        c->kv_mult[k_ankle[leg]] = 1.0f;
         if (c->state.step_phase == RC_STEP_LIFT) {
             /* 4.3: hip and knee to a lifted posture. The paper's posture flexes the hip and the
              * knee; here the lifted foot is also moved a third of the way toward the target, so
