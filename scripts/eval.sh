@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates the evaluation report (docs/eval/report.json, report.txt) and the push-matrix
+# picture (docs/eval/push_matrix.png) with the default suite of rc_eval, both placements.
+#   bash scripts/eval.sh [BUILD_DIR]      (default: build; builds it first)
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$repo/build}"
+cd "$repo"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j"$(nproc)" --target rc_eval >/dev/null
+mkdir -p docs/eval
+"$build/tools/rc_eval" --suite default --placement both --jobs "$(nproc)" \
+  --json docs/eval/report.json --txt docs/eval/report.txt > /dev/null
+python3 scripts/plot_eval.py docs/eval/report.json docs/eval/push_matrix.png
+echo "wrote docs/eval/report.json, docs/eval/report.txt, docs/eval/push_matrix.png"
