@@ -12,4 +12,5 @@ mkdir -p docs/eval
 "$build/tools/rc_eval" --suite default --placement both --jobs "$(nproc)" \
   --json docs/eval/report.json --txt docs/eval/report.txt > /dev/null
 python3 scripts/plot_eval.py docs/eval/report.json docs/eval/push_matrix.png
-echo "wrote docs/eval/report.json, docs/eval/report.txt, docs/eval/push_matrix.png"
+{ python3 scripts/check_targets.py docs/eval/report.json paper; python3 scripts/check_targets.py docs/eval/report.json capture_point; } > docs/eval/targets.txt
+echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt"

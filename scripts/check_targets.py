@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Checks an rc_eval report against the reaction-controller targets (issue: the paper's stepping
+method) and prints one line per target: met or not, with the measured numbers.
+
+    check_targets.py docs/eval/report.json [placement]      (placement: paper | capture_point)
+"""
+import json
+import sys
+
+
+def main():
+    rep = json.load(open(sys.argv[1]))
+    pl = sys.argv[2] if len(sys.argv) > 2 else "paper"
+    cs = [c for c in rep["cases"] if c["placement"] == pl]
+    stand = [c for c in cs if c["motion"] == "stand" and not c["name"]]
+    out = []
+
+    def line(name, ok, detail):
+        out.append("%-4s %s: %s" % ("MET" if ok else "NOT", name, detail))
+
+    bc = [c for c in stand if c["part"] in ("belly", "chest")]
+    t1 = [c for c in bc if c["impulse_ns"] <= 40]
+    miss = [(c["part"], int(c["dir_deg"]), c["impulse_ns"]) for c in t1 if not c["recovered"]]
+    line("stand belly/chest, 8 directions, <= 40 N*s recovered", not miss,
+         "%d of %d; not: %s" % (len(t1) - len(miss), len(t1), miss or "-"))
+    t2 = [c for c in bc if c["impulse_ns"] == 60 and int(c["dir_deg"]) in (0, 180)]
+    miss = [(c["part"], int(c["dir_deg"])) for c in t2 if not c["recovered"]]
+    line("stand belly/chest forward and backward 60 N*s recovered", not miss,
+         "%d of %d; not: %s" % (len(t2) - len(miss), len(t2), miss or "-"))
+    t3 = [c for c in stand if c["impulse_ns"] == 200]
+    line("every stand case at 200 N*s falls", all(c["fell"] for c in t3),
+         "%d of %d fell" % (sum(c["fell"] for c in t3), len(t3)))
+    # step length never decreases with impulse, per part and direction, among recovered (1 cm)
+    bad = []
+    more_steps_bad = []
+    for part in {c["part"] for c in stand}:
+        for d in {int(c["dir_deg"]) for c in stand}:
+            row = sorted([c for c in stand if c["part"] == part and int(c["dir_deg"]) == d and c["recovered"]],
+                         key=lambda c: c["impulse_ns"])
+            last, last_steps = -1.0, -1
+            for c in row:
+                ln = max(c["step_lengths_m"]) if c["step_lengths_m"] else 0.0
+                if ln + 0.01 < last:
+                    bad.append((part, d, c["impulse_ns"], round(ln, 3), round(last, 3)))
+                if c["steps"] < last_steps:
+                    more_steps_bad.append((part, d, c["impulse_ns"], c["steps"], last_steps))
+                last, last_steps = max(last, ln), max(last_steps, c["steps"])
+    line("longest step never decreases as the impulse grows (1 cm)", not bad, "%d violations%s" % (
+        len(bad), (": " + str(bad[:6]) + (" ..." if len(bad) > 6 else "")) if bad else ""))
+    line("bigger pushes take more steps (never fewer)", not more_steps_bad, "%d violations%s" % (
+        len(more_steps_bad), (": " + str(more_steps_bad[:6]) + (" ..." if len(more_steps_bad) > 6 else "")) if more_steps_bad else ""))
+    side = [c for c in stand if c["part"] in ("belly", "chest") and int(c["dir_deg"]) in (90, 270) and c["recovered"] and c["steps"] > 0]
+    turned = [c for c in side if abs(c["yaw_deg"]) >= 10]
+    line("side pushes turn the character >= 10 deg (recovered, stepping, belly/chest)", len(turned) == len(side),
+         "%d of %d; yaw range %.1f..%.1f deg" % (len(turned), len(side), min(abs(c["yaw_deg"]) for c in side) if side else 0,
+                                                  max(abs(c["yaw_deg"]) for c in side) if side else 0))
+    allc = [c for c in cs if not c["name"]]
+    lc = sum(c["leg_cross"] for c in allc)
+    lc_rec = [c for c in allc if c["recovered"] and c["leg_cross"] > 0]
+    line("leg_cross 0 over the whole suite", lc == 0,
+         "total %d (recovered cases with any: %d of %d)" % (lc, len(lc_rec), sum(c["recovered"] for c in allc)))
+    rec = [c for c in allc if c["recovered"]]
+    sl = [c for c in rec if c["foot_slide_m"] > 0.02]
+    line("foot_slide_m <= 0.02 (recovered cases)", not sl,
+         "%d of %d over; max %.3f m" % (len(sl), len(rec), max([c["foot_slide_m"] for c in rec] or [0])))
+    fl = [c["first_lift_s"] for c in rec if c["first_lift_s"] is not None]
+    badfl = [f for f in fl if f < 0.1 or f > 0.4]
+    line("first_lift_s in [0.1, 0.4] (recovered, stepping)", not badfl,
+         "%d of %d outside; range %.3f..%.3f s" % (len(badfl), len(fl), min(fl or [0]), max(fl or [0])))
+    re = [c["return_err_deg"] for c in rec if c["return_err_deg"] is not None]
+    line("return_err_deg <= 5", all(r <= 5 for r in re), "max %.2f deg over %d returns" % (max(re or [0]), len(re)))
+    walk = [c for c in cs if c["motion"] == "walk" and not c["name"]]
+    run = [c for c in cs if c["motion"] == "run" and not c["name"]]
+    wr = sum(c["recovered"] for c in walk)
+    rr = sum(c["recovered"] for c in run)
+    line("walk chest 30 N*s, 4 dirs x 3 onsets: >= 90% recovered", walk and wr >= 0.9 * len(walk), "%d of %d" % (wr, len(walk)))
+    line("run chest 20 N*s: >= 75% recovered", run and rr >= 0.75 * len(run), "%d of %d" % (rr, len(run)))
+    su = [c for c in cs if c["name"] == "sustained"]
+    if su:
+        s = su[0]
+        line("sustained 60 N for 2 s: >= 3 steps and recovered", s["recovered"] and s["steps"] >= 3,
+             "%s, %d steps" % ("recovered" if s["recovered"] else "not recovered", s["steps"]))
+    hp = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in rec] or [0])
+    hp_all = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in allc] or [0])
+    out.append("info head-upright force peak: %.1f%% of body weight in recovered cases (%.1f%% over all cases)" % (
+        100 * hp, 100 * hp_all))
+    print("targets, placement %s" % pl)
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
