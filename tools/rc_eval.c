@@ -3,7 +3,7 @@
  * the push matrix picture from the JSON).
  *
  *   rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both]
- *           [--json FILE] [--txt FILE] [--shared DIR] [--jobs N]
+ *           [--json FILE] [--txt FILE] [--shared DIR] [--jobs N] [--height M] [--mass KG]
  *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P]
  *           one case, every frame's body transforms, COM and foot target as CSV (for the
  *           filmstrips of scripts/render_trace.py)
@@ -210,6 +210,7 @@ int main(int argc, char** argv)
     const char* txt_path = NULL;
     const char* placement = "both";
     int jobs = 1;
+    float height = 0.0f, mass = 0.0f; /* 0: the defaults (1.75 m, 70 kg) */
     rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f};
     for (int i = 1; i < argc; ++i)
         if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
@@ -222,6 +223,8 @@ int main(int argc, char** argv)
         else if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[++i];
         else if (!strcmp(argv[i], "--placement") && i + 1 < argc) placement = argv[++i];
         else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) jobs = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--height") && i + 1 < argc) height = (float)atof(argv[++i]);
+        else if (!strcmp(argv[i], "--mass") && i + 1 < argc) mass = (float)atof(argv[++i]);
         else {
             fprintf(stderr, "usage: rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both] "
                             "[--json FILE] [--txt FILE] [--shared DIR]\n");
@@ -231,6 +234,7 @@ int main(int argc, char** argv)
     suite s = {0};
     if (strcmp(placement, "capture_point") != 0) build_suite(&s, which, RC_PLACEMENT_PAPER);
     if (strcmp(placement, "paper") != 0) build_suite(&s, which, RC_PLACEMENT_CAPTURE_POINT);
+    for (int k = 0; k < s.count; ++k) s.cases[k].height = height, s.cases[k].mass = mass;
     size_t bytes = (size_t)s.count * sizeof(rc_scn_result);
     rc_scn_result* res = NULL;
     int errors = 0;
