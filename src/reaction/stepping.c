@@ -630,7 +630,7 @@ void rc_stepping_post(rc_character* c, float h)
          * on the ground, the animation is re-aligned around that foot and blended back in. */
         float kin_speed = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
         if (kin_speed > 0.3f && s->last_leg >= 0 && down[s->last_leg] && speed < p->balanced_speed &&
-            c->force_count == 0 && c->step_time > 0.05f && c->target.foot_contact[s->last_leg] != RC_CONTACT_OFF) {
+            c->force_count == 0) {
             try_recover(c, 1);
             break;
         }
