@@ -639,6 +639,15 @@ void rc_stepping_post(rc_character* c, float h)
         float margin = c->state.step_count > 0 && c->step_time < 0.15f ? -0.5f : 0.25f;
         int outside = needs_step(c, margin);
         if (both && !outside) {
+            /* a moving animation, and the body has come to a stop on both feet: walk on by
+             * blending back into the re-aligned animation */
+            float absolute = sqrtf((c->state.com_velocity[0]) * (c->state.com_velocity[0]) +
+                                   (c->state.com_velocity[2]) * (c->state.com_velocity[2]));
+            if (kin_speed > 0.3f && absolute < p->handback_speed && c->force_count == 0) {
+                s->quiet_time += h;
+                if (s->quiet_time > 0.25f) try_recover(c, 1);
+                break;
+            }
             if (speed < p->handback_speed && c->force_count == 0) {
                 s->quiet_time += h;
                 if (s->quiet_time > 0.25f) try_recover(c, 1); /* hand back, or the recovery step */
