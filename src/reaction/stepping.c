@@ -531,7 +531,8 @@ static void plant(rc_character* c)
 static void try_recover(rc_character* c, int may_hand_back)
 {
     rc_step_state* s = &c->step;
-    int stance = s->last_leg >= 0 ? s->last_leg : 0;
+    int stance = s->last_leg >= 0 ? s->last_leg : (on_ground(c, 0) || !on_ground(c, 1) ? 0 : 1);
+    if (!on_ground(c, stance) && on_ground(c, 1 - stance)) stance = 1 - stance;
     int other = 1 - stance;
     /* the alignment: the target's heading turned onto today's, its stance foot onto ours */
     float kin_heading = rc_heading_of(c->target.root_rotation);
@@ -629,8 +630,11 @@ void rc_stepping_post(rc_character* c, float h)
          * again (within balanced_speed) and the foot it just planted is one the animation has
          * on the ground, the animation is re-aligned around that foot and blended back in. */
         float kin_speed = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
-        if (kin_speed > 0.3f && s->last_leg >= 0 && down[s->last_leg] && speed < p->balanced_speed &&
-            c->force_count == 0) {
+        /* the faster the animation, the larger the disturbance it absorbs itself (a run carries
+         * a push of a tenth of its speed through one stride) */
+        float rejoin = fmaxf(p->balanced_speed, 0.25f * kin_speed);
+        int planted = s->last_leg >= 0 ? down[s->last_leg] : (down[0] || down[1]);
+        if (kin_speed > 0.3f && planted && speed < rejoin && c->force_count == 0) {
             try_recover(c, 1);
             break;
         }
