@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/error.h"
 #include "math/pose_math.h"
 #include "reaction/stepping.h"
 #include "world/world.h"
@@ -81,6 +82,19 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
     if (c->target_changed) kinematic_goal(c, c->target_bodies);
     c->target_changed = 0;
+    /* A jump of the animation (a clip that does not loop seamlessly, a teleport) would read as a
+     * huge velocity that the bodies take into physics: a change of the root's velocity beyond
+     * what 25 g could do in one frame keeps the previous frame's velocities instead. */
+    float root_v[3], dv = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+        root_v[k] = (c->target_bodies[0].position[k] - c->prev_bodies[0].position[k]) / dt;
+        dv += (root_v[k] - c->kin_lin[0][k]) * (root_v[k] - c->kin_lin[0][k]);
+    }
+    if (sqrtf(dv) > 250.0f * dt) {
+        rc_log(RC_LOG_DEBUG, "character %d: the animation jumped (%.2f m/s in one frame); velocities kept",
+               (int)c->index1, (double)sqrtf(dv));
+        return;
+    }
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         for (int k = 0; k < 3; ++k)
             c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;

@@ -734,7 +734,24 @@ void rc_stepping_blend_pose(const rc_character* c, float w, rc_pose* out)
     float sm = w * w * (3.0f - 2.0f * w);
     for (int k = 0; k < 3; ++k) out->root_position[k] = a->root_position[k] + sm * (b->root_position[k] - a->root_position[k]);
     rc_qslerp(a->root_rotation, b->root_rotation, sm, out->root_rotation);
-    for (int j = 0; j < RC_JOINT_COUNT; ++j) rc_qslerp(a->joint_rotations[j], b->joint_rotations[j], sm, out->joint_rotations[j]);
+    /* Joints blend in their own angles, so a blended pose stays one the joints can take; the
+     * part of the animation's rotation the joint cannot represent (if any) fades in on top and
+     * is whole at the end, where the output becomes the animation itself. */
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &c->desc.joints[j];
+        const float* a2 = jd->dof == 2 ? jd->axis2 : NULL;
+        float ta[2], tb[2], qb[4], inv[4], res[4], id[4] = {0, 0, 0, 1}, part[4];
+        rc_joint_decompose(a->joint_rotations[j], jd->axis1, a2, &ta[0], &ta[1]);
+        rc_joint_decompose(b->joint_rotations[j], jd->axis1, a2, &tb[0], &tb[1]);
+        rc_joint_compose(jd->axis1, a2, ta[0] + sm * (tb[0] - ta[0]), ta[1] + sm * (tb[1] - ta[1]), out->joint_rotations[j]);
+        rc_joint_compose(jd->axis1, a2, tb[0], tb[1], qb);
+        rc_qconj(qb, inv);
+        rc_qmul(inv, b->joint_rotations[j], res);
+        if (rc_quat_angle_between(res, id) > 1e-6f) {
+            rc_qslerp(id, res, sm, part);
+            rc_qmul(out->joint_rotations[j], part, out->joint_rotations[j]);
+        }
+    }
     out->foot_contact[0] = b->foot_contact[0];
     out->foot_contact[1] = b->foot_contact[1];
 }
