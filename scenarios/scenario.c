@@ -98,31 +98,33 @@ static int32_t load_clip(const rc_scn_env* env, rc_scn_motion m, float height, r
     return rc_motion_set_target(*out, height, NULL);
 }
 
-/* Onset time in the clip for a gait phase, after at least `after` seconds. */
+/* Onset time in the clip for a gait phase: the first left heel strike inside the clip's own
+ * cycle (away from its ends, where a clip that does not loop seamlessly jumps), the following
+ * right heel strike, and mid-stance halfway between them. */
 static double onset_time(rc_motion_id clip, int32_t onset, double after)
 {
     int32_t frames = 0;
     float ft = 0;
     rc_motion_get_frame_count(clip, &frames);
     rc_motion_get_frame_time(clip, &ft);
+    double dur = frames * (double)ft;
     int32_t prev[2] = {1, 1};
     double lhs = -1, rhs = -1;
-    for (int32_t i = 0; i < 2 * frames; ++i) {
+    for (int32_t i = 0; i < frames; ++i) {
         int32_t c[2];
-        rc_motion_get_contacts(clip, i % frames, c);
+        rc_motion_get_contacts(clip, i, c);
         double t = i * (double)ft;
-        if (t >= after) {
+        if (t >= 0.15 && t <= dur - 0.15) {
             if (c[0] && !prev[0] && lhs < 0) lhs = t;
             if (c[1] && !prev[1] && lhs >= 0 && rhs < 0) rhs = t;
         }
         prev[0] = c[0], prev[1] = c[1];
-        if (rhs >= 0) break;
     }
-    if (lhs < 0) lhs = after;
-    if (rhs < 0) rhs = lhs + 0.5;
-    if (onset == RC_ONSET_LEFT_STRIKE) return lhs;
-    if (onset == RC_ONSET_MID_STANCE) return 0.5 * (lhs + rhs);
-    return rhs;
+    if (lhs < 0) lhs = 0.3 * dur;
+    if (rhs < 0) rhs = fmin(lhs + 0.3 * dur, dur - 0.15);
+    double t = onset == RC_ONSET_LEFT_STRIKE ? lhs : onset == RC_ONSET_MID_STANCE ? 0.5 * (lhs + rhs) : rhs;
+    while (t < after) t += dur; /* a later cycle, so that the lead-in plays the clip first */
+    return t;
 }
 
 typedef struct foot_track {

@@ -81,6 +81,33 @@ static void test_velocity_carries_into_physics(void)
     CHECK_OK(rc_world_destroy(w));
 }
 
+static void test_animation_jump_is_not_a_velocity(void)
+{
+    /* A clip that jumps (a loop seam, a teleport) must not fling the bodies: the jump frame keeps
+     * the previous velocity; and a motion that starts with a jump (the first frame of a clip far
+     * from the bind pose) still carries its steady speed a few frames later. */
+    for (int variant = 0; variant < 2; ++variant) {
+        rc_world_id w = scene_world(0, 0.0f);
+        rc_character_id c = scene_character(w, 0, 0, 0);
+        rc_pose p;
+        CHECK_OK(rc_character_get_pose(c, &p));
+        const float speed = 3.0f, dt = 1.0f / 60.0f;
+        if (variant == 1) p.root_position[2] += 4.0f; /* the clip starts 4 m away */
+        for (int i = 0; i < 20; ++i) {
+            p.root_position[2] += speed * dt;
+            if (variant == 0 && i == 19) p.root_position[0] += 2.0f; /* a seam right before the push */
+            CHECK_OK(rc_character_set_target_pose(c, &p));
+            CHECK_OK(rc_world_step(w, dt, NULL));
+        }
+        CHECK_OK(rc_character_activate(c, 0));
+        rc_character_state st = scene_state(c);
+        CHECK_MSG(fabsf(st.com_velocity[2] - speed) < 0.1f && fabsf(st.com_velocity[0]) < 0.1f,
+                  "variant %d: velocity (%g, %g) after activation, animation speed %g", variant,
+                  (double)st.com_velocity[0], (double)st.com_velocity[2], (double)speed);
+        CHECK_OK(rc_world_destroy(w));
+    }
+}
+
 static void test_posture_held_in_physics(void)
 {
     /* Without gravity the PD drives (eq. 2) hold the pre-force posture, joint by joint. */
@@ -120,6 +147,7 @@ int main(void)
     test_pass_through_exact();
     test_bodies_follow();
     test_velocity_carries_into_physics();
+    test_animation_jump_is_not_a_velocity();
     test_posture_held_in_physics();
     return test_finish("test_kinematic");
 }

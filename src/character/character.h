@@ -50,6 +50,7 @@ struct rc_character {
     rc_transform prev_bodies[RC_BODY_COUNT]; /* kinematic bodies at the start of this step */
     int32_t target_changed;
     float kin_lin[RC_BODY_COUNT][3], kin_ang[RC_BODY_COUNT][3]; /* the animation's velocities */
+    float kin_root_implied[3];       /* the root velocity the last target change implied */
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
     float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */

@@ -83,14 +83,16 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     if (c->target_changed) kinematic_goal(c, c->target_bodies);
     c->target_changed = 0;
     /* A jump of the animation (a clip that does not loop seamlessly, a teleport) would read as a
-     * huge velocity that the bodies take into physics: a change of the root's velocity beyond
-     * what 25 g could do in one frame keeps the previous frame's velocities instead. */
+     * huge velocity that the bodies take into physics: when the root's implied velocity changes
+     * by more than 15 g could in one frame, from the frame before, the velocities of the frame
+     * before are kept (a steady new velocity is taken a frame later). */
     float root_v[3], dv = 0.0f;
     for (int k = 0; k < 3; ++k) {
         root_v[k] = (c->target_bodies[0].position[k] - c->prev_bodies[0].position[k]) / dt;
-        dv += (root_v[k] - c->kin_lin[0][k]) * (root_v[k] - c->kin_lin[0][k]);
+        dv += (root_v[k] - c->kin_root_implied[k]) * (root_v[k] - c->kin_root_implied[k]);
     }
-    if (sqrtf(dv) > 250.0f * dt) {
+    memcpy(c->kin_root_implied, root_v, sizeof root_v);
+    if (sqrtf(dv) > 150.0f * dt) {
         rc_log(RC_LOG_DEBUG, "character %d: the animation jumped (%.2f m/s in one frame); velocities kept",
                (int)c->index1, (double)sqrtf(dv));
         return;
@@ -301,6 +303,7 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     rc_character_release_drives(c);
     memset(c->kin_lin, 0, sizeof c->kin_lin);
     memset(c->kin_ang, 0, sizeof c->kin_ang);
+    memset(c->kin_root_implied, 0, sizeof c->kin_root_implied);
     rc_character_update_aligned(c);
     rc_character_pose_to_bodies(c, &c->aligned, c->target_bodies);
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
