@@ -630,9 +630,9 @@ void rc_stepping_post(rc_character* c, float h)
          * again (within balanced_speed) and the foot it just planted is one the animation has
          * on the ground, the animation is re-aligned around that foot and blended back in. */
         float kin_speed = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
-        /* the faster the animation, the larger the disturbance it absorbs itself (a run carries
-         * a push of a tenth of its speed through one stride) */
-        float rejoin = fmaxf(p->balanced_speed, 0.25f * kin_speed);
+        /* the faster the animation, the larger the disturbance its own next strides absorb: the
+         * blend back takes over once the body is within 40% of the animation's speed of it */
+        float rejoin = fmaxf(p->balanced_speed, 0.4f * kin_speed);
         int planted = s->last_leg >= 0 ? down[s->last_leg] : (down[0] || down[1]);
         if (kin_speed > 0.3f && planted && speed < rejoin && c->force_count == 0) {
             try_recover(c, 1);
