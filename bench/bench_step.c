@@ -16,8 +16,8 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-typedef enum { KINEMATIC_STILL, KINEMATIC_MOVING, REACTING, FALLEN } mode;
-static const char* mode_name[] = {"kinematic_still", "kinematic_moving", "reacting", "fallen"};
+typedef enum { KINEMATIC_STILL, KINEMATIC_MOVING, REACTING, STEPPING, FALLEN } mode;
+static const char* mode_name[] = {"kinematic_still", "kinematic_moving", "reacting_standing", "reacting_stepping", "fallen"};
 
 /* Returns microseconds per character substep. */
 static double run(mode m, int characters, double seconds, int64_t* out_substeps)
@@ -30,6 +30,8 @@ static double run(mode m, int characters, double seconds, int64_t* out_substeps)
     for (int i = 0; i < characters; ++i) {
         cd.position[0] = 1.2f * (float)(i % 16);
         cd.position[2] = 1.2f * (float)(i / 16);
+        /* physics throughout: no hand-back to the animation (handback_speed 0) */
+        if (m == REACTING || m == STEPPING) cd.params.handback_speed = 0.0f, cd.params.max_steps = 1000;
         rc_character_create(w, &cd, &cs[i]);
         if (m == REACTING) rc_character_activate(cs[i], 0);
         if (m == FALLEN) rc_character_activate(cs[i], 1);
@@ -51,14 +53,13 @@ static double run(mode m, int characters, double seconds, int64_t* out_substeps)
                 rc_character_set_target_pose(cs[i], &p);
             }
         }
-        if (m == REACTING && frames % 60 == 0) {
-            for (int i = 0; i < characters; ++i) { /* keep them in physics: reset and push lightly */
+        if (m == STEPPING && frames % 120 == 0) {
+            for (int i = 0; i < characters; ++i) { /* a 40 N*s push every 2 s, alternating sides */
                 rc_character_state st;
                 rc_character_get_state(cs[i], &st);
-                if (st.phase != RC_PHASE_REACTING) {
-                    rc_character_reset(cs[i]);
-                    rc_character_activate(cs[i], 0);
-                }
+                if (st.phase == RC_PHASE_FALLEN) rc_character_reset(cs[i]);
+                float f[3] = {(frames / 120) % 2 ? 400.0f : -400.0f, 0.0f, 200.0f};
+                rc_character_apply_force(cs[i], RC_BODY_ABDOMEN, f, NULL, RC_SPACE_WORLD, 0.1f);
             }
         }
         int32_t n = 0;
@@ -81,7 +82,7 @@ int main(int argc, char** argv)
            (double)rc_default_world_def().substep);
     printf("mode,characters,substeps,us_per_character_substep,us_per_character_frame_60hz,realtime_factor_per_character\n");
     const int counts[] = {1, 8, 32};
-    for (int m = 0; m < 4; ++m) {
+    for (int m = 0; m < 5; ++m) {
         for (size_t k = 0; k < sizeof counts / sizeof counts[0]; ++k) {
             int64_t n = 0;
             double us = run((mode)m, counts[k], seconds, &n);
