@@ -774,24 +774,40 @@ static int32_t check_pose(const rc_pose* p)
     return RC_OK;
 }
 
-RC_API int32_t rc_motion_pose_to_joints(rc_motion_id motion, const rc_pose* pose, float* out_rotations,
-                                        float* out_root_translation, int32_t capacity, int32_t* out_count)
+/* The shared front of the pose -> source-skeleton calls: checks the arguments and the size
+ * query, takes the motion (released by the caller on RC_OK with *out_m set) and maps the pose
+ * onto the source joints (m->lq, root). RC_OK with *out_m NULL: a size query, answered. */
+static int32_t pose_to_source(rc_motion_id motion, const rc_pose* pose, const void* out, const char* out_name,
+                              int32_t capacity, int32_t* out_count, int per_channel, rc_motion** out_m, float root[3])
 {
+    *out_m = NULL;
     if (!out_count) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_count is NULL");
     *out_count = 0;
     if (capacity < 0) return rc_fail(RC_ERR_INVALID_ARGUMENT, "capacity %d is negative", (int)capacity);
-    if (capacity > 0 && !out_rotations) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_rotations is NULL with capacity %d", (int)capacity);
+    if (capacity > 0 && !out) return rc_fail(RC_ERR_NULL_ARGUMENT, "%s is NULL with capacity %d", out_name, (int)capacity);
     int32_t r = check_pose(pose);
     if (r != RC_OK) return r;
     rc_motion* m;
     if ((r = acquire(motion, &m)) != RC_OK) return r;
-    *out_count = m->clip.joint_count;
+    int32_t need = per_channel ? m->clip.channel_count : m->clip.joint_count;
+    *out_count = need;
     if (capacity == 0) return release(rc_ok());
-    if (capacity < m->clip.joint_count)
-        return release(rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%d joints, capacity is %d", (int)m->clip.joint_count, (int)capacity));
+    if (capacity < need)
+        return release(rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%d %s, capacity is %d", (int)need, per_channel ? "channels" : "joints",
+                               (int)capacity));
     if (!m->rt.ready) return release(rc_fail(RC_ERR_WRONG_STATE, "cannot retarget: %s", m->rt.why));
-    float root[3];
     rc_retarget_from_pose(&m->clip, &m->map, &m->rt, pose, m->lq, root);
+    *out_m = m;
+    return RC_OK;
+}
+
+RC_API int32_t rc_motion_pose_to_joints(rc_motion_id motion, const rc_pose* pose, float* out_rotations,
+                                        float* out_root_translation, int32_t capacity, int32_t* out_count)
+{
+    rc_motion* m;
+    float root[3];
+    int32_t r = pose_to_source(motion, pose, out_rotations, "out_rotations", capacity, out_count, 0, &m, root);
+    if (r != RC_OK || !m) return r;
     memcpy(out_rotations, m->lq, (size_t)m->clip.joint_count * sizeof *m->lq);
     if (out_root_translation) memcpy(out_root_translation, root, sizeof root);
     return release(rc_ok());
@@ -800,21 +816,10 @@ RC_API int32_t rc_motion_pose_to_joints(rc_motion_id motion, const rc_pose* pose
 RC_API int32_t rc_motion_pose_to_channels(rc_motion_id motion, const rc_pose* pose, float* out_values, int32_t capacity,
                                           int32_t* out_count)
 {
-    if (!out_count) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_count is NULL");
-    *out_count = 0;
-    if (capacity < 0) return rc_fail(RC_ERR_INVALID_ARGUMENT, "capacity %d is negative", (int)capacity);
-    if (capacity > 0 && !out_values) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_values is NULL with capacity %d", (int)capacity);
-    int32_t r = check_pose(pose);
-    if (r != RC_OK) return r;
     rc_motion* m;
-    if ((r = acquire(motion, &m)) != RC_OK) return r;
-    *out_count = m->clip.channel_count;
-    if (capacity == 0) return release(rc_ok());
-    if (capacity < m->clip.channel_count)
-        return release(rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%d channels, capacity is %d", (int)m->clip.channel_count, (int)capacity));
-    if (!m->rt.ready) return release(rc_fail(RC_ERR_WRONG_STATE, "cannot retarget: %s", m->rt.why));
     float root[3];
-    rc_retarget_from_pose(&m->clip, &m->map, &m->rt, pose, m->lq, root);
+    int32_t r = pose_to_source(motion, pose, out_values, "out_values", capacity, out_count, 1, &m, root);
+    if (r != RC_OK || !m) return r;
     rc_retarget_locals_to_channels(&m->clip, (const float(*)[4])m->lq, root, NULL, out_values);
     return release(rc_ok());
 }

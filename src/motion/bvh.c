@@ -385,6 +385,27 @@ static void put_num(sink* s, float v)
     put(s, "%.9g", (double)v);
 }
 
+/* Ends a joint's block (its End Site first, if it has one); depth is the block's own level. */
+static void close_joint(sink* s, const rc_bvh_joint* c, int depth, float inv)
+{
+    if (c->has_end_site) {
+        indent(s, depth + 1);
+        put(s, "End Site\n");
+        indent(s, depth + 1);
+        put(s, "{\n");
+        indent(s, depth + 2);
+        put(s, "OFFSET ");
+        for (int k = 0; k < 3; ++k) {
+            put_num(s, c->end_offset[k] * inv);
+            put(s, k < 2 ? " " : "\n");
+        }
+        indent(s, depth + 1);
+        put(s, "}\n");
+    }
+    indent(s, depth);
+    put(s, "}\n");
+}
+
 int64_t rc_bvh_write(const rc_clip* clip, float scale, char* buffer, int64_t capacity)
 {
     static const char* names[6] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
@@ -397,24 +418,8 @@ int64_t rc_bvh_write(const rc_clip* clip, float scale, char* buffer, int64_t cap
         const rc_bvh_joint* j = &clip->joints[i];
         /* Close blocks until the open one is this joint's parent. */
         while (depth > 0 && path[depth - 1] != j->parent) {
-            const rc_bvh_joint* c = &clip->joints[path[depth - 1]];
-            if (c->has_end_site) {
-                indent(&s, depth);
-                put(&s, "End Site\n");
-                indent(&s, depth);
-                put(&s, "{\n");
-                indent(&s, depth + 1);
-                put(&s, "OFFSET ");
-                for (int k = 0; k < 3; ++k) {
-                    put_num(&s, c->end_offset[k] * inv);
-                    put(&s, k < 2 ? " " : "\n");
-                }
-                indent(&s, depth);
-                put(&s, "}\n");
-            }
             depth--;
-            indent(&s, depth);
-            put(&s, "}\n");
+            close_joint(&s, &clip->joints[path[depth]], depth, inv);
         }
         indent(&s, depth);
         put(&s, "%s %s\n", j->parent < 0 ? "ROOT" : "JOINT", j->name);
@@ -434,24 +439,8 @@ int64_t rc_bvh_write(const rc_clip* clip, float scale, char* buffer, int64_t cap
         path[depth++] = i;
     }
     while (depth > 0) {
-        const rc_bvh_joint* c = &clip->joints[path[depth - 1]];
-        if (c->has_end_site) {
-            indent(&s, depth);
-            put(&s, "End Site\n");
-            indent(&s, depth);
-            put(&s, "{\n");
-            indent(&s, depth + 1);
-            put(&s, "OFFSET ");
-            for (int k = 0; k < 3; ++k) {
-                put_num(&s, c->end_offset[k] * inv);
-                put(&s, k < 2 ? " " : "\n");
-            }
-            indent(&s, depth);
-            put(&s, "}\n");
-        }
         depth--;
-        indent(&s, depth);
-        put(&s, "}\n");
+        close_joint(&s, &clip->joints[path[depth]], depth, inv);
     }
     put(&s, "MOTION\nFrames: %d\nFrame Time: %.9g\n", (int)clip->frame_count, (double)clip->frame_time);
     /* Which values are lengths. */
