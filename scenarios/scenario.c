@@ -279,7 +279,9 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 kinematic_at = now;
             }
         }
-        if (st.legs_touching) out->leg_cross += 1;
+        /* leg contact counts while the controller is in charge (REACTING, BLENDING): under
+         * KINEMATIC the legs are the animation's, and a FALLEN ragdoll is limp */
+        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING)) out->leg_cross += 1;
         const uint32_t feet_mask = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
         if (st.ground_contacts & ~feet_mask) out->fell = 1;
         if (st.phase == RC_PHASE_FALLEN) out->fell = 1;

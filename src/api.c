@@ -229,7 +229,7 @@ RC_API rc_params rc_default_params(void)
     p.foot_force_max = 80.0f;
     p.head_force_gain = 300.0f;
     p.head_force_max = 150.0f;
-    p.pin_force_max = 600.0f;
+    p.pin_force_max = 1200.0f;
     p.balanced_speed = 0.4f;
     p.blend_time = 0.5f;
     p.max_steps = 12;

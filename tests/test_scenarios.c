@@ -1,7 +1,8 @@
 /* The reduced scenario suite: representative push cases through the same scenario runner as
  * the evaluation tool, asserting the measures of EVALUATION.md against the targets of the
  * reaction-controller issue. Only targets the controller meets today are asserted here; the
- * full matrix and the targets not yet met are in docs/eval/report.txt. */
+ * full matrix and the targets not yet met are in docs/eval/report.txt and targets.txt. The
+ * walk and run cases read the CMU clips from ../shared/mocap/cmu. */
 #include "scenario.h"
 #include "test_util.h"
 
@@ -89,6 +90,23 @@ static void test_sustained_push(void)
     CHECK(r.steps >= 3);
 }
 
+static void test_walk_and_run(void)
+{
+    /* the issue's rates: walk, chest, 30 N*s, 4 directions x 3 gait phases: >= 90% recovered and
+     * walking on; run, chest, 20 N*s: >= 75% */
+    for (int m = RC_SCN_WALK; m <= RC_SCN_RUN; ++m) {
+        int n = 0, rec = 0;
+        for (int d = 0; d < 4; ++d)
+            for (int o = RC_ONSET_LEFT_STRIKE; o <= RC_ONSET_RIGHT_STRIKE; ++o) {
+                rc_scn_result r = run(rc_scn_make((rc_scn_motion)m, "chest", 90.0f * (float)d, m == RC_SCN_WALK ? 30.0f : 20.0f,
+                                                  o, RC_PLACEMENT_PAPER));
+                n++, rec += r.recovered;
+            }
+        printf("%s: %d of %d recovered\n", rc_scn_motion_name((rc_scn_motion)m), rec, n);
+        CHECK(rec * 100 >= (m == RC_SCN_WALK ? 90 : 75) * n);
+    }
+}
+
 int main(void)
 {
     test_push_from_behind();
@@ -97,5 +115,6 @@ int main(void)
     test_too_strong_falls();
     test_capture_point_placement();
     test_sustained_push();
+    test_walk_and_run();
     return test_finish("test_scenarios");
 }
