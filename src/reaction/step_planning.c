@@ -1,7 +1,6 @@
 #include "reaction/step_planning.h"
 
 #include <math.h>
-#include <stdlib.h>
 
 #define PI_F 3.14159265358979f
 #define HALF_PI_F 1.57079632679490f
@@ -42,7 +41,7 @@ int32_t rc_choose_leg(const rc_plan_input* in)
      * moves the right leg, which then crosses and eq. 5 turns the body (Fig. 7). */
     if (fh > 1e-6f) {
         float lat = dot_xz(in->force, l) / fh;
-        if (fabsf(lat) > 0.17f) return getenv("RC_INNER") ? (lat > 0 ? 0 : 1) : (lat > 0 ? 1 : 0); /* pointing left: the right leg */
+        if (fabsf(lat) > 0.17f) return lat > 0 ? 1 : 0; /* pointing left: the right leg */
     }
     /* Sagittal (or no) force: the less loaded leg, if the loads say so. */
     float dl = in->load[0] - in->load[1];

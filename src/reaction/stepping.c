@@ -2,8 +2,6 @@
 
 #include <math.h>
 #include <string.h>
-#include <stdio.h>
-#include <stdlib.h>
 
 #include "character/character.h"
 #include "math/pose_math.h"
@@ -43,8 +41,6 @@ static float foot_height(const rc_character* c, int leg)
     return p[1] - c->desc.bodies[k_foot[leg]].half_extents[1] - ground_y(c);
 }
 
-static float dbg_fx(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[0]; }
-static float dbg_fz(const rc_character* c, int leg) { float p[3]; rc_body_pos(c, k_foot[leg], p); return p[2]; }
 
 /* Target angles of a joint for a desired child-relative-to-parent rotation. */
 static void joint_target(const rc_character* c, int32_t j, const float q[4], float out[2])
@@ -513,7 +509,6 @@ static void plant(rc_character* c)
     float len = dist_xz(s->pin[leg], s->lift_from);
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
-    if (getenv("RCDBG")) fprintf(stderr, "t=%.3f PLANT leg %d at (%.2f %.2f) target (%.2f %.2f) step_time %.2f heading %.1f recovering %d stance (%.2f %.2f)\n", c->world->time, leg, at[0], at[2], s->target[0], s->target[2], c->step_time, rc_character_heading(c)*57.3, s->recovering, dbg_fx(c, 1-leg), dbg_fz(c, 1-leg));
     take_settle(c);
     c->step_lengths_sum += len;
     c->state.last_step_length = len;
@@ -684,11 +679,6 @@ void rc_stepping_post(rc_character* c, float h)
             if (!down[1 - leg]) break; /* wait until the foot just planted bears weight */
         }
         if (leg >= 0) {
-            if (getenv("RCDBG")) {
-                float com[3], v[3];
-                rc_character_com(c, com, v);
-                fprintf(stderr, "t=%.3f step %d leg %d speed %.2f v(%.2f %.2f) com(%.2f %.2f) L(%.2f %.2f) R(%.2f %.2f) down %d%d\n", c->world->time, c->state.step_count, leg, speed, v[0], v[2], com[0], com[2], dbg_fx(c,0), dbg_fz(c,0), dbg_fx(c,1), dbg_fz(c,1), down[0], down[1]);
-            }
             s->recovering = 0; /* an eq. 3/4 step: balance is not there yet */
             begin_step(c, leg);
         }
