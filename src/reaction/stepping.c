@@ -721,7 +721,12 @@ void rc_stepping_post(rc_character* c, float h)
         rc_body_pos(c, k_foot[leg], foot);
         float remaining = dist_xz(foot, s->target);
         int touching = down[leg] || foot_height(c, leg) < 0.004f;
-        if (s->lifted && touching && (remaining < 0.06f || c->step_time > 0.5f * p->place_time)) plant(c);
+        /* a foot still skidding over the ground is not planted yet: it would slide out from under
+         * the body as soon as the other foot lifts */
+        float fv[3];
+        rc_body_vel(c, k_foot[leg], fv);
+        int settled = fv[0] * fv[0] + fv[2] * fv[2] < 0.36f || c->step_time > p->place_time;
+        if (s->lifted && touching && settled && (remaining < 0.06f || c->step_time > 0.5f * p->place_time)) plant(c);
         else if (c->step_time > p->place_time && touching) plant(c);
         else if (c->step_time > 2.0f * p->place_time) c->want_fall = 1;
         break;
