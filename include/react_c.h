@@ -296,15 +296,15 @@ typedef struct rc_params {
     float c_d;                          ///< eq. 4 direction coefficient (m); default 0.1
     float phi_max;                      ///< eq. 5 largest corrected target angle (rad); 0.35
     float tau_max;                      ///< eq. 5 largest root yaw torque (N*m); default 120
-    float lift_time;                    ///< 4.3 longest lift phase (s); default 0.15
+    float lift_time;                    ///< 4.3 longest lift phase (s); default 0.1
     float lift_hip;                     ///< 4.3 lifted hip flexion (rad, positive); default 0.6
     float lift_knee;                    ///< 4.3 lifted knee flexion (rad); default 1.0
-    float place_time;                   ///< 4.4 longest place phase (s); default 0.5
-    float foot_force_rate;              ///< 4.4 growth of the foot guide force (N/s); 4000
-    float foot_force_max;               ///< 4.4 cap of the foot guide force (N); default 400
+    float place_time;                   ///< 4.4 longest place phase (s); default 0.35
+    float foot_force_rate;              ///< 4.4 growth of the foot guide force (N/s); 1000
+    float foot_force_max;               ///< 4.4 cap of the foot guide force (N); default 80
     float head_force_gain;              ///< 4.4 head-upright force per metre off axis (N/m); 300
     float head_force_max;               ///< 4.4 cap of the head-upright force (N); default 150
-    float pin_force_max;                ///< 4.4 cap of the planted foot's pin force (N); 600
+    float pin_force_max;                ///< 4.4 cap of the planted foot's pin force (N); 1200
     float balanced_speed;               ///< 4.2 COM speed (relative to the kinematic motion) below
                                         ///  which the next step is the recovery step onto the
                                         ///  kinematic motion's foot (m/s); default 0.4
