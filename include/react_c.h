@@ -408,6 +408,16 @@ RC_API int32_t rc_character_reset(rc_character_id character);
 /// go_limp = 1 (FALLEN), or to start reacting with go_limp = 0.
 RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp);
 
+/// The re-alignment of the kinematic motion: after a recovery the character hands back to its
+/// animation re-aligned around the planted foot, and the output (and the kinematic bodies) are
+/// the target pose moved by this transform (a translation and a turn about +Y). Identity until
+/// the first recovery.
+RC_API int32_t rc_character_get_alignment(rc_character_id character, rc_transform* out_alignment);
+/// Sets the re-alignment, e.g. identity once the engine has moved its own root to where the
+/// character stands (state.root_offset) and feeds target poses from there. Only the rotation's
+/// heading (about +Y) is used; position in metres, |x|, |y|, |z| <= 1e5.
+RC_API int32_t rc_character_set_alignment(rc_character_id character, const rc_transform* alignment);
+
 RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out_params);
 /// Replaces the character's parameters at run time (validated; gains unscaled as in the def).
 RC_API int32_t rc_character_set_params(rc_character_id character, const rc_params* params);

@@ -789,6 +789,35 @@ RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp)
     return rc_ok();
 }
 
+RC_API int32_t rc_character_get_alignment(rc_character_id character, rc_transform* out_alignment)
+{
+    REQUIRE_PTR(out_alignment);
+    CHARACTER_OR_FAIL(c, character);
+    const float up[3] = {0, 1, 0};
+    memcpy(out_alignment->position, c->align_pos, sizeof out_alignment->position);
+    rc_quat_axis_angle(up, c->align_yaw, out_alignment->rotation);
+    return rc_ok();
+}
+
+RC_API int32_t rc_character_set_alignment(rc_character_id character, const rc_transform* alignment)
+{
+    REQUIRE_PTR(alignment);
+    CHARACTER_OR_FAIL(c, character);
+    TRY(check_finite_n(__func__, "alignment.position", alignment->position, 3));
+    TRY(check_finite_n(__func__, "alignment.rotation", alignment->rotation, 4));
+    for (int k = 0; k < 3; ++k)
+        if (fabsf(alignment->position[k]) > 1e5f)
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: alignment.position[%d] is beyond 1e5 m", __func__, k);
+    float q[4];
+    memcpy(q, alignment->rotation, sizeof q);
+    if (!rc_quat_normalize_checked(q)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: alignment.rotation is a zero quaternion", __func__);
+    memcpy(c->align_pos, alignment->position, sizeof c->align_pos);
+    c->align_yaw = rc_heading_of(q);
+    rc_character_update_aligned(c);
+    c->target_changed = 1;
+    return rc_ok();
+}
+
 RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out_params)
 {
     REQUIRE_PTR(out_params);

@@ -108,6 +108,58 @@ static void test_animation_jump_is_not_a_velocity(void)
     }
 }
 
+static void test_alignment_after_recovery(void)
+{
+    /* After a push that takes steps and recovers, the animation is re-aligned around the planted
+     * foot: the output root is the target's moved by the alignment, which the engine can read
+     * and clear once it has moved its own root there. */
+    rc_world_id w = scene_world(1, -9.81f);
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_transform a;
+    CHECK_OK(rc_character_get_alignment(c, &a));
+    CHECK(a.position[0] == 0 && a.position[2] == 0 && a.rotation[3] == 1.0f);
+    rc_pose target;
+    CHECK_OK(rc_character_get_pose(c, &target));
+    float f[3] = {0, 0, 600.0f};
+    CHECK_OK(rc_character_apply_force(c, RC_BODY_CHEST, f, NULL, RC_SPACE_WORLD, 0.1f));
+    int back = 0;
+    for (int i = 0; i < 480 && !back; ++i) {
+        CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+        back = scene_state(c).phase == RC_PHASE_KINEMATIC;
+    }
+    CHECK(back);
+    rc_character_state st = scene_state(c);
+    CHECK(st.step_count >= 1);
+    CHECK_OK(rc_character_get_alignment(c, &a));
+    float moved = hypotf(a.position[0], a.position[2]);
+    CHECK_MSG(moved > 0.05f, "aligned only %g m after %d steps", (double)moved, (int)st.step_count);
+    rc_pose out;
+    CHECK_OK(rc_character_get_pose(c, &out));
+    float dz = out.root_position[2] - target.root_position[2];
+    CHECK(dz > 0.05f);                              /* it stands where it stepped to */
+    CHECK_NEAR(st.root_offset[2], dz, 1e-4);        /* and the state says so */
+    /* the engine moves its root there and clears the alignment */
+    rc_transform id = {{0, 0, 0}, {0, 0, 0, 1}};
+    CHECK_OK(rc_character_set_alignment(c, &id));
+    target.root_position[2] += dz;
+    CHECK_OK(rc_character_set_target_pose(c, &target));
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_get_pose(c, &out));
+    CHECK_NEAR(out.root_position[2], target.root_position[2], 1e-5);
+    /* bad input */
+    CHECK_RC(RC_ERR_NULL_ARGUMENT, rc_character_set_alignment(c, NULL));
+    CHECK_RC(RC_ERR_NULL_ARGUMENT, rc_character_get_alignment(c, NULL));
+    rc_transform bad = id;
+    bad.position[1] = NAN;
+    CHECK_RC(RC_ERR_NOT_FINITE, rc_character_set_alignment(c, &bad));
+    bad = id;
+    bad.rotation[3] = 0;
+    CHECK_RC(RC_ERR_INVALID_ARGUMENT, rc_character_set_alignment(c, &bad));
+    rc_character_id dead = {c.index1 + 50, 9};
+    CHECK_RC(RC_ERR_INVALID_HANDLE, rc_character_get_alignment(dead, &a));
+    CHECK_OK(rc_world_destroy(w));
+}
+
 static void test_posture_held_in_physics(void)
 {
     /* Without gravity the PD drives (eq. 2) hold the pre-force posture, joint by joint. */
@@ -148,6 +200,7 @@ int main(void)
     test_bodies_follow();
     test_velocity_carries_into_physics();
     test_animation_jump_is_not_a_velocity();
+    test_alignment_after_recovery();
     test_posture_held_in_physics();
     return test_finish("test_kinematic");
 }

@@ -416,6 +416,8 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_apply_impulse(rc_character_id character, int body, ref Vec3 impulse, ref Vec3 point, int point_space);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_apply_impulse(rc_character_id character, int body, ref Vec3 impulse, IntPtr point, int point_space);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_reset(rc_character_id character);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_alignment(rc_character_id character, out rc_transform out_alignment);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_alignment(rc_character_id character, ref rc_transform alignment);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_activate(rc_character_id character, int go_limp);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, out rc_params out_params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_params(rc_character_id character, ref rc_params @params);

@@ -375,6 +375,13 @@ namespace ReactC
 
         public void Reset() { ReactCLib.Check(Native.rc_character_reset(_id), "rc_character_reset"); }
 
+        /// <summary>The re-alignment of the animation after a recovery (translation, turn about +Y).</summary>
+        public rc_transform Alignment
+        {
+            get { rc_transform t; ReactCLib.Check(Native.rc_character_get_alignment(_id, out t), "rc_character_get_alignment"); return t; }
+            set { ReactCLib.Check(Native.rc_character_set_alignment(_id, ref value), "rc_character_set_alignment"); }
+        }
+
         public void Activate(bool goLimp)
         {
             ReactCLib.Check(Native.rc_character_activate(_id, goLimp ? 1 : 0), "rc_character_activate");

@@ -544,6 +544,13 @@ static class Tests
             c.Activate(true);
             Eq(RC.PHASE_FALLEN, c.Phase, "activate limp");
             c.Reset();
+            rc_transform al = c.Alignment;
+            Assert(al.rotation.w == 1f && al.position.x == 0f, "identity alignment before any recovery");
+            al.position.x = 0.5f;
+            c.Alignment = al;
+            Assert(Math.Abs(c.Alignment.position.x - 0.5f) < 1e-6f, "alignment round trip");
+            al.rotation = new Quat(0, 0, 0, 0);
+            Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Alignment = al; }, "zero quaternion alignment");
             c.ApplyImpulse(RC.BODY_CHEST, new Vec3(0, 0, 5f));
             c.ApplyImpulse(RC.BODY_CHEST, new Vec3(0, 0, 1f), new Vec3(0, 0.05f, 0), RC.SPACE_LOCAL);
             c.ApplyForce(RC.BODY_PELVIS, new Vec3(10, 0, 0), c.GetBodyTransforms()[0].position, RC.SPACE_WORLD, 0.05f);

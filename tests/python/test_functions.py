@@ -265,3 +265,25 @@ def test_raw_layer_handles_and_repr():
     assert {N.rc_world_id(1, 2): 1}[N.rc_world_id(1, 2)] == 1
     d = rc.default_world_def()
     assert d.copy().to_dict() == d.to_dict()
+
+
+def test_alignment_round_trip(character):
+    a = character.alignment
+    assert list(a.position) == [0.0, 0.0, 0.0] and a.rotation[3] == 1.0
+    t = rc._native.rc_transform()
+    t.position[0] = 0.5
+    t.rotation[1] = 0.2588190  # 30 degrees about +Y
+    t.rotation[3] = 0.9659258
+    character.alignment = t
+    b = character.alignment
+    assert abs(b.position[0] - 0.5) < 1e-6
+    assert abs(b.rotation[1] - 0.2588190) < 1e-5
+
+    pose = character.pose  # KINEMATIC: the target (at the origin) moved by the alignment
+    assert abs(pose.root_position[0] - 0.5) < 1e-5
+    character.clear_alignment()
+    assert abs(character.alignment.position[0]) < 1e-9
+    bad = rc._native.rc_transform()
+    with pytest.raises(rc.ReactCError) as e:
+        character.alignment = bad  # a zero quaternion
+    assert e.value.code == rc.ERR_INVALID_ARGUMENT

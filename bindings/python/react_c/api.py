@@ -609,6 +609,23 @@ class Character:
         """Back to KINEMATIC at the target pose, velocities zero, forces cleared."""
         N.rc_character_reset(self._id)
 
+    @property
+    def alignment(self) -> N.rc_transform:
+        """The re-alignment of the animation after a recovery (translation, turn about +Y)."""
+        t = N.rc_transform()
+        N.rc_character_get_alignment(self._id, byref(t))
+        return t
+
+    @alignment.setter
+    def alignment(self, value: N.rc_transform) -> None:
+        N.rc_character_set_alignment(self._id, byref(value))
+
+    def clear_alignment(self) -> None:
+        """Identity alignment: the output follows the target pose where the engine puts it."""
+        t = N.rc_transform()
+        t.rotation[3] = 1.0
+        N.rc_character_set_alignment(self._id, byref(t))
+
     def activate(self, go_limp: bool = False) -> None:
         """Switches to physics now: REACTING, or FALLEN with go_limp."""
         N.rc_character_activate(self._id, 1 if go_limp else 0)
