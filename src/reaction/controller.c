@@ -13,6 +13,11 @@
 
 static void interpolate(const rc_transform* a, const rc_transform* b, float t, rc_transform* out)
 {
+    /* a body that does not move stays bit-exactly where it is, whatever t (the frame split) */
+    if (memcmp(a, b, sizeof *a) == 0) {
+        *out = *a;
+        return;
+    }
     for (int k = 0; k < 3; ++k) out->position[k] = a->position[k] + t * (b->position[k] - a->position[k]);
     rc_qslerp(a->rotation, b->rotation, t, out->rotation);
 }
@@ -229,6 +234,12 @@ void rc_controller_post_substep(rc_character* c, float h)
     }
     case RC_PHASE_BLENDING:
         if (c->blend_elapsed >= c->params.blend_time) {
+            /* the rest of this frame's substeps hold the animation's pose, wherever in the frame
+             * the blend ended (so replays do not depend on how the engine splits its frames) */
+            rc_character_pose_to_bodies(c, &c->aligned, c->target_bodies);
+            memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+            memset(c->kin_lin, 0, sizeof c->kin_lin);
+            memset(c->kin_ang, 0, sizeof c->kin_ang);
             set_phase(c, RC_PHASE_KINEMATIC);
             float at[3] = {c->align_pos[0], c->align_yaw, c->align_pos[2]};
             rc_character_push_event(c, RC_EVENT_KINEMATIC, 0, at);
