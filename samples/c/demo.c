@@ -43,11 +43,13 @@ static int run(const char* title, float impulse_ns)
             last_phase = st.phase;
         }
     }
+    static const char* names[] = {"", "react", "lift", "plant", "recovered", "kinematic", "fell", "reset"};
     rc_event ev[64];
     int32_t n = 0;
     rc_character_poll_events(ch, ev, 64, &n);
     printf("events:");
-    for (int32_t i = 0; i < n; ++i) printf(" %d@%.3fs", (int)ev[i].type, ev[i].time);
+    for (int32_t i = 0; i < n; ++i)
+        printf(" %s@%.2fs", (ev[i].type > 0 && ev[i].type <= 7) ? names[ev[i].type] : "?", ev[i].time);
     printf("\n");
     rc_world_destroy(world);
     return 0;
@@ -56,7 +58,8 @@ static int run(const char* title, float impulse_ns)
 int main(void)
 {
     printf("react_c %s\n%s\n", rc_version_string(), rc_build_info());
-    int r = run("a light push", 10.0f);
-    r |= run("a strong push", 200.0f);
+    int r = run("a light push: the ankles absorb it", 10.0f);
+    r |= run("a firm push: balance-recovery steps", 60.0f);
+    r |= run("a strong push: it falls", 200.0f);
     return r;
 }
