@@ -272,7 +272,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 float a = st.heading, l[2] = {cosf(a), -sinf(a)};
                 float pl = tr[RC_BODY_L_FOOT].position[0] * l[0] + tr[RC_BODY_L_FOOT].position[2] * l[1];
                 float pr = tr[RC_BODY_R_FOOT].position[0] * l[0] + tr[RC_BODY_R_FOOT].position[2] * l[1];
-                if (pl - pr < 0.0f) out->leg_cross += 1;
+                if (pl - pr < 0.0f) out->leg_cross += 1, out->crossed_plants += 1;
             }
             if (ev[i].type == RC_EVENT_KINEMATIC && reacted && !kinematic_again) {
                 kinematic_again = 1;
@@ -281,7 +281,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
         /* leg contact counts while the controller is in charge (REACTING, BLENDING): under
          * KINEMATIC the legs are the animation's, and a FALLEN ragdoll is limp */
-        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING)) out->leg_cross += 1;
+        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING))
+            out->leg_cross += 1, out->leg_contact_frames += 1;
         const uint32_t feet_mask = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
         if (st.ground_contacts & ~feet_mask) out->fell = 1;
         if (st.phase == RC_PHASE_FALLEN) out->fell = 1;
@@ -373,8 +374,10 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r)
     else fprintf(f, "null");
     fprintf(f, ", \"step_lengths_m\": [");
     for (int i = 0; i < r->step_length_count; ++i) fprintf(f, "%s%.3f", i ? ", " : "", (double)r->step_lengths_m[i]);
-    fprintf(f, "], \"max_tilt_deg\": %.1f, \"yaw_deg\": %.1f, \"leg_cross\": %d, \"foot_slide_m\": %.4f, ",
-            (double)r->max_tilt_deg, (double)r->yaw_deg, (int)r->leg_cross, (double)r->foot_slide_m);
+    fprintf(f, "], \"max_tilt_deg\": %.1f, \"yaw_deg\": %.1f, \"leg_cross\": %d, \"crossed_plants\": %d, "
+               "\"leg_contact_frames\": %d, \"foot_slide_m\": %.4f, ",
+            (double)r->max_tilt_deg, (double)r->yaw_deg, (int)r->leg_cross, (int)r->crossed_plants,
+            (int)r->leg_contact_frames, (double)r->foot_slide_m);
     static const char* names[4] = {"head_upright", "foot_guide", "foot_pin", "root_yaw_torque"};
     fprintf(f, "\"assist\": {");
     for (int k = 0; k < 4; ++k)

@@ -43,7 +43,9 @@ typedef struct rc_scn_result {
     int32_t step_length_count;
     float max_step_length_m, mean_step_length_m;
     float max_tilt_deg, yaw_deg;
-    int32_t leg_cross;
+    int32_t leg_cross;       /* crossed_plants + leg_contact_frames */
+    int32_t crossed_plants;  /* steps planted with the swing foot on the stance foot's side */
+    int32_t leg_contact_frames; /* frames with a left-leg body touching a right-leg body */
     float foot_slide_m;
     float assist_peak[4];    /* head N, foot N, pin N, yaw N*m */
     float assist_impulse[4]; /* N*s, N*s, N*s, N*m*s */
