@@ -151,7 +151,7 @@ static void clear_of_stance(const rc_character* c, int leg, float goal[3])
     foot_ground(c, 1 - leg, st);
     float hh = rc_character_heading(c);
     float l[2] = {cosf(hh), -sinf(hh)};
-    float side = leg == 0 ? 1.0f : -1.0f, gap = 0.8f * c->desc.dims.hip_width;
+    float side = leg == 0 ? 1.0f : -1.0f, gap = 1.0f * c->desc.dims.hip_width;
     float lat = ((goal[0] - st[0]) * l[0] + (goal[2] - st[2]) * l[1]) * side;
     if (lat < gap) goal[0] += side * (gap - lat) * l[0], goal[2] += side * (gap - lat) * l[1];
 }
@@ -200,7 +200,7 @@ static void plan_target(rc_character* c, int leg)
     if (dn > reach) s->target[0] = stance[0] + dx * reach / dn, s->target[2] = stance[2] + dz * reach / dn;
     float tau = 0.0f;
     rc_apply_leg_crossing(s->target, stance, rc_character_heading(c), leg, p->phi_max, p->tau_max,
-                          0.8f * c->desc.dims.hip_width, &tau);
+                          1.0f * c->desc.dims.hip_width, &tau);
     s->tau = tau * (c->def.mass / 70.0f) * (c->def.height / 1.75f);
     s->target[1] = 0.0f;
     memcpy(c->state.foot_target, s->target, sizeof s->target);
