@@ -13,4 +13,5 @@ mkdir -p docs/eval
   --json docs/eval/report.json --txt docs/eval/report.txt > /dev/null
 python3 scripts/plot_eval.py docs/eval/report.json docs/eval/push_matrix.png
 { python3 scripts/check_targets.py docs/eval/report.json paper; python3 scripts/check_targets.py docs/eval/report.json capture_point; } > docs/eval/targets.txt
+python3 scripts/readme_targets.py README.md docs/eval/targets.txt docs/eval/report.json
 echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt"
