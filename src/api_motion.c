@@ -360,8 +360,9 @@ RC_API int32_t rc_motion_is_valid(rc_motion_id motion)
  * Clip information and raw data
  * ------------------------------------------------------------------------------------------- */
 
-#define GET_INT(fn, expr)                                                                          \
-    RC_API int32_t fn(rc_motion_id motion, int32_t* out)                                           \
+/* A getter of one value of a motion: NULL check, handle, the value, release. */
+#define GET_VALUE(fn, type, expr)                                                                  \
+    RC_API int32_t fn(rc_motion_id motion, type* out)                                              \
     {                                                                                              \
         if (!out) return rc_fail(RC_ERR_NULL_ARGUMENT, "output pointer is NULL");                  \
         rc_motion* m;                                                                              \
@@ -370,6 +371,7 @@ RC_API int32_t rc_motion_is_valid(rc_motion_id motion)
         *out = (expr);                                                                             \
         return release(rc_ok());                                                                   \
     }
+#define GET_INT(fn, expr) GET_VALUE(fn, int32_t, expr)
 
 GET_INT(rc_motion_get_frame_count, m->clip.frame_count)
 GET_INT(rc_motion_get_joint_count, m->clip.joint_count)
@@ -377,25 +379,8 @@ GET_INT(rc_motion_get_channel_count, m->clip.channel_count)
 GET_INT(rc_motion_has_reference_frame, rc_clip_has_reference_frame(&m->clip))
 GET_INT(rc_motion_get_skeleton_convention, m->map.convention)
 
-RC_API int32_t rc_motion_get_frame_time(rc_motion_id motion, float* out_seconds)
-{
-    if (!out_seconds) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_seconds is NULL");
-    rc_motion* m;
-    int32_t r = acquire(motion, &m);
-    if (r != RC_OK) return r;
-    *out_seconds = m->clip.frame_time;
-    return release(rc_ok());
-}
-
-RC_API int32_t rc_motion_get_duration(rc_motion_id motion, float* out_seconds)
-{
-    if (!out_seconds) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_seconds is NULL");
-    rc_motion* m;
-    int32_t r = acquire(motion, &m);
-    if (r != RC_OK) return r;
-    *out_seconds = (float)((double)m->clip.frame_count * (double)m->clip.frame_time);
-    return release(rc_ok());
-}
+GET_VALUE(rc_motion_get_frame_time, float, m->clip.frame_time)
+GET_VALUE(rc_motion_get_duration, float, (float)((double)m->clip.frame_count * (double)m->clip.frame_time))
 
 RC_API int32_t rc_motion_drop_frames(rc_motion_id motion, int32_t first, int32_t count)
 {
