@@ -234,20 +234,23 @@ static void begin_step(rc_character* c, int leg)
     foot_ground(c, leg, s->lift_from);
     plan_target(c, leg);
     /* eq. 5: the turn this step asks for (its torque's sign, up to phi_max) */
-    if (s->tau != 0.0f) {
-        s->want_heading = s->heading_at_lift + (s->tau > 0 ? 1.0f : -1.0f) * c->params.phi_max *
-                                                   fminf(1.0f, fabsf(s->tau) / fmaxf(c->params.tau_max, 1e-3f));
-    } else if (s->first) {
-        /* Fig. 7: a push from the side turns the body even when the first step needs no
-         * crossing correction: the turn eq. 5 would give the outer leg's crossing step (away
-         * from the push's direction), in proportion to the push's sideways share */
+    /* eq. 5: the turn this step's crossing correction asks for (its torque's sign, up to phi_max) */
+    float turn = 0.0f;
+    if (s->tau != 0.0f)
+        turn = (s->tau > 0 ? 1.0f : -1.0f) * c->params.phi_max * fminf(1.0f, fabsf(s->tau) / fmaxf(c->params.tau_max, 1e-3f));
+    if (s->first) {
+        /* Fig. 7: a push from the side turns the body from its first step, away from the push's
+         * direction as eq. 5 turns the outer leg's crossing step, in proportion to the push's
+         * sideways share; a larger crossing turn the same way wins */
         float fh = sqrtf(s->force_seen[0] * s->force_seen[0] + s->force_seen[2] * s->force_seen[2]);
         if (fh > 1e-3f) {
             float hh = s->heading_at_lift;
             float lat = (s->force_seen[0] * cosf(hh) - s->force_seen[2] * sinf(hh)) / fh; /* + toward the left */
-            if (fabsf(lat) > 0.5f) s->want_heading = hh - (lat > 0 ? 1.0f : -1.0f) * c->params.phi_max * fabsf(lat);
+            float side = -(lat > 0 ? 1.0f : -1.0f) * c->params.phi_max * fabsf(lat);
+            if (fabsf(lat) > 0.5f && (turn == 0.0f || (turn * side > 0 && fabsf(side) > fabsf(turn)))) turn = side;
         }
     }
+    if (turn != 0.0f) s->want_heading = s->heading_at_lift + turn;
     c->state.step_phase = RC_STEP_LIFT;
     c->state.stepping_leg = leg;
     c->state.phase_time = 0.0f;
