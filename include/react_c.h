@@ -461,10 +461,12 @@ RC_API int32_t rc_character_get_state(rc_character_id character,
                                       rc_character_state* out_state);
 
 #define RC_EVENT_REACT 1     ///< physics took over (a force, an impulse, or activate)
-#define RC_EVENT_LIFT 2      ///< a foot left the ground to step (value: leg)
-#define RC_EVENT_PLANT 3     ///< a stepping foot was planted (value: leg)
+#define RC_EVENT_LIFT 2      ///< a foot starts a step (value: leg; position: the foot)
+#define RC_EVENT_PLANT 3     ///< a stepping foot was planted (value: leg; position: the foot)
 #define RC_EVENT_RECOVERED 4 ///< balance regained; blending back to the kinematic motion
-#define RC_EVENT_KINEMATIC 5 ///< back under kinematic control
+                             ///  (position: the COM)
+#define RC_EVENT_KINEMATIC 5 ///< back under kinematic control (position: the alignment's x, its
+                             ///  heading in radians, and its z; see rc_character_get_alignment)
 #define RC_EVENT_FELL 6      ///< went ragdoll
 #define RC_EVENT_RESET 7     ///< reset (by the caller, or after non-finite state: value 1)
 
