@@ -325,14 +325,9 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             out->return_err_deg = sum / RC_JOINT_COUNT / DEG;
         }
         if (kinematic_again && !out->recovered && !out->fell) {
-            float vx = st.com_velocity[0], vz = st.com_velocity[2];
-            /* speed relative to the kinematic motion: a walk recovers into walking */
-            if (clip.index1) {
-                rc_transform a[RC_BODY_COUNT];
-                rc_character_get_body_transforms(c, a, RC_BODY_COUNT, &n);
-                (void)a;
-                vx = 0, vz = 0; /* under kinematic control the body moves exactly with the clip */
-            }
+            /* speed relative to the kinematic motion (a walk recovers into walking): under
+             * kinematic control the body moves exactly with the clip */
+            float vx = clip.index1 ? 0.0f : st.com_velocity[0], vz = clip.index1 ? 0.0f : st.com_velocity[2];
             if (sqrtf(vx * vx + vz * vz) < 0.1f && now - last_end <= 6.0) {
                 out->recovered = 1;
                 out->recover_time_s = (float)(now - last_end);

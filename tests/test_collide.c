@@ -6,7 +6,7 @@ static void test_fall_onto_standing_character(void)
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_id a = scene_character(w, 0, 0, 0);
     rc_character_id b = scene_character(w, 0, 0.75f, 3.14159265f); /* face to face */
-    rc_transform b0[RC_BODY_COUNT], b1[RC_BODY_COUNT], a1[RC_BODY_COUNT];
+    rc_transform b0[RC_BODY_COUNT], b1[RC_BODY_COUNT];
     int32_t n;
     CHECK_OK(rc_character_get_body_transforms(b, b0, RC_BODY_COUNT, &n));
     float f[3] = {0, 0, 1200.0f}; /* A is pushed hard toward B */
@@ -28,7 +28,6 @@ static void test_fall_onto_standing_character(void)
     }
     CHECK_MSG(b_reacted_at >= 0, "B never left KINEMATIC although A fell into it");
     CHECK_OK(rc_character_get_body_transforms(b, b1, RC_BODY_COUNT, &n));
-    CHECK_OK(rc_character_get_body_transforms(a, a1, RC_BODY_COUNT, &n));
     float moved = 0;
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         float d[3];
@@ -41,7 +40,6 @@ static void test_fall_onto_standing_character(void)
      * centres closer than that would overlap (measured closest distance printed) */
     printf("closest trunk-to-trunk centre distance: %.3f m\n", (double)closest);
     CHECK(closest > 0.15f);
-    (void)a1;
     CHECK_OK(rc_world_destroy(w));
 }
 

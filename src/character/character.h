@@ -61,14 +61,12 @@ struct rc_character {
     rc_character_state state;
     uint32_t ground_contacts;        /* gathered by the collision callback this substep */
     int32_t legs_touching;           /* a left-leg body touched a right-leg body this substep */
-    uint32_t other_contacts;         /* bodies touching another character or a dynamic body */
     float kinematic_push;            /* largest contact depth from a dynamic body while kinematic */
 
     /* the reaction (src/reaction) */
     rc_step_state step;
     float step_time;                 /* time in the current step phase (s) */
     float reaction_time;             /* time since the reaction (or the last force) began (s) */
-    float step_lengths_sum;
     int32_t want_fall;               /* the stepping controller gave up */
     int32_t blend_start;             /* the stepping controller asks to hand back */
     float blend_elapsed;

@@ -169,7 +169,6 @@ void rc_humanoid_build(float h, float mass, const rc_proportions* d, rc_humanoid
         0.5f * d->ankle_height, 0.5f * d->foot_length);
     box(&o->bodies[RC_BODY_R_FOOT], -hx, 0.5f * d->ankle_height, foot_cz, 0.5f * d->foot_width,
         0.5f * d->ankle_height, 0.5f * d->foot_length);
-    o->sole_height = 0.0f;
 
     /* Joints: anchors and axes in the bind pose (see k_table1 for the conventions). */
     const float X[3] = {1, 0, 0}, NX[3] = {-1, 0, 0}, Y[3] = {0, 1, 0}, Z[3] = {0, 0, 1}, NZ[3] = {0, 0, -1};

@@ -30,7 +30,6 @@ typedef struct rc_humanoid_desc {
     rc_proportions dims;
     rc_body_desc bodies[RC_BODY_COUNT];
     rc_joint_desc joints[RC_JOINT_COUNT];
-    float sole_height; /* y of the soles in the bind pose relative to the feet's ground (0) */
 } rc_humanoid_desc;
 
 /* Fills zero fields of dims from the height (anthropometric fractions). */

@@ -293,7 +293,6 @@ void rc_controller_activate(rc_character* c, int go_limp)
         c->state.step_count = 0;
         c->want_fall = 0;
         c->blend_start = 0;
-        c->step_lengths_sum = 0.0f;
         set_phase(c, RC_PHASE_REACTING);
         rc_controller_update_state(c);
         rc_stepping_begin(c);

@@ -526,7 +526,6 @@ static void plant(rc_character* c)
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
     take_settle(c);
-    c->step_lengths_sum += len;
     c->state.last_step_length = len;
     s->last_leg = leg;
     s->leg = -1;

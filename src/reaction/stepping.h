@@ -14,7 +14,6 @@ typedef struct rc_step_state {
     int32_t last_leg;         /* the leg that stepped last, or -1 */
     float target[3];          /* current foot target on the ground */
     float tau;                /* eq. 5 root yaw torque of this step (N*m) */
-    float turn;               /* heading change eq. 5 asks for this step (rad) */
     float heading_at_lift;
     float guide;              /* foot guide force magnitude (N), ramps up in PLACE */
     float pin[2][3];          /* where each planted foot is held */

@@ -126,8 +126,6 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     if (ta && !tb) ta->owner->ground_contacts |= 1u << ta->body;
     if (tb && !ta) tb->owner->ground_contacts |= 1u << tb->body;
     if (ta && tb && ta->owner != tb->owner) {
-        ta->owner->other_contacts |= 1u << ta->body;
-        tb->owner->other_contacts |= 1u << tb->body;
         for (int i = 0; i < n; ++i) {
             float depth = (float)contact[i].geom.depth;
             if (!ta->owner->dynamic && dyn_b && depth > ta->owner->kinematic_push) ta->owner->kinematic_push = depth;
@@ -174,7 +172,6 @@ int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
             rc_character* c = w->characters[i];
             c->ground_contacts = 0;
             c->legs_touching = 0;
-            c->other_contacts = 0;
             c->kinematic_push = 0.0f;
             rc_controller_pre_substep(c, s, n, (float)h);
         }
