@@ -308,7 +308,9 @@ typedef struct rc_params {
     float balanced_speed;               ///< 4.2 COM speed (relative to the kinematic motion) below
                                         ///  which the next step is the recovery step onto the
                                         ///  kinematic motion's foot (m/s); default 0.4
-    float blend_time;                   ///< hand-back blend to the kinematic motion (s); 0.5
+    float blend_time;                   ///< hand-back blend to the kinematic motion (s); 0.5;
+                                        ///  it runs on (at most 1 s more) while the animation's
+                                        ///  own legs touch, until they part
     int32_t max_steps;                  ///< steps before giving up and falling; default 12
     int32_t placement;                  ///< RC_PLACEMENT_*; default RC_PLACEMENT_PAPER
     float capture_margin;               ///< capture-point placement margin (m); default 0.05
@@ -316,6 +318,11 @@ typedef struct rc_params {
                                         ///  feet planted, control blends back (m/s); default 0.08
     float step_delay;                   ///< shortest time from a force to the first lift (s): a
                                         ///  person's reaction time; default 0.1
+    float leg_clearance;                ///< gap kept between the left and right legs' shapes
+                                        ///  while reacting (m): the targets of a leg in the air
+                                        ///  turn away (hip, knee) when the legs come closer;
+                                        ///  blending keeps them 3 mm apart; 0 turns both off;
+                                        ///  default 0.02
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4

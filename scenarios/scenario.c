@@ -152,6 +152,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     cd.height = height;
     cd.mass = mass;
     cd.params.placement = sc->placement;
+    if (sc->no_leg_clearance) cd.params.leg_clearance = 0.0f;
     rc_motion_id clip = {0, 0};
     if (sc->motion != RC_SCN_STAND) {
         r = load_clip(env, sc->motion, height, &clip);

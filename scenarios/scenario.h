@@ -34,6 +34,7 @@ typedef struct rc_scn_case {
     int32_t push_count;
     float impulse_ns;       /* of the (first) push, for tables */
     float height, mass;     /* the character: 0 = defaults (1.75 m, 70 kg) */
+    int32_t no_leg_clearance; /* 1: params.leg_clearance = 0 (to compare with the correction off) */
 } rc_scn_case;
 
 typedef struct rc_scn_result {

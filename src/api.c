@@ -237,6 +237,7 @@ RC_API rc_params rc_default_params(void)
     p.capture_margin = 0.05f;
     p.handback_speed = 0.08f;
     p.step_delay = 0.1f;
+    p.leg_clearance = 0.02f;
     return p;
 }
 
@@ -301,6 +302,7 @@ static int32_t check_params(const char* fn, const rc_params* p)
     TRY(check_range(fn, "params.capture_margin", p->capture_margin, -1.0f, 1.0f));
     TRY(check_range(fn, "params.handback_speed", p->handback_speed, 0.0f, 10.0f));
     TRY(check_range(fn, "params.step_delay", p->step_delay, 0.0f, 2.0f));
+    TRY(check_range(fn, "params.leg_clearance", p->leg_clearance, 0.0f, 0.2f));
     if (p->max_steps < 0 || p->max_steps > 1000)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.max_steps = %d is not in [0, 1000]", fn, (int)p->max_steps);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)

@@ -126,6 +126,10 @@ static void character_defs(void)
     BAD(RC_ERR_INVALID_ARGUMENT, rc_character_create(g_world, &d, &c));
     d = rc_default_character_def(); d.params.fall_tilt = 0;
     BAD(RC_ERR_INVALID_ARGUMENT, rc_character_create(g_world, &d, &c));
+    d = rc_default_character_def(); d.params.leg_clearance = -0.01f;
+    BAD(RC_ERR_INVALID_ARGUMENT, rc_character_create(g_world, &d, &c));
+    d = rc_default_character_def(); d.params.leg_clearance = 0.5f;
+    BAD(RC_ERR_INVALID_ARGUMENT, rc_character_create(g_world, &d, &c));
     rc_proportions pr;
     BAD(RC_ERR_NULL_ARGUMENT, rc_resolve_proportions(NULL, &pr));
     d = rc_default_character_def();

@@ -101,10 +101,26 @@ static void test_walk_and_run(void)
                 rc_scn_result r = run(rc_scn_make((rc_scn_motion)m, "chest", 90.0f * (float)d, m == RC_SCN_WALK ? 30.0f : 20.0f,
                                                   o, RC_PLACEMENT_PAPER));
                 n++, rec += r.recovered;
+                /* the legs never touch while reacting or blending back, though the clips' own
+                 * legs brush each other on this body (see test_leg_clearance_matters) */
+                CHECK(r.leg_cross == 0);
             }
         printf("%s: %d of %d recovered\n", rc_scn_motion_name((rc_scn_motion)m), rec, n);
         CHECK(rec * 100 >= (m == RC_SCN_WALK ? 90 : 75) * n);
     }
+}
+
+static void test_leg_clearance_matters(void)
+{
+    /* The run's own legs brush each other on this body: with the leg clearance off, the hand-back
+     * blend lets them touch; with it on (the default) they never do, and the case still recovers. */
+    rc_scn_case off = rc_scn_make(RC_SCN_RUN, "chest", 0.0f, 20.0f, RC_ONSET_LEFT_STRIKE, RC_PLACEMENT_PAPER);
+    off.no_leg_clearance = 1;
+    rc_scn_result a = run(off);
+    rc_scn_result b = run(rc_scn_make(RC_SCN_RUN, "chest", 0.0f, 20.0f, RC_ONSET_LEFT_STRIKE, RC_PLACEMENT_PAPER));
+    printf("run, leg clearance off: %d contact frames; on: %d\n", (int)a.leg_contact_frames, (int)b.leg_contact_frames);
+    CHECK(a.leg_contact_frames > 0);
+    CHECK(b.leg_contact_frames == 0 && b.recovered);
 }
 
 int main(void)
@@ -116,5 +132,6 @@ int main(void)
     test_capture_point_placement();
     test_sustained_push();
     test_walk_and_run();
+    test_leg_clearance_matters();
     return test_finish("test_scenarios");
 }

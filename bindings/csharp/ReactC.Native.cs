@@ -241,6 +241,7 @@ namespace ReactC
         public float capture_margin;
         public float handback_speed;
         public float step_delay;
+        public float leg_clearance;
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -286,6 +286,53 @@ static void make_geom(rc_character* c, int i, dSpaceID space)
     dGeomSetData(c->geom[i], &c->tag[i]);
 }
 
+static const int32_t k_leg_body[6] = {RC_BODY_L_THIGH, RC_BODY_L_SHIN, RC_BODY_L_FOOT,
+                                      RC_BODY_R_THIGH, RC_BODY_R_SHIN, RC_BODY_R_FOOT};
+
+static void size_probe(rc_character* c, int k, float grow)
+{
+    const rc_body_desc* b = &c->desc.bodies[k_leg_body[k]];
+    if (b->shape == RC_SHAPE_CAPSULE) {
+        float r = b->half_extents[0];
+        float len = fmaxf(2.0f * b->half_extents[1] - 2.0f * r, 0.01f * r);
+        dGeomCapsuleSetParams(c->leg_probe[k], r + grow, len);
+    } else {
+        dGeomBoxSetLengths(c->leg_probe[k], 2 * b->half_extents[0] + 2 * grow, 2 * b->half_extents[1] + 2 * grow,
+                           2 * b->half_extents[2] + 2 * grow);
+    }
+}
+
+void rc_character_leg_overlap(rc_character* c, const rc_transform t[RC_BODY_COUNT], float margin, rc_leg_overlap* out)
+{
+    static const float to_y[4] = {-0.70710678f, 0.0f, 0.0f, 0.70710678f}; /* ODE capsules lie along Z */
+    for (int k = 0; k < 6; ++k) {
+        const rc_transform* b = &t[k_leg_body[k]];
+        float q[4];
+        if (c->desc.bodies[k_leg_body[k]].shape == RC_SHAPE_CAPSULE) rc_qmul(b->rotation, to_y, q);
+        else memcpy(q, b->rotation, sizeof q);
+        dQuaternion dq;
+        to_dq(q, dq);
+        size_probe(c, k, 0.5f * margin);
+        dGeomSetPosition(c->leg_probe[k], b->position[0], b->position[1], b->position[2]);
+        dGeomSetQuaternion(c->leg_probe[k], dq);
+    }
+    memset(out, 0, sizeof *out);
+    out->left_body = out->right_body = -1;
+    for (int l = 0; l < 3; ++l) {
+        for (int r = 3; r < 6; ++r) {
+            dContactGeom cg[4];
+            int n = dCollide(c->leg_probe[l], c->leg_probe[r], 4, cg, sizeof cg[0]);
+            for (int i = 0; i < n; ++i) {
+                if (cg[i].depth <= out->depth) continue;
+                out->depth = (float)cg[i].depth;
+                for (int k = 0; k < 3; ++k) out->point[k] = (float)cg[i].pos[k], out->normal[k] = (float)cg[i].normal[k];
+                out->left_body = k_leg_body[l];
+                out->right_body = k_leg_body[r];
+            }
+        }
+    }
+}
+
 /* ODE measures joint angles in its own sign; our PD computes angles from the bodies, but the
  * stops are ODE's. Probe the sign once: turn the child a little about the axis and read ODE. */
 static float ode_angle_sign(rc_character* c, int j, int axis)
@@ -348,6 +395,11 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
         dBodySetPosition(c->body[i], p[0], p[1], p[2]);
         dBodySetData(c->body[i], &c->tag[i]);
         make_geom(c, i, w->space);
+    }
+    for (int k = 0; k < 6; ++k) {
+        c->leg_probe[k] = c->desc.bodies[k_leg_body[k]].shape == RC_SHAPE_CAPSULE ? dCreateCapsule(0, 0.01, 0.01)
+                                                                              : dCreateBox(0, 0.01, 0.01, 0.01);
+        size_probe(c, k, 0.0f);
     }
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         const rc_joint_desc* jd = &c->desc.joints[j];
@@ -420,6 +472,9 @@ void rc_character_teardown(rc_character* c)
         if (c->geom[i]) dGeomDestroy(c->geom[i]);
         if (c->body[i]) dBodyDestroy(c->body[i]);
     }
+    for (int k = 0; k < 6; ++k)
+        if (c->leg_probe[k]) dGeomDestroy(c->leg_probe[k]);
+    memset(c->leg_probe, 0, sizeof c->leg_probe);
     memset(c->joint, 0, sizeof c->joint);
     memset(c->motor, 0, sizeof c->motor);
     memset(c->geom, 0, sizeof c->geom);

@@ -38,6 +38,7 @@ struct rc_character {
     rc_humanoid_desc desc;
     dBodyID body[RC_BODY_COUNT];
     dGeomID geom[RC_BODY_COUNT];
+    dGeomID leg_probe[6];           /* the leg shapes, unattached, for clearance queries */
     dJointID joint[RC_JOINT_COUNT];
     dJointID motor[RC_JOINT_COUNT]; /* eq. 2 drives */
     rc_geom_tag tag[RC_BODY_COUNT];
@@ -114,6 +115,18 @@ void rc_character_push_event(rc_character* c, int32_t type, int32_t value, const
 void rc_character_recompute_gains(rc_character* c);
 /* Recomputes c->aligned from c->target and the alignment. */
 void rc_character_update_aligned(rc_character* c);
+
+/* The deepest overlap between a left-leg and a right-leg shape (thigh, shin, foot), each grown
+ * by half of margin (m), with the legs' bodies at the given transforms. depth is 0 when every
+ * left/right pair is at least margin apart. Moving the left body along normal by depth (or the
+ * right one against it) would separate them. */
+typedef struct rc_leg_overlap {
+    float depth;
+    float point[3];
+    float normal[3];
+    int32_t left_body, right_body;
+} rc_leg_overlap;
+void rc_character_leg_overlap(rc_character* c, const rc_transform t[RC_BODY_COUNT], float margin, rc_leg_overlap* out);
 
 /* Body access for the reaction controller (which calls no ODE function itself). */
 void rc_body_pos(const rc_character* c, int32_t body, float out[3]);

@@ -5,11 +5,14 @@
 
 #include "core/error.h"
 #include "math/pose_math.h"
+#include "reaction/leg_clearance.h"
 #include "reaction/stepping.h"
 #include "world/world.h"
 
 /* A kinematic character starts to react when a dynamic body pushes into it this deep (m). */
 #define RC_KINEMATIC_PUSH_DEPTH 0.002f
+/* the gap blending keeps between the legs (at most params.leg_clearance) */
+static float blend_leg_gap(const rc_character* c) { return fminf(0.003f, c->params.leg_clearance); }
 
 static void interpolate(const rc_transform* a, const rc_transform* b, float t, rc_transform* out)
 {
@@ -52,6 +55,7 @@ static void kinematic_goal(rc_character* c, rc_transform out[RC_BODY_COUNT])
         rc_pose p;
         float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
         rc_stepping_blend_pose(c, w, &p);
+        if (blend_leg_gap(c) > 0.0f) rc_legs_clear_pose(c, &p, blend_leg_gap(c), -1);
         rc_character_pose_to_bodies(c, &p, out);
     } else {
         rc_character_pose_to_bodies(c, &c->aligned, out);
@@ -149,7 +153,11 @@ static void apply_external_forces(rc_character* c, float h)
 void rc_controller_apply(rc_character* c, float h)
 {
     if (!c->dynamic) return;
-    if (c->phase == RC_PHASE_REACTING) rc_stepping_apply(c, h);
+    if (c->phase == RC_PHASE_REACTING) {
+        rc_stepping_apply(c, h);
+        int32_t leg = c->state.step_phase != RC_STEP_NONE ? c->step.leg : -1;
+        if (c->params.leg_clearance > 0.0f) rc_legs_clear_hold(c, c->params.leg_clearance, leg);
+    }
     rc_character_apply_pd(c, h);
     apply_external_forces(c, h);
 }
@@ -233,7 +241,11 @@ void rc_controller_post_substep(rc_character* c, float h)
         break;
     }
     case RC_PHASE_BLENDING:
-        if (c->blend_elapsed >= c->params.blend_time) {
+        /* the blend ends once the animation's own legs are apart (the blended pose keeps them
+         * apart until then), or at the latest a second later */
+        if (c->blend_elapsed >= c->params.blend_time &&
+            (c->blend_elapsed >= c->params.blend_time + 1.0f || blend_leg_gap(c) <= 0.0f ||
+             rc_legs_overlap(c, &c->aligned, blend_leg_gap(c)) <= 0.0f)) {
             /* the rest of this frame's substeps hold the animation's pose, wherever in the frame
              * the blend ended (so replays do not depend on how the engine splits its frames) */
             rc_character_pose_to_bodies(c, &c->aligned, c->target_bodies);
@@ -281,6 +293,11 @@ void rc_controller_activate(rc_character* c, int go_limp)
             const rc_joint_desc* jd = &c->desc.joints[j];
             rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, c->hold[j][0], c->hold[j][1],
                              held.joint_rotations[j]);
+        }
+        /* legs that touch in the animation start a few millimetres apart */
+        if (blend_leg_gap(c) > 0.0f) {
+            rc_legs_clear_pose(c, &held, blend_leg_gap(c), -1);
+            rc_character_pose_angles(c, &held, c->hold);
         }
         rc_transform t[RC_BODY_COUNT];
         rc_character_pose_to_bodies(c, &held, t);

@@ -385,8 +385,11 @@ void rc_stepping_apply(rc_character* c, float h)
             goal[2] = pz - fwd * cosf(hh);
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
-            /* the knee bends at least as the paper's lifted posture asks */
-            c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], 0.5f * p->lift_knee);
+            /* the knee bends at least as the paper's lifted posture asks; a step backward
+             * bends it fully, so the toes clear the ground as the foot swings back */
+            float back = -((s->target[0] - s->lift_from[0]) * sinf(hh) + (s->target[2] - s->lift_from[2]) * cosf(hh));
+            float knee_min = back > 0.1f * hs ? p->lift_knee : 0.5f * p->lift_knee;
+            c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], knee_min);
         } else {
             /* 4.4: the foot travels to the target, coming down as it arrives. */
             float foot[3], goal[3];

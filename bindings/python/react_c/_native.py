@@ -176,6 +176,7 @@ class rc_params(_Struct):
         ("capture_margin", c_float),
         ("handback_speed", c_float),
         ("step_delay", c_float),
+        ("leg_clearance", c_float),
     ]
 
 
