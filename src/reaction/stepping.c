@@ -385,10 +385,16 @@ void rc_stepping_apply(rc_character* c, float h)
             goal[2] = pz - fwd * cosf(hh);
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
-            /* the knee bends at least as the paper's lifted posture asks; a step backward
-             * bends it fully, so the toes clear the ground as the foot swings back */
-            float back = -((s->target[0] - s->lift_from[0]) * sinf(hh) + (s->target[2] - s->lift_from[2]) * cosf(hh));
-            float knee_min = back > 0.1f * hs ? p->lift_knee : 0.5f * p->lift_knee;
+            /* the knee bends at least as the paper's lifted posture asks; a step straight back,
+             * the body moving straight back, bends it fully, so the toes clear the ground as the
+             * foot swings back */
+            float sx = s->target[0] - s->lift_from[0], sz = s->target[2] - s->lift_from[2];
+            float back = -(sx * sinf(hh) + sz * cosf(hh)), len = sqrtf(sx * sx + sz * sz);
+            float cm[3], cv[3];
+            rc_character_com(c, cm, cv);
+            float vb = -(cv[0] * sinf(hh) + cv[2] * cosf(hh)), vs = sqrtf(cv[0] * cv[0] + cv[2] * cv[2]);
+            int backward = back > 0.1f * hs && back > 0.8f * len && vb > 0.8f * vs;
+            float knee_min = backward ? p->lift_knee : 0.5f * p->lift_knee;
             c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], knee_min);
         } else {
             /* 4.4: the foot travels to the target, coming down as it arrives. */
@@ -497,7 +503,16 @@ void rc_stepping_apply(rc_character* c, float h)
         float foot[3], v[3];
         rc_body_pos(c, k_foot[leg], foot);
         rc_body_vel(c, k_foot[leg], v);
-        const float k = 30000.0f * scale, d = 600.0f * scale;
+        const float k = 60000.0f * scale, d = 600.0f * scale;
+        /* The pin acts like static friction: beyond its cap the foot slips, and the anchor slips
+         * with it (to where the spring pulls at the cap), so a foot that did slip is not yanked
+         * back to where it first landed when its load changes. */
+        float ex = foot[0] - s->pin[leg][0], ez = foot[2] - s->pin[leg][2], e = sqrtf(ex * ex + ez * ez);
+        float emax = p->pin_force_max * scale / k;
+        if (e > emax) {
+            s->pin[leg][0] = foot[0] - ex * emax / e;
+            s->pin[leg][2] = foot[2] - ez * emax / e;
+        }
         float f[3] = {-k * (foot[0] - s->pin[leg][0]) - d * v[0], 0.0f, -k * (foot[2] - s->pin[leg][2]) - d * v[2]};
         float m = sqrtf(f[0] * f[0] + f[2] * f[2]), cap = p->pin_force_max * scale;
         if (m > cap) f[0] *= cap / m, f[2] *= cap / m;
