@@ -8,6 +8,9 @@
 #include "reaction/step_planning.h"
 #include "world/world.h"
 
+#define RC_ANKLE_BALANCE_GAIN 1.5f /* rad of ankle tilt per metre of capture-point offset */
+#define RC_ANKLE_BALANCE_MAX 0.15f /* rad */
+
 static const int32_t k_hip[2] = {RC_JOINT_L_HIP, RC_JOINT_R_HIP};
 static const int32_t k_knee[2] = {RC_JOINT_L_KNEE, RC_JOINT_R_KNEE};
 static const int32_t k_ankle[2] = {RC_JOINT_L_ANKLE, RC_JOINT_R_ANKLE};
@@ -233,7 +236,6 @@ static void begin_step(rc_character* c, int leg)
     s->heading_at_lift = rc_character_heading(c);
     foot_ground(c, leg, s->lift_from);
     plan_target(c, leg);
-    /* eq. 5: the turn this step asks for (its torque's sign, up to phi_max) */
     /* eq. 5: the turn this step's crossing correction asks for (its torque's sign, up to phi_max) */
     float turn = 0.0f;
     if (s->tau != 0.0f)
@@ -249,6 +251,14 @@ static void begin_step(rc_character* c, int leg)
             float side = -(lat > 0 ? 1.0f : -1.0f) * c->params.phi_max * fabsf(lat);
             if (fabsf(lat) > 0.5f && (turn == 0.0f || (turn * side > 0 && fabsf(side) > fabsf(turn)))) turn = side;
         }
+    } else if (turn != 0.0f) {
+        /* A later step's crossing correction may turn the body further, not back: the turn a
+         * push has made stays (Fig. 7); the target is corrected all the same (eq. 5), and the
+         * heading is held while the foot goes there. */
+        float made = s->want_heading - s->start_heading;
+        while (made > GLM_PIf) made -= 2 * GLM_PIf;
+        while (made < -GLM_PIf) made += 2 * GLM_PIf;
+        if (made * turn < 0.0f) turn = 0.0f;
     }
     if (turn != 0.0f) s->want_heading = s->heading_at_lift + turn;
     c->state.step_phase = RC_STEP_LIFT;
@@ -325,6 +335,35 @@ static void add_assist(rc_character* c, int32_t body, const float f[3], float* s
     if (m > *peak) *peak = m;
 }
 
+/* Beyond the paper: standing on both feet, the ankles move the body over its support. The
+ * capture point's offset from the middle of the feet (heading frame) tilts both ankles' targets
+ * the way that brings it back (the legs and trunk hold their posture, so the body leans as one
+ * piece over the ankles): a body that has slowed down settles over its feet instead of drifting
+ * off the edge of the stance and stepping again. */
+static void balance_on_ankles(rc_character* c)
+{
+    float com[3], v[3], fl[3], fr[3];
+    rc_character_com(c, com, v);
+    foot_ground(c, RC_LEFT, fl);
+    foot_ground(c, RC_RIGHT, fr);
+    float g = fmaxf(fabsf(c->world->def.gravity[1]), 0.1f);
+    float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / g);
+    float ex = com[0] + t * v[0] - 0.5f * (fl[0] + fr[0]), ez = com[2] + t * v[2] - 0.5f * (fl[2] + fr[2]);
+    float hh = rc_character_heading(c);
+    float e_fwd = ex * sinf(hh) + ez * cosf(hh), e_left = ex * cosf(hh) - ez * sinf(hh);
+    const float k = RC_ANKLE_BALANCE_GAIN / (c->def.height / 1.75f);
+    /* the ankles' first axis (+X): a positive angle tips the shin back; their second: a positive
+     * angle tips the shin toward the midline (toward -X on the left leg, +X on the right) */
+    float pitch = glm_clamp(-k * e_fwd, -RC_ANKLE_BALANCE_MAX, RC_ANKLE_BALANCE_MAX);
+    float roll = glm_clamp(k * e_left, -RC_ANKLE_BALANCE_MAX, RC_ANKLE_BALANCE_MAX);
+    for (int leg = 0; leg < 2; ++leg) {
+        float* a = c->hold[k_ankle[leg]];
+        a[0] -= pitch;
+        a[1] += leg == RC_LEFT ? roll : -roll;
+        rc_character_clamp_to_limits(c, k_ankle[leg], a);
+    }
+}
+
 void rc_stepping_apply(rc_character* c, float h)
 {
     rc_step_state* s = &c->step;
@@ -365,6 +404,7 @@ void rc_stepping_apply(rc_character* c, float h)
             c->hold[k_knee[leg]][0] = fminf(s->settle_knee[leg], 0.5f);
         }
     }
+    if (!stepping && on_ground(c, 0) && on_ground(c, 1)) balance_on_ankles(c);
     if (stepping) {
         int leg = s->leg;
         c->kv_mult[k_ankle[leg]] = 1.0f;
