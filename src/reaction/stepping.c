@@ -8,6 +8,8 @@
 #include "reaction/step_planning.h"
 #include "world/world.h"
 
+#define RC_HIP_STRATEGY_GAIN 0.3f /* rad of forward pelvis pitch per m/s of backward COM speed */
+#define RC_HIP_STRATEGY_MAX 0.25f /* rad */
 #define RC_ANKLE_BALANCE_GAIN 1.5f /* rad of ankle tilt per metre of capture-point offset */
 #define RC_ANKLE_BALANCE_MAX 0.15f /* rad */
 
@@ -73,11 +75,18 @@ static void hip_world(const rc_character* c, int leg, float out[3])
     rc_body_point(c, RC_BODY_PELVIS, local, out);
 }
 
-/* The pelvis rotation the reaction keeps: upright as before the force, at today's heading. */
+/* The pelvis rotation the reaction keeps: upright as before the force, at today's heading.
+ * Beyond the paper, moving backward it pitches forward (the hip strategy: bending at the hips
+ * brings the trunk's weight forward, over the feet that step back under it). */
 static void desired_pelvis(const rc_character* c, float q[4])
 {
-    float y[4];
-    yaw_quat(rc_character_heading(c), y);
+    float y[4], b[4], cm[3], v[3];
+    const float h = rc_character_heading(c), x[3] = {1, 0, 0};
+    rc_character_com(c, cm, v);
+    float back = -(v[0] * sinf(h) + v[2] * cosf(h));
+    yaw_quat(h, y);
+    rc_quat_axis_angle(x, glm_clamp(RC_HIP_STRATEGY_GAIN * back, 0.0f, RC_HIP_STRATEGY_MAX), b);
+    rc_qmul(y, b, y);
     rc_qmul(y, c->step.pelvis_tilt, q);
 }
 
