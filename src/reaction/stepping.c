@@ -8,6 +8,8 @@
 #include "reaction/step_planning.h"
 #include "world/world.h"
 
+#define RC_FOOT_BRAKE_SPEED 1.0f /* m/s: foot speed the guide force brakes with its full cap, at the target */
+#define RC_FORCE_FADE 0.1f /* s: eq. 3's force term fades this fast once the push is over */
 #define RC_HIP_STRATEGY_GAIN 0.3f /* rad of forward pelvis pitch per m/s of backward COM speed */
 #define RC_HIP_STRATEGY_MAX 0.25f /* rad */
 #define RC_ANKLE_BALANCE_GAIN 1.5f /* rad of ankle tilt per metre of capture-point offset */
@@ -188,7 +190,12 @@ static void plan_target(rc_character* c, int leg)
         float hgt = com[1] - ground_y(c);
         rc_target_capture_point(base, vel, hgt, fabsf(c->world->def.gravity[1]), p->capture_margin, s->target);
     } else if (s->first) {
-        rc_target_first_step(base, vel, s->force_seen, p->c_v, p->c_f, s->target); /* eq. 3 */
+        /* eq. 3. The target is re-planned while the foot swings; once the push is over, its
+         * effect is in the COM velocity, so its own term fades (over 0.1 s) instead of being
+         * counted twice. */
+        float fk = c->force_count > 0 ? 1.0f : expf(-s->force_off_time / RC_FORCE_FADE);
+        float f[3] = {fk * s->force_seen[0], 0.0f, fk * s->force_seen[2]};
+        rc_target_first_step(base, vel, f, p->c_v, p->c_f, s->target);
     } else {
         rc_target_next_step(base, vel, fl, fr, p->c_v, p->c_d, s->target); /* eq. 4 */
     }
@@ -489,11 +496,16 @@ void rc_stepping_apply(rc_character* c, float h)
             s->guide = fminf(s->guide + p->foot_force_rate * scale * h, p->foot_force_max * scale);
             float dir[3] = {s->target[0] - foot[0], 0.0f, s->target[2] - foot[2]};
             float n = sqrtf(dir[0] * dir[0] + dir[2] * dir[2]);
-            if (n > 0.01f) {
-                float mag = s->guide * fminf(1.0f, n / 0.05f);
-                float f[3] = {mag * dir[0] / n, 0.0f, mag * dir[2] / n};
-                add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot, RC_BODY_PELVIS);
-            }
+            /* near the target it also brakes the foot's horizontal motion, so a fast swing comes
+             * to rest on the target instead of carrying on past it */
+            float fv[3];
+            rc_body_vel(c, k_foot[leg], fv);
+            float pull = n > 1e-4f ? fminf(1.0f, n / 0.05f) / n : 0.0f;
+            float brake = fmaxf(0.0f, 1.0f - n / (0.15f * hs)) / RC_FOOT_BRAKE_SPEED;
+            float f[3] = {s->guide * (pull * dir[0] - brake * fv[0]), 0.0f, s->guide * (pull * dir[2] - brake * fv[2])};
+            float fm = sqrtf(f[0] * f[0] + f[2] * f[2]);
+            if (fm > s->guide) f[0] *= s->guide / fm, f[2] *= s->guide / fm;
+            if (fm > 1e-3f) add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot, RC_BODY_PELVIS);
         }
         flat_ankle(c, leg);
     }
@@ -690,6 +702,7 @@ void rc_stepping_post(rc_character* c, float h)
     const rc_params* p = &c->params;
     c->step_time += h;
     c->reaction_time += h;
+    s->force_off_time = c->force_count > 0 ? 0.0f : s->force_off_time + h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};
     switch (c->state.step_phase) {
     case RC_STEP_NONE: {

@@ -22,6 +22,7 @@ typedef struct rc_step_state {
     int32_t lifted;           /* the swing foot has left the ground this step */
     int32_t first;            /* the next step is the first after a force: eq. 3 */
     float force_seen[3];      /* the force that eq. 3 uses (N) */
+    float force_off_time;     /* time since the last external force ended (s; 0 while one acts) */
     int32_t recovering;       /* this step goes to the kinematic motion's foot */
     float airborne_time;      /* time with no foot on the ground (s) */
     float quiet_time;         /* time spent balanced in double support (s) */
