@@ -8,6 +8,8 @@
 #include "reaction/step_planning.h"
 #include "world/world.h"
 
+#define RC_HOPELESS_TILT 0.5f      /* of fall_tilt: ...with both feet in the air */
+#define RC_HOPELESS_TILT_RATE 2.0f /* rad/s, and tipping further at least this fast */
 #define RC_FOOT_BRAKE_SPEED 1.0f /* m/s: foot speed the guide force brakes with its full cap, at the target */
 #define RC_FORCE_FADE 0.1f /* s: eq. 3's force term fades this fast once the push is over */
 #define RC_HIP_STRATEGY_GAIN 0.3f /* rad of forward pelvis pitch per m/s of backward COM speed */
@@ -704,6 +706,16 @@ void rc_stepping_post(rc_character* c, float h)
     c->reaction_time += h;
     s->force_off_time = c->force_count > 0 ? 0.0f : s->force_off_time + h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};
+    /* Both feet in the air with the body far over and tipping further: no step can land in time
+     * to catch it, and it falls now (limp) instead of flailing its legs on. */
+    float tilt = c->state.tilt;
+    if (s->tilt_valid) s->tilt_rate += 0.3f * ((tilt - s->last_tilt) / h - s->tilt_rate);
+    s->last_tilt = tilt;
+    s->tilt_valid = 1;
+    if (!down[0] && !down[1] && tilt > RC_HOPELESS_TILT * p->fall_tilt && s->tilt_rate > RC_HOPELESS_TILT_RATE) {
+        c->want_fall = 1;
+        return;
+    }
     switch (c->state.step_phase) {
     case RC_STEP_NONE: {
         if (!down[0] && !down[1]) {
