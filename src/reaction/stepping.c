@@ -566,7 +566,7 @@ void rc_stepping_apply(rc_character* c, float h)
         float foot[3], v[3];
         rc_body_pos(c, k_foot[leg], foot);
         rc_body_vel(c, k_foot[leg], v);
-        const float k = 60000.0f * scale, d = 600.0f * scale;
+        const float k = 75000.0f * scale, d = 600.0f * scale;
         /* The pin acts like static friction: beyond its cap the foot slips, and the anchor slips
          * with it (to where the spring pulls at the cap), so a foot that did slip is not yanked
          * back to where it first landed when its load changes. */
