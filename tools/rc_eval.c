@@ -4,7 +4,7 @@
  *
  *   rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both]
  *           [--json FILE] [--txt FILE] [--shared DIR] [--jobs N] [--height M] [--mass KG]
- *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P]
+ *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P] [--height M --mass KG]
  *           one case, every frame's body transforms, COM and foot target as CSV (for the
  *           filmstrips of scripts/render_trace.py)
  *
@@ -181,17 +181,21 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     int onset = m == RC_SCN_STAND ? RC_ONSET_NONE : RC_ONSET_MID_STANCE;
     const char* out = "trace.csv";
     int placement = RC_PLACEMENT_PAPER;
+    float height = 0.0f, mass = 0.0f;
     for (int k = i + 5; k < argc; ++k) {
         if (!strcmp(argv[k], "--out") && k + 1 < argc) out = argv[++k];
         else if (!strcmp(argv[k], "--placement") && k + 1 < argc)
             placement = !strcmp(argv[++k], "capture_point") ? RC_PLACEMENT_CAPTURE_POINT : RC_PLACEMENT_PAPER;
         else if (!strcmp(argv[k], "--shared") && k + 1 < argc) env->shared_dir = argv[++k];
+        else if (!strcmp(argv[k], "--height") && k + 1 < argc) height = (float)atof(argv[++k]);
+        else if (!strcmp(argv[k], "--mass") && k + 1 < argc) mass = (float)atof(argv[++k]);
         else onset = atoi(argv[k]);
     }
     rc_scn_case sc;
     if (!strcmp(motion, "successive")) sc = rc_scn_successive(placement);
     else if (!strcmp(motion, "sustained")) sc = rc_scn_sustained(placement);
     else sc = rc_scn_make(m, part, dir, imp, onset, placement);
+    sc.height = height, sc.mass = mass;
     trace_ctx tc = {0};
     tc.f = fopen(out, "w");
     if (!tc.f) return 1;

@@ -20,6 +20,7 @@ static const int32_t k_foot[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
 #define MAX_STEP 0.1f   /* rad per joint axis and iteration */
 #define MAX_BOOST 4.0f
 #define MAX_TOTAL 0.3f  /* rad per joint axis and call */
+#define RC_LOOKAHEAD 0.04f /* s */
 #define FEEDBACK 10.0f  /* REACTING: target change per metre the bodies overlap, as a multiple */
 /* weights of the least-squares step: hip flexion, hip abduction, knee */
 static const float k_weight[3] = {0.5f, 1.0f, 0.5f};
@@ -161,6 +162,13 @@ float rc_legs_clear_hold(rc_character* c, float margin, int32_t leg)
     rc_transform b[RC_BODY_COUNT];
     rc_leg_overlap ov;
     rc_character_read_bodies(c, b);
+    /* where the legs are about to be: a fast swing is turned away before it reaches the other
+     * leg, not after */
+    for (int i = RC_BODY_L_THIGH; i < RC_BODY_COUNT; ++i) {
+        float v[3];
+        rc_body_vel(c, i, v);
+        for (int k = 0; k < 3; ++k) b[i].position[k] += RC_LOOKAHEAD * v[k];
+    }
     rc_character_leg_overlap(c, b, 0.5f * margin, &ov);
     if (ov.depth > 0.0f) {
         float used[2][3] = {{0}};
