@@ -145,6 +145,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     float height = sc->height > 0 ? sc->height : 1.75f, mass = sc->mass > 0 ? sc->mass : 70.0f;
 
     rc_world_def wd = rc_default_world_def();
+    if (env->substep > 0.0f) wd.substep = env->substep;
+    if (env->solver_iterations > 0) wd.solver_iterations = env->solver_iterations;
     rc_world_id w;
     int32_t r = rc_world_create(&wd, &w);
     if (r != RC_OK) return out->error = r;

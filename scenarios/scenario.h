@@ -65,6 +65,8 @@ typedef struct rc_scn_env {
     const char* shared_dir; /* where mocap/cmu/ lives (../shared) */
     float frame_dt;         /* 1/60 */
     float after_s;          /* simulated time after the last force ends: 6 s */
+    float substep;          /* the world's substep (s); 0: rc_default_world_def's */
+    int32_t solver_iterations; /* 0: rc_default_world_def's */
 } rc_scn_env;
 
 const char* rc_scn_motion_name(rc_scn_motion m);

@@ -4,6 +4,7 @@
  *
  *   rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both]
  *           [--json FILE] [--txt FILE] [--shared DIR] [--jobs N] [--height M] [--mass KG]
+ *           [--substep S] [--iterations N]   (the world's substep and solver iterations)
  *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P] [--height M --mass KG]
  *           one case, every frame's body transforms, COM and foot target as CSV (for the
  *           filmstrips of scripts/render_trace.py)
@@ -215,7 +216,7 @@ int main(int argc, char** argv)
     const char* placement = "both";
     int jobs = 1;
     float height = 0.0f, mass = 0.0f; /* 0: the defaults (1.75 m, 70 kg) */
-    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f};
+    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0};
     for (int i = 1; i < argc; ++i)
         if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
     for (int i = 1; i < argc; ++i)
@@ -228,10 +229,13 @@ int main(int argc, char** argv)
         else if (!strcmp(argv[i], "--placement") && i + 1 < argc) placement = argv[++i];
         else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) jobs = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--height") && i + 1 < argc) height = (float)atof(argv[++i]);
+        else if (!strcmp(argv[i], "--substep") && i + 1 < argc) env.substep = (float)atof(argv[++i]);
+        else if (!strcmp(argv[i], "--iterations") && i + 1 < argc) env.solver_iterations = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--mass") && i + 1 < argc) mass = (float)atof(argv[++i]);
         else {
             fprintf(stderr, "usage: rc_eval [--suite default|quick|stand] [--placement paper|capture_point|both] "
-                            "[--json FILE] [--txt FILE] [--shared DIR]\n");
+                            "[--json FILE] [--txt FILE] [--shared DIR] [--jobs N] [--height M] [--mass KG] "
+                            "[--substep S] [--iterations N]\n");
             return 2;
         }
     }
