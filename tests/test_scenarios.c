@@ -36,6 +36,20 @@ static void test_push_from_behind(void)
     CHECK(r.return_err_deg >= 0.0f && r.return_err_deg <= 5.0f);
 }
 
+static void test_push_from_front(void)
+{
+    /* stand, chest and belly, from the front at 60 N*s: stepping backward recovers too, with the
+     * planted feet holding and the legs apart */
+    const char* parts[2] = {"chest", "belly"};
+    for (int i = 0; i < 2; ++i) {
+        rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, parts[i], 180.0f, 60.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+        CHECK(r.recovered);
+        CHECK(r.steps >= 1);
+        CHECK(r.leg_cross == 0);
+        CHECK(r.foot_slide_m <= 0.02f);
+    }
+}
+
 static void test_bigger_push_longer_steps(void)
 {
     /* Fig. 6: a larger push, longer (and more) steps; 1 cm tolerance */
@@ -60,6 +74,7 @@ static void test_side_push_turns(void)
     rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 270.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
     CHECK(l.recovered && r.recovered);
     CHECK(l.leg_cross == 0 && r.leg_cross == 0);
+    CHECK(l.foot_slide_m <= 0.02f && r.foot_slide_m <= 0.02f);
     CHECK(fabsf(l.yaw_deg) >= 10.0f);
     CHECK(fabsf(r.yaw_deg) >= 10.0f);
     CHECK(l.yaw_deg * r.yaw_deg < 0.0f); /* opposite pushes, opposite turns */
@@ -126,6 +141,7 @@ static void test_leg_clearance_matters(void)
 int main(void)
 {
     test_push_from_behind();
+    test_push_from_front();
     test_bigger_push_longer_steps();
     test_side_push_turns();
     test_too_strong_falls();
