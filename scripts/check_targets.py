@@ -54,7 +54,7 @@ def main():
     line("side pushes turn the character >= 10 deg (recovered, stepping, belly/chest)", len(turned) == len(side),
          "%d of %d; yaw range %.1f..%.1f deg" % (len(turned), len(side), min(abs(c["yaw_deg"]) for c in side) if side else 0,
                                                   max(abs(c["yaw_deg"]) for c in side) if side else 0))
-    allc = [c for c in cs if not c["name"]]
+    allc = cs  # the whole suite: the matrix and the successive and sustained sequences
     lc = sum(c["leg_cross"] for c in allc)
     lc_rec = [c for c in allc if c["recovered"] and c["leg_cross"] > 0]
     line("leg_cross 0 over the whole suite", lc == 0,

@@ -85,16 +85,35 @@ static void apply_step(rc_character* c, rc_pose* p, int use_hold, int leg, const
     }
 }
 
+/* The legs are crossed: the left shin is right of the right one, in the pelvis' frame. */
+static int crossed(const rc_transform b[RC_BODY_COUNT])
+{
+    float left[3], x[3] = {1, 0, 0}, d[3];
+    rc_qrot(b[RC_BODY_PELVIS].rotation, x, left);
+    glm_vec3_sub((float*)b[RC_BODY_L_SHIN].position, (float*)b[RC_BODY_R_SHIN].position, d);
+    return glm_vec3_dot(d, left) <= 0.0f;
+}
+
 /* One separating step for the overlap ov, shared between the legs with weight w. */
 static void separate(rc_character* c, const rc_transform b[RC_BODY_COUNT], rc_pose* p, int use_hold,
                      const rc_leg_overlap* ov, const float w[2], float dist, float used[2][3])
 {
     const int32_t body[2] = {ov->left_body, ov->right_body};
     float share = w[0] + w[1];
+    /* The direction the left leg moves away in: the contact's normal, except between the lower
+     * legs of uncrossed legs, where a foot passing the other foot or shin (over it, in front or
+     * behind) goes by at its side: the pelvis' left axis. */
+    float away[3];
+    memcpy(away, ov->normal, sizeof away);
+    int lower = ov->left_body != RC_BODY_L_THIGH && ov->right_body != RC_BODY_R_THIGH;
+    if (lower && !crossed(b)) {
+        const float x[3] = {1, 0, 0};
+        rc_qrot(b[RC_BODY_PELVIS].rotation, x, away);
+    }
     for (int l = 0; l < 2; ++l) {
         if (w[l] == 0.0f) continue;
         float dir[3], d[3];
-        glm_vec3_scale((float*)ov->normal, l == RC_LEFT ? 1.0f : -1.0f, dir);
+        glm_vec3_scale(away, l == RC_LEFT ? 1.0f : -1.0f, dir);
         leg_step(c, b, l, body[l], ov->point, dir, dist * w[l] / share, d);
         for (int k = 0; k < 3; ++k) { /* no joint axis turns by more than MAX_TOTAL in one call */
             d[k] = glm_clamp(d[k], -MAX_TOTAL - used[l][k], MAX_TOTAL - used[l][k]);

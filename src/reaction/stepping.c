@@ -333,6 +333,7 @@ void rc_stepping_new_force(rc_character* c, const float force[3])
     rc_step_state* s = &c->step;
     s->force_seen[0] = force[0], s->force_seen[1] = 0.0f, s->force_seen[2] = force[2];
     s->first = 1;
+    s->steps_since_force = 0;
     s->recovering = 0;
     s->quiet_time = 0.0f;
     c->reaction_time = 0.0f;
@@ -419,8 +420,11 @@ void rc_stepping_apply(rc_character* c, float h)
             flat_ankle(c, leg);
         } else {
             memcpy(c->hold[k_ankle[leg]], s->settle_ankle[leg], sizeof c->hold[k_ankle[leg]]);
-            c->hold[k_knee[leg]][0] = fminf(s->settle_knee[leg], 0.5f);
         }
+        /* a leg that is not stepping holds the knee it stood on; after a plant, also in the air
+         * (a just-planted foot that bounces off the ground comes back down, instead of taking
+         * the pre-force knee, which in a walk may be a swing's, and staying up) */
+        if (!stepping && (on_ground(c, leg) || s->last_leg >= 0)) c->hold[k_knee[leg]][0] = fminf(s->settle_knee[leg], 0.5f);
     }
     if (!stepping && on_ground(c, 0) && on_ground(c, 1)) balance_on_ankles(c);
     if (stepping) {
@@ -603,6 +607,7 @@ static void plant(rc_character* c)
     foot_ground(c, leg, s->pin[leg]);
     s->pinned[leg] = 1;
     c->state.step_count += 1;
+    s->steps_since_force += 1;
     float len = dist_xz(s->pin[leg], s->lift_from);
     float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
@@ -765,7 +770,7 @@ void rc_stepping_post(rc_character* c, float h)
             break;
         }
         s->quiet_time = 0.0f;
-        if (c->state.step_count >= p->max_steps) {
+        if (s->steps_since_force >= p->max_steps) { /* each new push gets its own budget */
             c->want_fall = 1;
             break;
         }

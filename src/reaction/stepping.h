@@ -23,6 +23,7 @@ typedef struct rc_step_state {
     int32_t first;            /* the next step is the first after a force: eq. 3 */
     float force_seen[3];      /* the force that eq. 3 uses (N) */
     float force_off_time;     /* time since the last external force ended (s; 0 while one acts) */
+    int32_t steps_since_force; /* steps planted since the last new force (for max_steps) */
     int32_t recovering;       /* this step goes to the kinematic motion's foot */
     float airborne_time;      /* time with no foot on the ground (s) */
     float last_tilt, tilt_rate; /* the tilt a substep ago, and its (smoothed) rate (rad/s) */
