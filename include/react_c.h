@@ -311,7 +311,8 @@ typedef struct rc_params {
     float blend_time;                   ///< hand-back blend to the kinematic motion (s); 0.5;
                                         ///  it runs on (at most 1 s more) while the animation's
                                         ///  own legs touch, until they part
-    int32_t max_steps;                  ///< steps before giving up and falling; default 12
+    int32_t max_steps;                  ///< steps after a push (a new push starts the count
+                                        ///  again) before giving up and falling; default 12
     int32_t placement;                  ///< RC_PLACEMENT_*; default RC_PLACEMENT_PAPER
     float capture_margin;               ///< capture-point placement margin (m); default 0.05
     float handback_speed;               ///< COM speed (relative to the kinematic motion) below which,

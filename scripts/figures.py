@@ -32,9 +32,9 @@ import render_trace as rt  # noqa: E402
 
 FIGURES = {
     "fig6": ("Fig. 6: stand, belly, pushed from behind: a larger push, longer steps",
-             [("stand", "belly", 0, 40), ("stand", "belly", 0, 60), ("stand", "belly", 0, 80)]),
-    "fig7": ("Fig. 7: stand, belly, 40 N*s from the front, the side and behind: side pushes turn",
-             [("stand", "belly", 180, 40), ("stand", "belly", 270, 40), ("stand", "belly", 0, 40)]),
+             [("stand", "belly", 0, 50), ("stand", "belly", 0, 70), ("stand", "belly", 0, 80)]),
+    "fig7": ("Fig. 7: stand, belly, 50 N*s from the front, the side and behind: side pushes turn",
+             [("stand", "belly", 180, 50), ("stand", "belly", 270, 50), ("stand", "belly", 0, 50)]),
     "fig8": ("Fig. 8: walking, pushed on the head (front), the chest and the left shoulder, 0.3 s apart",
              [("successive", "head", 180, 30)]),
 }
