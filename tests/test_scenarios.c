@@ -97,6 +97,28 @@ static void test_capture_point_placement(void)
     CHECK(r.steps >= 1);
 }
 
+static void test_small_push_no_step(void)
+{
+    /* a 20 N*s push from the side is taken on the ankles, both feet planted: no step, back to
+     * the animation, and the feet stay where they stood */
+    rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 90.0f, 20.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    CHECK(r.recovered);
+    CHECK(r.steps == 0);
+    CHECK(r.foot_slide_m <= 0.01f);
+    CHECK(r.return_err_deg >= 0.0f && r.return_err_deg <= 5.0f);
+}
+
+static void test_successive_pushes(void)
+{
+    /* Fig. 8: walking, three pushes 0.3 s apart (head, chest, shoulder): it recovers and walks
+     * on, the legs never touch and planted feet hold */
+    rc_scn_result r = run(rc_scn_successive(RC_PLACEMENT_PAPER));
+    CHECK(r.recovered);
+    CHECK(r.steps >= 2);
+    CHECK(r.leg_cross == 0);
+    CHECK(r.foot_slide_m <= 0.02f);
+}
+
 static void test_sustained_push(void)
 {
     /* 60 N for 2 s at the chest: it keeps stepping through the push, at least 3 steps */
@@ -146,6 +168,8 @@ int main(void)
     test_side_push_turns();
     test_too_strong_falls();
     test_capture_point_placement();
+    test_small_push_no_step();
+    test_successive_pushes();
     test_sustained_push();
     test_walk_and_run();
     test_leg_clearance_matters();
