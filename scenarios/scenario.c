@@ -17,8 +17,8 @@ static double wall_now(void)
 
 const char* rc_scn_motion_name(rc_scn_motion m)
 {
-    static const char* n[] = {"stand", "walk", "run"};
-    return (m >= 0 && m <= 2) ? n[m] : "?";
+    static const char* n[] = {"stand", "walk", "run", "clip"};
+    return (m >= 0 && m <= 3) ? n[m] : "?";
 }
 
 const char* rc_scn_onset_name(int32_t onset)
@@ -86,10 +86,11 @@ static float quat_angle(const float a[4], const float b[4])
 }
 
 /* The clip a case plays, retargeted onto the case's character; NULL motion for stand. */
-static int32_t load_clip(const rc_scn_env* env, rc_scn_motion m, float height, rc_motion_id* out)
+static int32_t load_clip(const rc_scn_env* env, const rc_scn_case* sc, float height, rc_motion_id* out)
 {
     char path[1024];
-    snprintf(path, sizeof path, "%s/mocap/cmu/%s", env->shared_dir, m == RC_SCN_WALK ? "35_01.bvh" : "35_17.bvh");
+    if (sc->motion == RC_SCN_CLIP) snprintf(path, sizeof path, "%s", sc->clip);
+    else snprintf(path, sizeof path, "%s/mocap/cmu/%s", env->shared_dir, sc->motion == RC_SCN_WALK ? "35_01.bvh" : "35_17.bvh");
     rc_motion_load_def ld = rc_default_motion_load_def();
     ld.scale = 0.056444f;
     ld.first_frame = 1; /* the T-pose reference frame */
@@ -157,7 +158,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     if (sc->no_leg_clearance) cd.params.leg_clearance = 0.0f;
     rc_motion_id clip = {0, 0};
     if (sc->motion != RC_SCN_STAND) {
-        r = load_clip(env, sc->motion, height, &clip);
+        r = load_clip(env, sc, height, &clip);
         if (r != RC_OK) {
             rc_world_destroy(w);
             return out->error = r;

@@ -11,7 +11,9 @@
 #define RC_SCN_MAX_STEPS 64
 #define RC_SCN_MAX_PUSHES 4
 
-typedef enum { RC_SCN_STAND = 0, RC_SCN_WALK = 1, RC_SCN_RUN = 2 } rc_scn_motion;
+/* RC_SCN_CLIP: any BVH (rc_scn_case.clip), loaded like the CMU clips (scale 0.056444, frame 0
+ * skipped as the reference frame). */
+typedef enum { RC_SCN_STAND = 0, RC_SCN_WALK = 1, RC_SCN_RUN = 2, RC_SCN_CLIP = 3 } rc_scn_motion;
 typedef enum { RC_ONSET_NONE = 0, RC_ONSET_LEFT_STRIKE = 1, RC_ONSET_MID_STANCE = 2, RC_ONSET_RIGHT_STRIKE = 3 } rc_scn_onset;
 
 /* One push: a body part, a direction in the heading frame at its onset (deg about +Y: 0 =
@@ -35,6 +37,7 @@ typedef struct rc_scn_case {
     float impulse_ns;       /* of the (first) push, for tables */
     float height, mass;     /* the character: 0 = defaults (1.75 m, 70 kg) */
     int32_t no_leg_clearance; /* 1: params.leg_clearance = 0 (to compare with the correction off) */
+    char clip[256];         /* RC_SCN_CLIP: the BVH file's path */
 } rc_scn_case;
 
 typedef struct rc_scn_result {

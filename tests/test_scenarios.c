@@ -119,6 +119,19 @@ static void test_successive_pushes(void)
     CHECK(r.foot_slide_m <= 0.02f);
 }
 
+static void test_floating_clip(void)
+{
+    /* CMU 87_02 (standing, T-pose), retargeted onto the 1.75 m body, has its planted feet 4 cm
+     * above the ground; the reaction starts with them on the ground instead of dropping the
+     * body (which hopped and fell at 20 N*s before) */
+    rc_scn_case c = rc_scn_make(RC_SCN_CLIP, "belly", 0.0f, 20.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER);
+    snprintf(c.clip, sizeof c.clip, "%s/mocap/cmu/87_02.bvh", RC_SHARED_DIR);
+    rc_scn_result r = run(c);
+    CHECK(r.recovered);
+    CHECK(r.leg_cross == 0);
+    CHECK(r.foot_slide_m <= 0.02f);
+}
+
 static void test_sustained_push(void)
 {
     /* 60 N for 2 s at the chest: it keeps stepping through the push, at least 3 steps */
@@ -170,6 +183,7 @@ int main(void)
     test_capture_point_placement();
     test_small_push_no_step();
     test_successive_pushes();
+    test_floating_clip();
     test_sustained_push();
     test_walk_and_run();
     test_leg_clearance_matters();

@@ -6,6 +6,7 @@
  *           [--json FILE] [--txt FILE] [--shared DIR] [--jobs N] [--height M] [--mass KG]
  *           [--substep S] [--iterations N]   (the world's substep and solver iterations)
  *   rc_eval --trace MOTION PART DIR_DEG IMPULSE [ONSET] --out FILE.csv [--placement P] [--height M --mass KG]
+ *           MOTION: stand, walk, run, successive, sustained, or clip:PATH.bvh (any BVH)
  *           one case, every frame's body transforms, COM and foot target as CSV (for the
  *           filmstrips of scripts/render_trace.py)
  *
@@ -176,7 +177,10 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     /* --trace MOTION PART DIR IMPULSE [ONSET] --out FILE [--placement P] */
     if (i + 4 >= argc) return 2;
     const char* motion = argv[i + 1];
-    rc_scn_motion m = !strcmp(motion, "walk") ? RC_SCN_WALK : !strcmp(motion, "run") ? RC_SCN_RUN : RC_SCN_STAND;
+    rc_scn_motion m = !strcmp(motion, "walk")        ? RC_SCN_WALK
+                      : !strcmp(motion, "run")       ? RC_SCN_RUN
+                      : !strncmp(motion, "clip:", 5) ? RC_SCN_CLIP
+                                                     : RC_SCN_STAND;
     const char* part = argv[i + 2];
     float dir = (float)atof(argv[i + 3]), imp = (float)atof(argv[i + 4]);
     int onset = m == RC_SCN_STAND ? RC_ONSET_NONE : RC_ONSET_MID_STANCE;
@@ -197,6 +201,7 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     else if (!strcmp(motion, "sustained")) sc = rc_scn_sustained(placement);
     else sc = rc_scn_make(m, part, dir, imp, onset, placement);
     sc.height = height, sc.mass = mass;
+    if (m == RC_SCN_CLIP) snprintf(sc.clip, sizeof sc.clip, "%s", motion + 5);
     trace_ctx tc = {0};
     tc.f = fopen(out, "w");
     if (!tc.f) return 1;

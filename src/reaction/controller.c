@@ -267,6 +267,39 @@ void rc_controller_end_step(rc_character* c)
     if (!c->dynamic) rc_character_place(c, c->target_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
 }
 
+/* The lowest point of a foot's box at a transform, above the ground (m). */
+static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
+{
+    const float* e = c->desc.bodies[foot].half_extents;
+    float lowest = 1e9f;
+    for (int i = 0; i < 8; ++i) {
+        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
+        rc_qrot(t[foot].rotation, v, v);
+        lowest = fminf(lowest, t[foot].position[1] + v[1]);
+    }
+    return lowest - c->world->def.ground_height;
+}
+
+/* Beyond the paper: an animation whose planted feet float a little above the ground (or sink
+ * into it), as retargeted clips and hand-made poses often do, would start the physics with a
+ * drop (or a pop): the bodies start with the planted foot on the ground instead (at most 10% of
+ * the height away). A foot in the air (a run's flight) is left as it is. */
+static void ground_planted_feet(const rc_character* c, rc_transform t[RC_BODY_COUNT])
+{
+    if (!c->world->def.ground_enabled) return;
+    static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+    const float reach = 0.1f * c->def.height;
+    float lowest = 1e9f;
+    for (int leg = 0; leg < 2; ++leg) {
+        float hgt = sole_height(c, t, feet[leg]);
+        int32_t flag = c->target.foot_contact[leg];
+        int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && hgt < 0.3f * reach);
+        if (planted) lowest = fminf(lowest, hgt);
+    }
+    if (lowest > reach || lowest < -reach || fabsf(lowest) < 0.002f) return;
+    for (int i = 0; i < RC_BODY_COUNT; ++i) t[i].position[1] -= lowest;
+}
+
 void rc_controller_activate(rc_character* c, int go_limp)
 {
     if (c->phase == RC_PHASE_FALLEN) return;
@@ -301,6 +334,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
         }
         rc_transform t[RC_BODY_COUNT];
         rc_character_pose_to_bodies(c, &held, t);
+        ground_planted_feet(c, t);
         rc_character_set_dynamic(c, 1);
         rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
         c->gain_scale = 1.0f;
