@@ -1,8 +1,9 @@
 /* Leg clearance: the least joint motion (mostly hip abduction) that keeps the left and right
  * legs a margin apart. The deepest overlap of the leg shapes gives a point and a separating
- * direction; each leg that may move takes its share of the separation through its hip (both
- * axes) and, below the thigh, its knee: a least-squares step, weighted toward abduction, so a
- * foot beside the other moves sideways and a foot passing over or behind it is lifted. */
+ * direction (the contact normal; between the lower legs of uncrossed legs, sideways); each leg
+ * that may move takes its share of the separation through its hip (both axes) and, below the
+ * thigh, its knee: a least-squares step, weighted toward abduction. While reacting, the same
+ * step also acts on where the legs will be 40 ms ahead, so a fast swing turns away in time. */
 #include "reaction/leg_clearance.h"
 
 #include <string.h>
