@@ -10,6 +10,7 @@
 
 #define RC_HOPELESS_TILT 0.5f      /* of fall_tilt: ...with both feet in the air */
 #define RC_HOPELESS_TILT_RATE 2.0f /* rad/s, and tipping further at least this fast */
+#define RC_SUPPORT_AIR_TIME 0.03f /* s: a support foot off the ground this long holds its stance */
 #define RC_FOOT_BRAKE_SPEED 1.0f /* m/s: foot speed the guide force brakes with its full cap, at the target */
 #define RC_FORCE_FADE 0.1f /* s: eq. 3's force term fades this fast once the push is over */
 #define RC_HIP_STRATEGY_GAIN 0.3f /* rad of forward pelvis pitch per m/s of backward COM speed */
@@ -406,7 +407,10 @@ void rc_stepping_apply(rc_character* c, float h)
         /* 4.3: the support leg is extended (knee nearly straight) and, on one foot, carries
          * the pelvis upright. On two feet the legs hold the stance they were planted in, so
          * body and legs form one frame that the feet can brace. */
-        if (stepping) stance_hip(c, leg);
+        /* (a support foot that has been off the ground for a moment holds its stance instead:
+         * carrying the pelvis through a hip whose foot is in the air only swings the leg, and
+         * a hop's swinging support leg tipped walks and strong pushes over) */
+        if (stepping && s->foot_air[leg] < RC_SUPPORT_AIR_TIME) stance_hip(c, leg);
         else memcpy(c->hold[k_hip[leg]], s->settle_hip[leg], sizeof c->hold[k_hip[leg]]);
         if (stepping) c->hold[k_knee[leg]][0] = fminf(s->pre_hold[k_knee[leg]][0], 0.05f);
         /* In double support the ankles keep the pre-force posture: their torque holds the body
@@ -711,6 +715,7 @@ void rc_stepping_post(rc_character* c, float h)
     c->reaction_time += h;
     s->force_off_time = c->force_count > 0 ? 0.0f : s->force_off_time + h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};
+    for (int leg = 0; leg < 2; ++leg) s->foot_air[leg] = down[leg] ? 0.0f : s->foot_air[leg] + h;
     /* Both feet in the air with the body far over and tipping further: no step can land in time
      * to catch it, and it falls now (limp) instead of flailing its legs on. */
     float tilt = c->state.tilt;

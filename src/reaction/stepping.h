@@ -26,6 +26,7 @@ typedef struct rc_step_state {
     int32_t steps_since_force; /* steps planted since the last new force (for max_steps) */
     int32_t recovering;       /* this step goes to the kinematic motion's foot */
     float airborne_time;      /* time with no foot on the ground (s) */
+    float foot_air[2];        /* time each foot has been off the ground (s) */
     float last_tilt, tilt_rate; /* the tilt a substep ago, and its (smoothed) rate (rad/s) */
     int32_t tilt_valid;
     float quiet_time;         /* time spent balanced in double support (s) */
