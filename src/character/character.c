@@ -107,6 +107,14 @@ void rc_character_pose_angles(const rc_character* c, const rc_pose* pose, float 
     }
 }
 
+void rc_character_angles_to_rotations(const rc_character* c, const float a[RC_JOINT_COUNT][2], float out[RC_JOINT_COUNT][4])
+{
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        const rc_joint_desc* jd = &c->desc.joints[j];
+        rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, a[j][0], a[j][1], out[j]);
+    }
+}
+
 void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], const float (*lin)[3],
                         const float (*ang)[3])
 {

@@ -101,6 +101,8 @@ void rc_character_joint_angles(const rc_character* c, int32_t j, float angle[2],
 void rc_character_clamp_to_limits(const rc_character* c, int32_t j, float a[2]);
 /* The target pose's joint angles, projected onto each joint's DOF and clamped (for holding). */
 void rc_character_pose_angles(const rc_character* c, const rc_pose* pose, float out[RC_JOINT_COUNT][2]);
+/* The other way: each joint's rotation from its per-axis angles (e.g. the PD targets). */
+void rc_character_angles_to_rotations(const rc_character* c, const float a[RC_JOINT_COUNT][2], float out[RC_JOINT_COUNT][4]);
 
 /* eq. 2 drives toward c->hold for this substep (set on the joint motors before the ODE step). */
 void rc_character_apply_pd(rc_character* c, float dt);

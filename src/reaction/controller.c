@@ -322,11 +322,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
         }
         rc_character_pose_angles(c, &from, c->hold);
         rc_pose held = from;
-        for (int j = 0; j < RC_JOINT_COUNT; ++j) {
-            const rc_joint_desc* jd = &c->desc.joints[j];
-            rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, c->hold[j][0], c->hold[j][1],
-                             held.joint_rotations[j]);
-        }
+        rc_character_angles_to_rotations(c, (const float(*)[2])c->hold, held.joint_rotations);
         /* legs that touch in the animation start a few millimetres apart */
         if (blend_leg_gap(c) > 0.0f) {
             rc_legs_clear_pose(c, &held, blend_leg_gap(c), -1);

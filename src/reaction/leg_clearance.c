@@ -163,10 +163,7 @@ static void pose_from_hold(const rc_character* c, rc_pose* p)
         rc_character_joint_angles(c, k_knee[l], a[k_knee[l]], NULL);
         rc_character_joint_angles(c, k_ankle[l], a[k_ankle[l]], NULL);
     }
-    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
-        const rc_joint_desc* jd = &c->desc.joints[j];
-        rc_joint_compose(jd->axis1, jd->dof == 2 ? jd->axis2 : NULL, a[j][0], a[j][1], p->joint_rotations[j]);
-    }
+    rc_character_angles_to_rotations(c, (const float(*)[2])a, p->joint_rotations);
 }
 
 float rc_legs_clear_hold(rc_character* c, float margin, int32_t leg)

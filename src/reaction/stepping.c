@@ -35,6 +35,13 @@ static void yaw_quat(float heading, float q[4])
 
 static float ground_y(const rc_character* c) { return c->world->def.ground_enabled ? c->world->def.ground_height : -1e9f; }
 
+/* The capture point's time constant sqrt(h / g) for a COM at com (the linear inverted pendulum):
+ * the capture point is COM + v * capture_time. */
+static float capture_time(const rc_character* c, const float com[3])
+{
+    return sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / fmaxf(fabsf(c->world->def.gravity[1]), 0.1f));
+}
+
 static int on_ground(const rc_character* c, int leg) { return (c->ground_contacts >> k_foot[leg]) & 1u; }
 
 /* The foot's centre on the ground plane. */
@@ -209,7 +216,7 @@ static void plan_target(rc_character* c, int leg)
     {
         float hh = rc_character_heading(c);
         float l[2] = {cosf(hh), -sinf(hh)};
-        float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / fmaxf(fabsf(c->world->def.gravity[1]), 0.1f));
+        float t = capture_time(c, com);
         float cp_l = (com[0] + t * vel[0]) * l[0] + (com[2] + t * vel[2]) * l[1];
         float tg_l = s->target[0] * l[0] + s->target[2] * l[1];
         float side = leg == 0 ? 1.0f : -1.0f, margin = 0.3f * c->desc.dims.foot_width;
@@ -366,8 +373,7 @@ static void balance_on_ankles(rc_character* c)
     rc_character_com(c, com, v);
     foot_ground(c, RC_LEFT, fl);
     foot_ground(c, RC_RIGHT, fr);
-    float g = fmaxf(fabsf(c->world->def.gravity[1]), 0.1f);
-    float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / g);
+    float t = capture_time(c, com);
     float ex = com[0] + t * v[0] - 0.5f * (fl[0] + fr[0]), ez = com[2] + t * v[2] - 0.5f * (fl[2] + fr[2]);
     float hh = rc_character_heading(c);
     float e_fwd = ex * sinf(hh) + ez * cosf(hh), e_left = ex * cosf(hh) - ez * sinf(hh);
@@ -676,7 +682,7 @@ static int needs_step(const rc_character* c, float margin_scale)
     float com[3], v[3];
     rc_character_com(c, com, v);
     float g = fmaxf(fabsf(c->world->def.gravity[1]), 0.1f);
-    float t = sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / g);
+    float t = capture_time(c, com);
     float cp[2] = {com[0] + t * v[0], com[2] + t * v[2]};
     /* A push still acting needs the centre of pressure moved by F h / (m g) (h: its height over
      * the ground) to be resisted by the feet; where that leaves the feet, a sustained push is
