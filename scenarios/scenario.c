@@ -379,10 +379,13 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r)
             (int)r->leg_contact_frames, (double)r->foot_slide_m);
     static const char* names[4] = {"head_upright", "foot_guide", "foot_pin", "root_yaw_torque"};
     fprintf(f, "\"assist\": {");
-    for (int k = 0; k < 4; ++k)
-        fprintf(f, "%s\"%s\": {\"peak\": %.1f, \"impulse\": %.2f, \"peak_fraction_of_weight\": %.4f}", k ? ", " : "",
-                names[k], (double)r->assist_peak[k], (double)r->assist_impulse[k],
-                k < 3 ? (double)(r->assist_peak[k] / r->body_weight_n) : (double)(r->assist_peak[k] / (r->body_weight_n * 1.0f)));
+    for (int k = 0; k < 4; ++k) {
+        fprintf(f, "%s\"%s\": {\"peak\": %.1f, \"impulse\": %.2f, \"peak_fraction_of_weight\": ", k ? ", " : "", names[k],
+                (double)r->assist_peak[k], (double)r->assist_impulse[k]);
+        /* a case that failed to run has no body weight: null, not a NaN that is not JSON */
+        if (r->body_weight_n > 0.0f) fprintf(f, "%.4f}", (double)(r->assist_peak[k] / r->body_weight_n));
+        else fprintf(f, "null}");
+    }
     fprintf(f, "}, \"return_err_deg\": ");
     if (r->return_err_deg >= 0) fprintf(f, "%.2f", (double)r->return_err_deg);
     else fprintf(f, "null");

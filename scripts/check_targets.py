@@ -81,7 +81,7 @@ def main():
         line("sustained 60 N for 2 s: >= 3 steps and recovered", s["recovered"] and s["steps"] >= 3,
              "%s, %d steps" % ("recovered" if s["recovered"] else "not recovered", s["steps"]))
     hp = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in rec] or [0])
-    hp_all = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in allc] or [0])
+    hp_all = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in allc if c["assist"]["head_upright"]["peak_fraction_of_weight"] is not None] or [0])
     out.append("info head-upright force peak: %.1f%% of body weight in recovered cases (%.1f%% over all cases)" % (
         100 * hp, 100 * hp_all))
     print("targets, placement %s" % pl)

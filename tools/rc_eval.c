@@ -149,7 +149,7 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
         fprintf(tc->f, ",root_px,root_py,root_pz,root_qx,root_qy,root_qz,root_qw");
         for (int j = 0; j < RC_JOINT_COUNT; ++j)
             fprintf(tc->f, ",%s_qx,%s_qy,%s_qz,%s_qw", rc_joint_name(j), rc_joint_name(j), rc_joint_name(j), rc_joint_name(j));
-        fprintf(tc->f, ",legs_touching,ground_contacts\n");
+        fprintf(tc->f, ",legs_touching,ground_contacts,vx,vz,head_fx,head_fz\n");
         tc->header = 1;
     }
     rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
@@ -169,7 +169,9 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
     for (int j = 0; j < RC_JOINT_COUNT; ++j)
         fprintf(tc->f, ",%.6f,%.6f,%.6f,%.6f", (double)pose.joint_rotations[j][0], (double)pose.joint_rotations[j][1],
                 (double)pose.joint_rotations[j][2], (double)pose.joint_rotations[j][3]);
-    fprintf(tc->f, ",%d,%u\n", (int)st->legs_touching, (unsigned)st->ground_contacts);
+    fprintf(tc->f, ",%d,%u,%.4f,%.4f,%.2f,%.2f\n", (int)st->legs_touching, (unsigned)st->ground_contacts,
+            (double)st->com_velocity[0], (double)st->com_velocity[2], (double)st->assist.head_force[0],
+            (double)st->assist.head_force[2]);
 }
 
 static int run_trace(int argc, char** argv, int i, rc_scn_env* env)

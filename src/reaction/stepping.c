@@ -17,6 +17,7 @@
 #define RC_HIP_STRATEGY_MAX 0.25f /* rad */
 #define RC_ANKLE_BALANCE_GAIN 1.5f /* rad of ankle tilt per metre of capture-point offset */
 #define RC_ANKLE_BALANCE_MAX 0.15f /* rad */
+#define RC_SWING_LEAD 0.05f /* s: the swing foot's goal is set back by its velocity times this */
 
 static const int32_t k_hip[2] = {RC_JOINT_L_HIP, RC_JOINT_R_HIP};
 static const int32_t k_knee[2] = {RC_JOINT_L_KNEE, RC_JOINT_R_KNEE};
@@ -367,14 +368,16 @@ static void add_assist(rc_character* c, int32_t body, const float f[3], float* s
  * the way that brings it back (the legs and trunk hold their posture, so the body leans as one
  * piece over the ankles): a body that has slowed down settles over its feet instead of drifting
  * off the edge of the stance and stepping again. */
-static void balance_on_ankles(rc_character* c)
+static void balance_on_ankles(rc_character* c, int over)
 {
     float com[3], v[3], fl[3], fr[3];
     rc_character_com(c, com, v);
     foot_ground(c, RC_LEFT, fl);
     foot_ground(c, RC_RIGHT, fr);
     float t = capture_time(c, com);
-    float ex = com[0] + t * v[0] - 0.5f * (fl[0] + fr[0]), ez = com[2] + t * v[2] - 0.5f * (fl[2] + fr[2]);
+    float w = over == RC_LEFT ? 1.0f : over == RC_RIGHT ? 0.0f : 0.5f;
+    float ex = com[0] + t * v[0] - (w * fl[0] + (1.0f - w) * fr[0]);
+    float ez = com[2] + t * v[2] - (w * fl[2] + (1.0f - w) * fr[2]);
     float hh = rc_character_heading(c);
     float e_fwd = ex * sinf(hh) + ez * cosf(hh), e_left = ex * cosf(hh) - ez * sinf(hh);
     const float k = RC_ANKLE_BALANCE_GAIN / (c->def.height / 1.75f);
@@ -383,6 +386,7 @@ static void balance_on_ankles(rc_character* c)
     float pitch = glm_clamp(-k * e_fwd, -RC_ANKLE_BALANCE_MAX, RC_ANKLE_BALANCE_MAX);
     float roll = glm_clamp(k * e_left, -RC_ANKLE_BALANCE_MAX, RC_ANKLE_BALANCE_MAX);
     for (int leg = 0; leg < 2; ++leg) {
+        if (over >= 0 && leg != over) continue;
         float* a = c->hold[k_ankle[leg]];
         a[0] -= pitch;
         a[1] += leg == RC_LEFT ? roll : -roll;
@@ -435,8 +439,26 @@ void rc_stepping_apply(rc_character* c, float h)
          * (a just-planted foot that bounces off the ground comes back down, instead of taking
          * the pre-force knee, which in a walk may be a swing's, and staying up) */
         if (!stepping && (on_ground(c, leg) || s->last_leg >= 0)) c->hold[k_knee[leg]][0] = fminf(s->settle_knee[leg], 0.5f);
+        /* a foot planted on its heel or toe edge that has come off the ground holding the leg's
+         * posture at the plant would hover there and leave the body on the other foot, falling
+         * toward it: it reaches down onto its pin instead, so the stance has both feet */
+        if (!stepping && s->last_leg >= 0 && s->pinned[leg] && s->foot_air[leg] > RC_SUPPORT_AIR_TIME &&
+            (on_ground(c, 1 - leg))) {
+            const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
+            float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2];
+            float hh = rc_character_heading(c), goal[3];
+            goal[0] = s->pin[leg][0] - fwd * sinf(hh);
+            goal[1] = ground_y(c) + c->desc.dims.ankle_height - 0.03f * c->def.height / 1.75f;
+            goal[2] = s->pin[leg][2] - fwd * cosf(hh);
+            swing_leg_ik(c, leg, goal);
+            flat_ankle(c, leg);
+        }
     }
-    if (!stepping && on_ground(c, 0) && on_ground(c, 1)) balance_on_ankles(c);
+    if (!stepping && on_ground(c, 0) && on_ground(c, 1)) balance_on_ankles(c, -1);
+    /* A recovery step is taken in balance: the support ankle holds the body over its foot (the
+     * ankle strategy on one foot) instead of letting it tip toward the step, so the body is at
+     * rest when the feet are together again, not moving off into another step. */
+    if (stepping && s->recovering && on_ground(c, 1 - s->leg)) balance_on_ankles(c, 1 - s->leg);
     if (stepping) {
         int leg = s->leg;
         c->kv_mult[k_ankle[leg]] = 1.0f;
@@ -477,15 +499,38 @@ void rc_stepping_apply(rc_character* c, float h)
              * the goal is a little below the ground so the foot is set down firmly */
             float hs = c->def.height / 1.75f;
             float late = fminf(1.0f, c->step_time / fmaxf(0.05f, 0.6f * p->place_time));
+            /* A foot stepping back that has not yet passed under its hip swings through with its
+             * knee bent and clear of the ground: a leg straightening toward a target behind the
+             * hip strikes the ground short of it, which a body falling back fast always does to a
+             * foot that lags it (the short steps then made longer pushes take shorter steps).
+             * Forward and side steps go without it: measured, it brought the legs into contact
+             * in two side-push falls and helped nothing there. */
+            float hip0[3], sd[2] = {s->target[0] - s->lift_from[0], s->target[2] - s->lift_from[2]};
+            hip_world(c, leg, hip0);
+            float sn = sqrtf(sd[0] * sd[0] + sd[1] * sd[1]);
+            int through = 1;
+            float hb = rc_character_heading(c);
+            int back_step = -(sd[0] * sinf(hb) + sd[1] * cosf(hb)) > 0.5f * sn;
+            if (sn > 0.1f * hs && back_step) {
+                float ahead = ((foot[0] - hip0[0]) * sd[0] + (foot[2] - hip0[2]) * sd[1]) / sn;
+                float beyond = ((s->target[0] - hip0[0]) * sd[0] + (s->target[2] - hip0[2]) * sd[1]) / sn;
+                through = ahead > 0.0f || beyond < 0.1f * hs;
+            }
+            if (!through) late = 0.0f;
             float clearance = fminf(0.07f * hs, 0.6f * remaining) * (1.0f - late) - 0.03f * hs * fmaxf(late, 1.0f - remaining / (0.1f * hs));
             const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
             float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2]; /* foot centre ahead of the ankle */
             float hh = rc_character_heading(c);
-            goal[0] = s->target[0] - fwd * sinf(hh);
+            /* the goal leads the foot's own motion a little (a damping in space), so a fast
+             * swing slows onto the target instead of overshooting it */
+            float fvel[3];
+            rc_body_vel(c, k_foot[leg], fvel);
+            goal[0] = s->target[0] - fwd * sinf(hh) - RC_SWING_LEAD * fvel[0];
             goal[1] = ground_y(c) + c->desc.dims.ankle_height + clearance;
-            goal[2] = s->target[2] - fwd * cosf(hh);
+            goal[2] = s->target[2] - fwd * cosf(hh) - RC_SWING_LEAD * fvel[2];
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
+            if (!through) c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], 0.5f * p->lift_knee);
             /* With a straight support leg the swing foot reaches the ground only right under
              * the hip; a step of length d needs the hip lower by about h - sqrt(L^2 - d^2). The
              * support knee yields that much (a knee bend t lowers the hip by ~L t^2 / 4). */
