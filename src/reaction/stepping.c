@@ -181,6 +181,21 @@ static void clear_of_stance(const rc_character* c, int leg, float goal[3])
     if (lat < gap) goal[0] += side * (gap - lat) * l[0], goal[2] += side * (gap - lat) * l[1];
 }
 
+/* The lateral capture guard of plan_target(): the target moved out across the heading to at
+ * least the capture point (plus a margin) on the stepping leg's side; vel relative to the
+ * animation's. */
+static void lateral_guard(const rc_character* c, int leg, const float com[3], const float vel[3], float target[3])
+{
+    float hh = rc_character_heading(c);
+    float l[2] = {cosf(hh), -sinf(hh)};
+    float t = capture_time(c, com);
+    float cp_l = (com[0] + t * vel[0]) * l[0] + (com[2] + t * vel[2]) * l[1];
+    float tg_l = target[0] * l[0] + target[2] * l[1];
+    float side = leg == 0 ? 1.0f : -1.0f, margin = 0.3f * c->desc.dims.foot_width;
+    float need = (cp_l + side * margin - tg_l) * side;
+    if (need > 0) target[0] += side * need * l[0], target[2] += side * need * l[1];
+}
+
 /* Where the stepping foot goes (4.2), with the leg-crossing constraint (eq. 5). */
 static void plan_target(rc_character* c, int leg)
 {
@@ -214,16 +229,7 @@ static void plan_target(rc_character* c, int leg)
      * side, so the swing foot must land at least as far out as the capture point
      * COM + v sqrt(h / g) (plus a margin), measured across the heading; eq. 3/4 do not see
      * sideways speed that builds up during the swing. */
-    {
-        float hh = rc_character_heading(c);
-        float l[2] = {cosf(hh), -sinf(hh)};
-        float t = capture_time(c, com);
-        float cp_l = (com[0] + t * vel[0]) * l[0] + (com[2] + t * vel[2]) * l[1];
-        float tg_l = s->target[0] * l[0] + s->target[2] * l[1];
-        float side = leg == 0 ? 1.0f : -1.0f, margin = 0.3f * c->desc.dims.foot_width;
-        float need = (cp_l + side * margin - tg_l) * side;
-        if (need > 0) s->target[0] += side * need * l[0], s->target[2] += side * need * l[1];
-    }
+    lateral_guard(c, leg, com, vel, s->target);
     /* A step no longer than the legs allow. */
     float reach = 0.9f * (c->desc.dims.thigh + c->desc.dims.shin);
     float dx = s->target[0] - stance[0], dz = s->target[2] - stance[2], dn = sqrtf(dx * dx + dz * dz);
@@ -677,6 +683,19 @@ static void plant(rc_character* c)
     c->step_time = 0.0f;
 }
 
+/* Beyond the paper: a recovery step taken while the body still drifts sideways lands no
+ * closer in than the lateral capture point, as the other steps do (onto the kinematic foot
+ * position exactly, the drift would carry the body past its new stance and into another step). */
+static void recovery_guard(rc_character* c)
+{
+    float com[3], vel[3];
+    rc_character_com(c, com, vel);
+    for (int k = 0; k < 3; k += 2) vel[k] -= c->kin_com_vel[k];
+    lateral_guard(c, c->step.leg, com, vel, c->step.target);
+    memcpy(c->state.foot_target, c->step.target, sizeof c->step.target);
+    c->state.foot_target[1] = ground_y(c);
+}
+
 /* Recovery (4.2): align the kinematic motion around the planted foot; if the other foot is
  * already where the aligned motion has it, hand back; else step there. */
 static void try_recover(rc_character* c, int may_hand_back)
@@ -716,6 +735,7 @@ static void try_recover(rc_character* c, int may_hand_back)
     s->recovering = 1;
     begin_step(c, other);
     memcpy(s->target, kin_other, sizeof kin_other);
+    recovery_guard(c);
     s->tau = 0.0f;
     memcpy(c->state.foot_target, kin_other, sizeof kin_other);
     c->state.foot_target[1] = ground_y(c);
@@ -858,6 +878,7 @@ void rc_stepping_post(rc_character* c, float h)
         /* the lift ends on time, or when the foot is up (hip and knee at their targets) */
         int reached = s->lifted && foot_height(c, leg) > 0.06f * c->def.height / 1.75f;
         if (!s->recovering) plan_target(c, leg); /* the target tracks the COM while the foot lifts */
+        else recovery_guard(c);
         if (c->step_time >= p->lift_time || reached) {
             c->state.step_phase = RC_STEP_PLACE;
             c->state.phase_time = 0.0f;
@@ -871,7 +892,10 @@ void rc_stepping_post(rc_character* c, float h)
         /* The COM keeps moving (and, over one foot, tipping) while the foot swings: the target
          * follows it until the foot is about to land, so the step catches the motion there is
          * at touch-down, not the one there was at lift-off. */
-        if (!s->recovering && foot_height(c, leg) > 0.015f * c->def.height / 1.75f) plan_target(c, leg);
+        if (foot_height(c, leg) > 0.015f * c->def.height / 1.75f) {
+            if (!s->recovering) plan_target(c, leg);
+            else recovery_guard(c);
+        }
         float foot[3];
         rc_body_pos(c, k_foot[leg], foot);
         float remaining = dist_xz(foot, s->target);
