@@ -1,8 +1,8 @@
 /* The reduced scenario suite: representative push cases through the same scenario runner as
  * the evaluation tool, asserting the measures of EVALUATION.md against the targets of the
- * reaction-controller issue. Only targets the controller meets today are asserted here; the
- * full matrix and the targets not yet met are in docs/eval/report.txt and targets.txt. The
- * walk and run cases read the CMU clips from ../shared/mocap/cmu. */
+ * reaction-controller issue on a few cases each; the full matrix and every target, for both
+ * placements, are in docs/eval/report.txt and targets.txt. The walk and run cases read the CMU
+ * clips from ../shared/mocap/cmu. */
 #include "scenario.h"
 #include "test_util.h"
 
@@ -50,21 +50,37 @@ static void test_push_from_front(void)
     }
 }
 
-static void test_bigger_push_longer_steps(void)
+/* Along one row of the push matrix (one part, one direction, growing impulses): every case
+ * recovers, the longest step never gets shorter (1 cm tolerance) and the step count never
+ * drops, as the issue's monotonicity targets ask of the whole matrix. */
+static void monotone_row(const char* part, float dir, const float* impulses, int n)
 {
-    /* Fig. 6: a larger push, longer (and more) steps; 1 cm tolerance */
-    const float impulses[] = {20, 40, 60};
     float last_len = 0;
     int last_steps = 0;
-    for (int i = 0; i < 3; ++i) {
-        rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "belly", 0.0f, impulses[i], RC_ONSET_NONE, RC_PLACEMENT_PAPER));
+    for (int i = 0; i < n; ++i) {
+        rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, part, dir, impulses[i], RC_ONSET_NONE, RC_PLACEMENT_PAPER));
         CHECK(r.recovered);
-        CHECK_MSG(r.max_step_length_m + 0.01f >= last_len, "%g N*s: longest step %g m after %g m",
-                  (double)impulses[i], (double)r.max_step_length_m, (double)last_len);
-        CHECK(r.steps >= last_steps);
-        last_len = r.max_step_length_m;
-        last_steps = r.steps;
+        CHECK_MSG(r.max_step_length_m + 0.01f >= last_len, "%s %g deg %g N*s: longest step %g m after %g m", part,
+                  (double)dir, (double)impulses[i], (double)r.max_step_length_m, (double)last_len);
+        CHECK_MSG(r.steps >= last_steps, "%s %g deg %g N*s: %d steps after %d", part, (double)dir, (double)impulses[i],
+                  (int)r.steps, last_steps);
+        if (r.max_step_length_m > last_len) last_len = r.max_step_length_m;
+        if (r.steps > last_steps) last_steps = r.steps;
     }
+}
+
+static void test_bigger_push_longer_steps(void)
+{
+    /* Fig. 6: a larger push, longer (and more) steps. Forward on the belly; and the rows that
+     * step backward (pushed from the front, and from the front diagonal), where a foot that lags
+     * a body falling back used to land short, and a recovery step taken with the body still
+     * drifting used to need more steps after it, so smaller pushes took longer or more steps. */
+    const float fwd[] = {20, 40, 60}, back[] = {20, 30, 40, 60}, diag[] = {20, 30, 40};
+    monotone_row("belly", 0.0f, fwd, 3);
+    monotone_row("belly", 180.0f, back, 4);
+    monotone_row("chest", 180.0f, back, 4);
+    monotone_row("belly", 135.0f, diag, 3);
+    monotone_row("belly", 225.0f, diag, 3);
 }
 
 static void test_side_push_turns(void)
