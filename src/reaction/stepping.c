@@ -17,7 +17,8 @@
 #define RC_HIP_STRATEGY_MAX 0.25f /* rad */
 #define RC_ANKLE_BALANCE_GAIN 1.5f /* rad of ankle tilt per metre of capture-point offset */
 #define RC_ANKLE_BALANCE_MAX 0.15f /* rad */
-#define RC_SWING_LEAD 0.05f /* s: the swing foot's goal is set back by its velocity times this */
+#define RC_SWING_LEAD 0.05f
+#define RC_HALT_STEPS 4 /* steps after a push that a moving animation has to be rejoined in */ /* s: the swing foot's goal is set back by its velocity times this */
 
 static const int32_t k_hip[2] = {RC_JOINT_L_HIP, RC_JOINT_R_HIP};
 static const int32_t k_knee[2] = {RC_JOINT_L_KNEE, RC_JOINT_R_KNEE};
@@ -209,9 +210,13 @@ static void plan_target(rc_character* c, int leg)
     /* Beyond the paper: with a moving animation (a walk) the equations see the velocity relative
      * to it, and the target moves on with the animation by the time the foot lands (about half a
      * stance), so the character keeps walking instead of stopping dead. */
-    const float lead = 0.18f;
+    /* If RC_HALT_STEPS steps have not brought the body back to the animation's speed, it stops
+     * instead (the equations see the absolute velocity), and the animation is blended back in
+     * from a stand: shuffling on at neither speed would step until max_steps ran out. */
+    float kv = (s->steps_since_force >= RC_HALT_STEPS) ? 0.0f : 1.0f;
+    const float lead = 0.18f * kv;
     float base[3] = {com[0] + lead * c->kin_com_vel[0], com[1], com[2] + lead * c->kin_com_vel[2]};
-    for (int k = 0; k < 3; k += 2) vel[k] -= c->kin_com_vel[k];
+    for (int k = 0; k < 3; k += 2) vel[k] -= kv * c->kin_com_vel[k];
     if (p->placement == RC_PLACEMENT_CAPTURE_POINT) {
         float hgt = com[1] - ground_y(c);
         rc_target_capture_point(base, vel, hgt, fabsf(c->world->def.gravity[1]), p->capture_margin, s->target);
