@@ -176,6 +176,18 @@ static void test_walk_and_run(void)
     }
 }
 
+static void test_walk_halts_when_it_cannot_rejoin(void)
+{
+    /* walk, chest, from the right at left heel strike: the push turns the body and slows it to
+     * a shuffle below the walk's speed; after 4 steps it stops and blends back into the walk
+     * instead of shuffling on until max_steps runs out and it falls */
+    rc_scn_result r = run(rc_scn_make(RC_SCN_WALK, "chest", 270.0f, 30.0f, RC_ONSET_LEFT_STRIKE, RC_PLACEMENT_PAPER));
+    CHECK(r.recovered);
+    CHECK_MSG(r.steps <= 8, "%d steps", (int)r.steps);
+    CHECK(r.leg_cross == 0);
+    CHECK(r.foot_slide_m <= 0.02f);
+}
+
 static void test_leg_clearance_matters(void)
 {
     /* The run's own legs brush each other on this body: with the leg clearance off, the hand-back
@@ -202,6 +214,7 @@ int main(void)
     test_floating_clip();
     test_sustained_push();
     test_walk_and_run();
+    test_walk_halts_when_it_cannot_rejoin();
     test_leg_clearance_matters();
     return test_finish("test_scenarios");
 }
