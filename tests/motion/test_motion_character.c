@@ -29,6 +29,15 @@ static void source_fk(rc_motion_id m, double t, int32_t loop, const int32_t* par
     }
 }
 
+/* The built-in humanoid with the height and proportions fitted to a clip's skeleton. */
+static rc_character_def fitted_def(float height, const rc_proportions* dims)
+{
+    rc_character_def cd = rc_default_character_def();
+    cd.height = height;
+    cd.proportions = *dims;
+    return cd;
+}
+
 static double dist3(const float a[3], const float b[3])
 {
     double x = (double)a[0] - b[0], y = (double)a[1] - b[1], z = (double)a[2] - b[2];
@@ -79,9 +88,7 @@ static void playback_feet(const char* path, const char* name)
     CHECK_OK(rc_motion_find_joint(m, "RightFoot", &foot_joint[RC_RIGHT]));
 
     rc_world_id w = scene_world(1, -9.81f);
-    rc_character_def cd = rc_default_character_def();
-    cd.height = height;
-    cd.proportions = dims;
+    rc_character_def cd = fitted_def(height, &dims);
     rc_character_id c = {0, 0};
     CHECK_OK(rc_character_create(w, &cd, &c));
     rc_proportions res;
@@ -187,9 +194,7 @@ static void pushed_recording(void)
     CHECK_OK(rc_motion_fit_proportions(walk, &dims, &height));
     CHECK_OK(rc_motion_get_frame_time(walk, &ft));
     rc_world_id w = scene_world(1, -9.81f);
-    rc_character_def cd = rc_default_character_def();
-    cd.height = height;
-    cd.proportions = dims;
+    rc_character_def cd = fitted_def(height, &dims);
     rc_character_id c = {0, 0};
     CHECK_OK(rc_character_create(w, &cd, &c));
     rc_motion_id rec = {0, 0};
