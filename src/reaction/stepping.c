@@ -17,8 +17,8 @@
 #define RC_HIP_STRATEGY_MAX 0.25f /* rad */
 #define RC_ANKLE_BALANCE_GAIN 1.5f /* rad of ankle tilt per metre of capture-point offset */
 #define RC_ANKLE_BALANCE_MAX 0.15f /* rad */
-#define RC_SWING_LEAD 0.05f
-#define RC_HALT_STEPS 4 /* steps after a push that a moving animation has to be rejoined in */ /* s: the swing foot's goal is set back by its velocity times this */
+#define RC_SWING_LEAD 0.05f /* s: the swing foot's goal is set back by its velocity times this */
+#define RC_HALT_STEPS 4 /* steps after a push that a moving animation has to be rejoined in */
 
 static const int32_t k_hip[2] = {RC_JOINT_L_HIP, RC_JOINT_R_HIP};
 static const int32_t k_knee[2] = {RC_JOINT_L_KNEE, RC_JOINT_R_KNEE};
@@ -160,6 +160,17 @@ static void swing_leg_ik(rc_character* c, int leg, const float ankle_goal[3])
     joint_target(c, k_hip[leg], q, c->hold[k_hip[leg]]);
     c->hold[k_knee[leg]][0] = glm_clamp(knee, 0.0f, c->desc.joints[k_knee[leg]].hi[0]);
     c->hold[k_knee[leg]][1] = 0.0f;
+}
+
+/* The ankle position that puts the foot's centre over (x, z) at today's heading, at height y. */
+static void ankle_goal(const rc_character* c, int leg, float x, float y, float z, float goal[3])
+{
+    const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
+    float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2]; /* foot centre ahead of the ankle */
+    float hh = rc_character_heading(c);
+    goal[0] = x - fwd * sinf(hh);
+    goal[1] = y;
+    goal[2] = z - fwd * cosf(hh);
 }
 
 static float dist_xz(const float a[3], const float b[3])
@@ -455,12 +466,9 @@ void rc_stepping_apply(rc_character* c, float h)
          * toward it: it reaches down onto its pin instead, so the stance has both feet */
         if (!stepping && s->last_leg >= 0 && s->pinned[leg] && s->foot_air[leg] > RC_SUPPORT_AIR_TIME &&
             (on_ground(c, 1 - leg))) {
-            const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
-            float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2];
-            float hh = rc_character_heading(c), goal[3];
-            goal[0] = s->pin[leg][0] - fwd * sinf(hh);
-            goal[1] = ground_y(c) + c->desc.dims.ankle_height - 0.03f * c->def.height / 1.75f;
-            goal[2] = s->pin[leg][2] - fwd * cosf(hh);
+            float goal[3];
+            ankle_goal(c, leg, s->pin[leg][0], ground_y(c) + c->desc.dims.ankle_height - 0.03f * c->def.height / 1.75f,
+                       s->pin[leg][2], goal);
             swing_leg_ik(c, leg, goal);
             flat_ankle(c, leg);
         }
@@ -480,14 +488,10 @@ void rc_stepping_apply(rc_character* c, float h)
             float foot[3], goal[3];
             rc_body_pos(c, k_foot[leg], foot);
             const float hs = c->def.height / 1.75f;
-            const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
-            float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2];
             float hh = rc_character_heading(c);
             float px = s->lift_from[0] + 0.33f * (s->target[0] - s->lift_from[0]);
             float pz = s->lift_from[2] + 0.33f * (s->target[2] - s->lift_from[2]);
-            goal[0] = px - fwd * sinf(hh);
-            goal[1] = ground_y(c) + c->desc.dims.ankle_height + 0.1f * hs * p->lift_knee;
-            goal[2] = pz - fwd * cosf(hh);
+            ankle_goal(c, leg, px, ground_y(c) + c->desc.dims.ankle_height + 0.1f * hs * p->lift_knee, pz, goal);
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
             /* the knee bends at least as the paper's lifted posture asks; a step straight back,
@@ -520,8 +524,8 @@ void rc_stepping_apply(rc_character* c, float h)
             hip_world(c, leg, hip0);
             float sn = sqrtf(sd[0] * sd[0] + sd[1] * sd[1]);
             int through = 1;
-            float hb = rc_character_heading(c);
-            int back_step = -(sd[0] * sinf(hb) + sd[1] * cosf(hb)) > 0.5f * sn;
+            float hh = rc_character_heading(c);
+            int back_step = -(sd[0] * sinf(hh) + sd[1] * cosf(hh)) > 0.5f * sn;
             if (sn > 0.1f * hs && back_step) {
                 float ahead = ((foot[0] - hip0[0]) * sd[0] + (foot[2] - hip0[2]) * sd[1]) / sn;
                 float beyond = ((s->target[0] - hip0[0]) * sd[0] + (s->target[2] - hip0[2]) * sd[1]) / sn;
@@ -529,16 +533,12 @@ void rc_stepping_apply(rc_character* c, float h)
             }
             if (!through) late = 0.0f;
             float clearance = fminf(0.07f * hs, 0.6f * remaining) * (1.0f - late) - 0.03f * hs * fmaxf(late, 1.0f - remaining / (0.1f * hs));
-            const rc_joint_desc* ankle = &c->desc.joints[k_ankle[leg]];
-            float fwd = c->desc.bodies[k_foot[leg]].center[2] - ankle->anchor[2]; /* foot centre ahead of the ankle */
-            float hh = rc_character_heading(c);
             /* the goal leads the foot's own motion a little (a damping in space), so a fast
              * swing slows onto the target instead of overshooting it */
             float fvel[3];
             rc_body_vel(c, k_foot[leg], fvel);
-            goal[0] = s->target[0] - fwd * sinf(hh) - RC_SWING_LEAD * fvel[0];
-            goal[1] = ground_y(c) + c->desc.dims.ankle_height + clearance;
-            goal[2] = s->target[2] - fwd * cosf(hh) - RC_SWING_LEAD * fvel[2];
+            ankle_goal(c, leg, s->target[0], ground_y(c) + c->desc.dims.ankle_height + clearance, s->target[2], goal);
+            goal[0] -= RC_SWING_LEAD * fvel[0], goal[2] -= RC_SWING_LEAD * fvel[2];
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
             if (!through) c->hold[k_knee[leg]][0] = fmaxf(c->hold[k_knee[leg]][0], 0.5f * p->lift_knee);
@@ -740,10 +740,8 @@ static void try_recover(rc_character* c, int may_hand_back)
     s->recovering = 1;
     begin_step(c, other);
     memcpy(s->target, kin_other, sizeof kin_other);
-    recovery_guard(c);
     s->tau = 0.0f;
-    memcpy(c->state.foot_target, kin_other, sizeof kin_other);
-    c->state.foot_target[1] = ground_y(c);
+    recovery_guard(c); /* also reports the target in the state */
 }
 
 /* Is the capture point outside the feet's support area (shrunk by a margin)? */
