@@ -65,7 +65,7 @@ typedef struct rc_scn_result {
 typedef void (*rc_scn_frame_fn)(void* user, double t, rc_character_id c, const rc_character_state* st);
 
 typedef struct rc_scn_env {
-    const char* shared_dir; /* where mocap/cmu/ lives (../shared) */
+    const char* shared_dir; /* where mocap/cmu/ lives (the repository's data/) */
     float frame_dt;         /* 1/60 */
     float after_s;          /* simulated time after the last force ends: 6 s */
     float substep;          /* the world's substep (s); 0: rc_default_world_def's */

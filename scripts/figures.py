@@ -78,7 +78,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=str(REPO / "build"))
     ap.add_argument("--out", default=str(REPO / "docs" / "figures"))
-    ap.add_argument("--shared", default=str(REPO.parent / "shared"))
+    ap.add_argument("--shared", default=str(REPO / "data"))
     ap.add_argument("--frames", type=int, default=9)
     args = ap.parse_args()
     out = Path(args.out)

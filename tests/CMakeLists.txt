@@ -1,6 +1,6 @@
 # CTest suites. Each test is a small C program that links the shared library and asserts
 # measurable behaviour (tests/test_util.h has the assertion helpers).
-set(RC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the project's shared/ folder (mocap clips)")
+set(RC_SHARED_DIR "${PROJECT_SOURCE_DIR}/data" CACHE PATH "where mocap/cmu/ (the motion clips the tests use) lives")
 
 function(rc_add_test name)
   # pose_math.c is compiled in as well: the library hides it, and tests use it to measure angles.

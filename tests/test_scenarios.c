@@ -2,7 +2,7 @@
  * the evaluation tool, asserting the measures of EVALUATION.md against the targets of the
  * reaction-controller issue on a few cases each; the full matrix and every target, for both
  * placements, are in docs/eval/report.txt and targets.txt. The walk and run cases read the CMU
- * clips from ../shared/mocap/cmu. */
+ * clips in data/mocap/cmu. */
 #include "scenario.h"
 #include "test_util.h"
 

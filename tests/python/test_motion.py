@@ -1,5 +1,5 @@
 """The motion API (react_c_motion.h) through the Motion class: a synthetic skeleton made by the
-binding (always available) and the CMU developer clips when shared/mocap is beside the repo."""
+binding (always available) and the CMU clips in data/mocap/cmu."""
 import math
 from ctypes import byref, c_float, c_int32
 from pathlib import Path
@@ -11,7 +11,7 @@ from react_c import _native as N
 
 from conftest import REPO
 
-CMU = REPO.parent / "shared" / "mocap" / "cmu"
+CMU = REPO / "data" / "mocap" / "cmu"
 CMU_SCALE = 0.056444
 
 
@@ -181,7 +181,6 @@ def test_motion_errors(skeleton, tmp_path):
     assert e.value.code == rc.ERR_INVALID_HANDLE
 
 
-@pytest.mark.skipif(not (CMU / "35_01.bvh").is_file(), reason="shared/mocap/cmu is not beside the repository")
 def test_cmu_walk_drives_a_character():
     with rc.Motion.load(CMU / "35_01.bvh", scale=CMU_SCALE) as m:
         assert m.skeleton_convention == rc.SKELETON_CMU
