@@ -11,7 +11,7 @@ option(RC_ODE_DOUBLE "Build the bundled ODE in double precision (see README: pre
 option(RC_BUILD_TESTS "Build the tests" ${RC_TOP_LEVEL})
 option(RC_BUILD_SAMPLES "Build the samples" ${RC_TOP_LEVEL})
 option(RC_BUILD_BENCH "Build the benchmarks" ${RC_TOP_LEVEL})
-option(RC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+set(RC_SANITIZE "" CACHE STRING "Sanitizers for the library, ODE and the tests: address (ASan + UBSan), thread (TSan), or empty")
 option(RC_WERROR "Treat warnings as errors" ON)
 set(RC_ODE_SOURCE_DIR "" CACHE PATH "ODE 0.16.x source tree (default: .deps/ode-0.16*)")
 
@@ -27,16 +27,35 @@ set(CMAKE_C_VISIBILITY_PRESET hidden)
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 
+# RC_SANITIZE=ON (the old switch) means address.
+if(RC_SANITIZE MATCHES "^(ON|TRUE|YES|1|address)$")
+  set(RC_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+elseif(RC_SANITIZE STREQUAL "thread")
+  set(RC_SANITIZE_FLAGS -fsanitize=thread -fno-omit-frame-pointer -g)
+elseif(RC_SANITIZE AND NOT RC_SANITIZE MATCHES "^(OFF|FALSE|NO|0)$")
+  message(FATAL_ERROR "RC_SANITIZE='${RC_SANITIZE}': use address, thread or nothing")
+endif()
+
 include(cmake/ode.cmake)
 
 find_path(CGLM_INCLUDE_DIR cglm/cglm.h REQUIRED)
 
 file(GLOB_RECURSE RC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
-add_library(react_c SHARED ${RC_SOURCES})
-target_include_directories(react_c
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+# The library's objects, compiled once: the shared library is made of them, and the internal
+# tests (which call ODE and hidden functions directly) link them with ODE.
+add_library(react_c_obj OBJECT ${RC_SOURCES})
+target_include_directories(react_c_obj
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${CGLM_INCLUDE_DIR})
-target_compile_definitions(react_c PRIVATE RC_BUILDING_LIBRARY ${RC_ODE_DEFINES})
+target_compile_definitions(react_c_obj PRIVATE RC_BUILDING_LIBRARY ${RC_ODE_DEFINES}
+  RC_ODE_VERSION_TEXT="${RC_ODE_VERSION}" RC_ODE_PRECISION_TEXT="${RC_ODE_PRECISION}"
+  RC_BUILD_TYPE_TEXT="${CMAKE_BUILD_TYPE}")
+target_link_libraries(react_c_obj PRIVATE rc_ode)
+add_dependencies(react_c_obj rc_ode_build)
+
+add_library(react_c SHARED $<TARGET_OBJECTS:react_c_obj>)
+target_include_directories(react_c
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(react_c PRIVATE rc_ode m)
 set_target_properties(react_c PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
@@ -47,7 +66,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   if(RC_WERROR)
     list(APPEND RC_WARNINGS -Werror)
   endif()
-  target_compile_options(react_c PRIVATE ${RC_WARNINGS})
+  target_compile_options(react_c_obj PRIVATE ${RC_WARNINGS})
   if(NOT APPLE)
     # Only rc_* leaves the library; ODE and the C++ runtime stay inside.
     target_link_options(react_c PRIVATE
@@ -56,15 +75,11 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     set_property(TARGET react_c APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/react_c.map)
   endif()
 endif()
-if(RC_SANITIZE)
-  target_compile_options(react_c PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(react_c PUBLIC -fsanitize=address,undefined)
+if(RC_SANITIZE_FLAGS)
+  target_compile_options(react_c_obj PUBLIC ${RC_SANITIZE_FLAGS})
+  target_compile_options(react_c PUBLIC ${RC_SANITIZE_FLAGS})
+  target_link_options(react_c PUBLIC ${RC_SANITIZE_FLAGS})
 endif()
-
-# Version text and build info compiled in.
-target_compile_definitions(react_c PRIVATE
-  RC_ODE_VERSION_TEXT="${RC_ODE_VERSION}" RC_ODE_PRECISION_TEXT="${RC_ODE_PRECISION}"
-  RC_BUILD_TYPE_TEXT="${CMAKE_BUILD_TYPE}")
 
 if(RC_BUILD_TESTS OR RC_BUILD_SAMPLES OR RC_BUILD_BENCH)
   add_subdirectory(scenarios)

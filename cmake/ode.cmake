@@ -34,6 +34,16 @@ endif()
 get_filename_component(RC_ODE_VERSION ${RC_ODE_SOURCE_DIR} NAME)
 string(REPLACE "ode-" "" RC_ODE_VERSION ${RC_ODE_VERSION})
 
+# The build compiles a patched copy of the source (cmake/patch_ode.cmake says what and why).
+include(${CMAKE_CURRENT_LIST_DIR}/patch_ode.cmake)
+set(_rc_ode_src ${PROJECT_BINARY_DIR}/ode-src)
+rc_patch_ode(${RC_ODE_SOURCE_DIR} ${_rc_ode_src})
+# A change of the patch (or of the source) builds ODE afresh in a folder of its own.
+file(SHA256 ${CMAKE_CURRENT_LIST_DIR}/patch_ode.cmake _rc_ode_hash)
+string(SHA256 _rc_ode_hash "${_rc_ode_hash} ${RC_ODE_SOURCE_DIR}")
+string(SUBSTRING ${_rc_ode_hash} 0 10 _rc_ode_hash)
+set(_rc_ode_work ${PROJECT_BINARY_DIR}/ode-${_rc_ode_hash})
+
 if(RC_ODE_DOUBLE)
   set(RC_ODE_PRECISION double)
   set(RC_ODE_DEFINES dDOUBLE)
@@ -50,14 +60,27 @@ if(RC_ODE_DOUBLE)
 else()
   set(_rc_ode_double OFF)
 endif()
+# Sanitizer builds instrument ODE too, and keep its internal assertions (they report through
+# our handlers and fail the step instead of aborting).
+set(_rc_ode_build_type Release)
+set(_rc_ode_flags "")
+if(RC_SANITIZE_FLAGS)
+  set(_rc_ode_build_type Debug)
+  string(REPLACE ";" " " _rc_ode_flags "${RC_SANITIZE_FLAGS}")
+endif()
 ExternalProject_Add(rc_ode_build
-  SOURCE_DIR ${RC_ODE_SOURCE_DIR}
-  BINARY_DIR ${PROJECT_BINARY_DIR}/ode-build
+  SOURCE_DIR ${_rc_ode_src}
+  BINARY_DIR ${_rc_ode_work}/build
+  STAMP_DIR ${_rc_ode_work}/stamp
   INSTALL_DIR ${_rc_ode_prefix}
   CMAKE_ARGS
     -DCMAKE_INSTALL_PREFIX=<INSTALL_DIR>
     -DCMAKE_INSTALL_LIBDIR=lib
-    -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_BUILD_TYPE=${_rc_ode_build_type}
+    "-DCMAKE_C_FLAGS=${_rc_ode_flags}"
+    "-DCMAKE_CXX_FLAGS=${_rc_ode_flags}"
+    "-DCMAKE_C_FLAGS_DEBUG=-O1 -g"
+    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g"
     -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
     -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DBUILD_SHARED_LIBS=OFF

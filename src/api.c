@@ -91,6 +91,8 @@ static rc_world* get_world(rc_world_id id, const char* fn)
     return w;
 }
 
+rc_world* rc_world_lookup(rc_world_id id) { return rc_slot_get(&g_worlds, id.index1, id.generation); }
+
 static rc_character* get_character(rc_character_id id, const char* fn)
 {
     rc_character* c = rc_slot_get(&g_characters, id.index1, id.generation);
@@ -378,8 +380,22 @@ RC_API int32_t rc_world_create(const rc_world_def* def, rc_world_id* out_world)
     return rc_ok();
 }
 
+/* Calls that change what a world holds are refused while it steps (from a callback the step
+ * runs), since the step is iterating over it. */
+static int32_t refuse_while_stepping(const rc_world* w, const char* fn)
+{
+    if (w->stepping)
+        return rc_fail(RC_ERR_WRONG_STATE, "%s: world {%d, %u} is being stepped (a call from inside its step?)", fn,
+                       (int)w->index1, (unsigned)w->generation);
+    return RC_OK;
+}
+
 RC_API int32_t rc_world_destroy(rc_world_id world)
 {
+    {
+        WORLD_OR_FAIL(live, world);
+        TRY(refuse_while_stepping(live, __func__));
+    }
     rc_global_lock();
     rc_world* w = rc_slot_free(&g_worlds, world.index1, world.generation);
     if (w) {
@@ -403,6 +419,7 @@ RC_API int32_t rc_world_step(rc_world_id world, float dt, int32_t* out_substeps)
     if (out_substeps) *out_substeps = 0;
     WORLD_OR_FAIL(w, world);
     TRY(check_range(__func__, "dt", dt, 0.0f, 10.0f));
+    TRY(refuse_while_stepping(w, __func__));
     int32_t r = rc_world_advance(w, dt, out_substeps);
     return r == RC_OK ? rc_ok() : r;
 }
@@ -465,7 +482,12 @@ static int32_t take_character_def(const char* fn, const rc_character_def* def, r
                        fn, (unsigned)size, (unsigned)sizeof(rc_character_def));
     memcpy(d, def, size);
     d->struct_size = (uint32_t)sizeof *d;
-    /* The embedded params carry their own size (older callers: a smaller one). */
+    /* The embedded params carry their own size (older callers: a smaller one), which must fit in
+     * the def's: only the caller's struct_size bytes may be read. */
+    uint32_t room = size - (uint32_t)offsetof(rc_character_def, params);
+    if (def->params.struct_size > room)
+        return rc_fail(RC_ERR_BAD_DEF, "%s: def.params.struct_size is %u but the def (struct_size %u) has room for %u",
+                       fn, (unsigned)def->params.struct_size, (unsigned)size, (unsigned)room);
     rc_params p;
     TRY(take_params(fn, &def->params, &p));
     d->params = p;
@@ -520,6 +542,7 @@ RC_API int32_t rc_character_create(rc_world_id world, const rc_character_def* de
     out_character->index1 = 0, out_character->generation = 0;
     REQUIRE_PTR(def);
     WORLD_OR_FAIL(w, world);
+    TRY(refuse_while_stepping(w, __func__));
     rc_character_def d;
     TRY(take_character_def(__func__, def, &d));
     rc_character* c = calloc(1, sizeof *c);
@@ -552,6 +575,10 @@ RC_API int32_t rc_character_create(rc_world_id world, const rc_character_def* de
 
 RC_API int32_t rc_character_destroy(rc_character_id character)
 {
+    {
+        CHARACTER_OR_FAIL(live, character);
+        TRY(refuse_while_stepping(live->world, __func__));
+    }
     rc_global_lock();
     rc_character* c = rc_slot_free(&g_characters, character.index1, character.generation);
     rc_global_unlock();

@@ -6,7 +6,7 @@ function(rc_add_test name)
   # pose_math.c is compiled in as well: the library hides it, and tests use it to measure angles.
   add_executable(${name} ${name}.c ${PROJECT_SOURCE_DIR}/src/math/pose_math.c
     ${PROJECT_SOURCE_DIR}/src/reaction/step_planning.c)
-  target_link_libraries(${name} PRIVATE react_c m)
+  target_link_libraries(${name} PRIVATE react_c m Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src ${CGLM_INCLUDE_DIR})
   target_compile_options(${name} PRIVATE ${RC_WARNINGS})
   target_compile_definitions(${name} PRIVATE RC_SHARED_DIR="${RC_SHARED_DIR}" RC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,6 +21,21 @@ foreach(src ${RC_TEST_SOURCES})
 endforeach()
 # the scenario suite runs cases through the shared scenario runner
 target_link_libraries(test_scenarios PRIVATE rc_scenarios)
+
+# Internal tests: linked with the library's objects and ODE themselves (they call ODE and hidden
+# functions directly).
+foreach(name test_ode_handlers)
+  add_executable(${name} internal/${name}.c $<TARGET_OBJECTS:react_c_obj>)
+  target_link_libraries(${name} PRIVATE rc_ode m Threads::Threads)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/tests
+    ${PROJECT_SOURCE_DIR}/src ${CGLM_INCLUDE_DIR})
+  target_compile_definitions(${name} PRIVATE ${RC_ODE_DEFINES})
+  target_compile_options(${name} PRIVATE ${RC_WARNINGS} ${RC_SANITIZE_FLAGS})
+  target_link_options(${name} PRIVATE ${RC_SANITIZE_FLAGS})
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endforeach()
 
 # The symbol check: only rc_* is exported and ODE is linked in, not loaded.
 add_test(NAME exported_symbols

@@ -10,13 +10,24 @@
 #include "core/handles.h"
 #include "reaction/controller.h"
 
+/* The world this thread is stepping (ODE's handlers report to it). */
+static RC_THREAD_LOCAL rc_world* t_stepping_world;
+
 /* ODE's default handlers print and call exit() or abort(): a host editor must never see that.
- * Ours log and return; every argument is validated before ODE sees it, so these only report. */
+ * Ours log and return (ODE is patched so that dError and dDebug return after them); every
+ * argument is validated before ODE sees it, so these only report. An error or an internal
+ * assertion during a step fails that step (RC_ERR_INTERNAL) and resets the world's simulated
+ * characters: what ODE was computing can no longer be trusted. */
 static void ode_message(int errnum, const char* msg, va_list ap, int32_t level, const char* kind)
 {
-    char text[400];
+    char text[200];
     vsnprintf(text, sizeof text, msg, ap);
     rc_log(level, "ODE %s %d: %s", kind, errnum, text);
+    rc_world* w = t_stepping_world;
+    if (w && level == RC_LOG_ERROR && !w->ode_error) {
+        w->ode_error = 1;
+        snprintf(w->ode_message, sizeof w->ode_message, "ODE %s %d: %s", kind, errnum, text);
+    }
 }
 static void ode_error_handler(int errnum, const char* msg, va_list ap) { ode_message(errnum, msg, ap, RC_LOG_ERROR, "error"); }
 static void ode_debug_handler(int errnum, const char* msg, va_list ap) { ode_message(errnum, msg, ap, RC_LOG_ERROR, "debug"); }
@@ -44,7 +55,12 @@ int32_t rc_world_build(rc_world* w, const rc_world_def* def)
     w->ode_world = dWorldCreate();
     w->space = dHashSpaceCreate(0);
     w->contact_group = dJointGroupCreate(0);
-    if (!w->ode_world || !w->space || !w->contact_group) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
+    w->threading = dThreadingAllocateSelfThreadedImplementation();
+    if (!w->ode_world || !w->space || !w->contact_group || !w->threading)
+        return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
+    /* Every world steps with its own threading object: ODE's default one is process-wide, and its
+     * job list would be shared by worlds stepped on different threads. */
+    dWorldSetStepThreadingImplementation(w->ode_world, dThreadingImplementationGetFunctions(w->threading), w->threading);
     dWorldSetGravity(w->ode_world, def->gravity[0], def->gravity[1], def->gravity[2]);
     dWorldSetERP(w->ode_world, def->erp);
     dWorldSetCFM(w->ode_world, def->cfm);
@@ -66,6 +82,7 @@ void rc_world_teardown(rc_world* w)
     if (w->contact_group) dJointGroupDestroy(w->contact_group);
     if (w->space) dSpaceDestroy(w->space); /* destroys the ground and any geoms left */
     if (w->ode_world) dWorldDestroy(w->ode_world);
+    if (w->threading) dThreadingFreeImplementation(w->threading); /* after the world that used it */
     free(w->characters);
     memset(w, 0, sizeof *w);
 }
@@ -147,7 +164,23 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     }
 }
 
+static int32_t advance(rc_world* w, float dt, int32_t* out_substeps);
+
 int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
+{
+    /* A step is a critical region: the log callback runs after it, never in the middle. */
+    rc_log_hold();
+    rc_world* outer = t_stepping_world;
+    t_stepping_world = w;
+    w->stepping = 1;
+    int32_t r = advance(w, dt, out_substeps);
+    w->stepping = 0;
+    t_stepping_world = outer;
+    rc_log_release();
+    return r;
+}
+
+static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
 {
     const double h = w->def.substep;
     w->accumulator += dt;
@@ -177,18 +210,31 @@ int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
         }
         dSpaceCollide(w->space, w, near_callback);
         for (int32_t i = 0; i < w->character_count; ++i) rc_controller_apply(w->characters[i], (float)h);
-        /* The solver shuffles constraints with ODE's global seed: set it per step for replay. */
-        dRandSetSeed(w->def.seed + (unsigned long)w->substeps);
+        /* The solver shuffles constraints from a seed per island (patched ODE): set per step for
+         * replay, whichever thread steps the world. */
+        dWorldSetIslandSeed(w->ode_world, w->def.seed + (unsigned long)w->substeps);
+        w->ode_error = 0;
+        if (w->inject_ode_debug) { /* what an internal assertion of ODE's does, for the tests */
+            w->inject_ode_debug = 0;
+            dDebug(0, "injected internal error (test)");
+        }
         if (!dWorldQuickStep(w->ode_world, h)) result = rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE step ran out of memory");
         dJointGroupEmpty(w->contact_group);
         w->substeps += 1;
         w->time = (double)w->substeps * h;
+        int32_t ode_failed = w->ode_error;
+        if (ode_failed) result = rc_fail(RC_ERR_INTERNAL, "%s (simulated characters were reset to their target pose)", w->ode_message);
         for (int32_t i = 0; i < w->character_count; ++i) {
             rc_character* c = w->characters[i];
+            if (ode_failed && c->dynamic) {
+                rc_controller_reset(c, 1);
+                continue;
+            }
             if (!rc_character_is_finite(c)) {
                 rc_controller_reset(c, 1);
-                result = rc_fail(RC_ERR_SIMULATION, "character %d produced non-finite state and was reset to its target pose",
-                                 (int)c->index1);
+                if (result != RC_ERR_INTERNAL)
+                    result = rc_fail(RC_ERR_SIMULATION, "character %d produced non-finite state and was reset to its target pose",
+                                     (int)c->index1);
                 rc_log(RC_LOG_ERROR, "%s", rc_last_error());
                 continue;
             }

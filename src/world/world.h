@@ -22,7 +22,11 @@ struct rc_world {
     int64_t substeps;
     rc_character** characters;
     int32_t character_count, character_capacity;
-    int32_t ode_error; /* set by ODE's handlers during a step */
+    dThreadingImplementationID threading; /* this world's own (ODE's default one is shared) */
+    int32_t ode_error;    /* set by ODE's error and debug handlers during this world's step */
+    char ode_message[256]; /* the first such message of the step */
+    int32_t stepping;     /* inside rc_world_advance (the world must not be destroyed now) */
+    int32_t inject_ode_debug; /* internal tests only: the next substep calls ODE's dDebug once */
 };
 
 int32_t rc_world_build(rc_world* w, const rc_world_def* def);
@@ -33,7 +37,14 @@ void rc_world_remove_character(rc_world* w, rc_character* c);
 /* Runs the accumulator loop; returns RC_OK or RC_ERR_SIMULATION (a character was reset). */
 int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps);
 
+/* The world behind a handle, or NULL (for the library's internal tests). */
+rc_world* rc_world_lookup(rc_world_id id);
+
 /* Installs ODE's error, debug and message handlers once (they log; they never exit). */
 void rc_ode_init_once(void);
+
+/* Patched into ODE (cmake/patch_ode.cmake): the seed of the constraint shuffle of island 0 in the
+ * next step (island i gets a seed derived from it and i). */
+void dWorldSetIslandSeed(dWorldID w, unsigned long seed);
 
 #endif

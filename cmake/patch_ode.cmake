@@ -1,0 +1,83 @@
+# Copies the ODE 0.16.x source into the build tree and applies react_c's changes to the copy
+# (the source cache itself is never modified). Run by cmake/ode.cmake at configure time:
+#
+#   rc_patch_ode(SOURCE_DIR OUT_DIR)
+#
+# Each change names the exact text it replaces and fails the configure step if that text is not
+# found, so a different ODE release is refused loudly instead of built half-patched. What the
+# changes are for:
+#  1. Worlds on threads. ODE's random generator (used by QuickStep to shuffle the constraint
+#     order) is one process-wide variable; it becomes one per thread.
+#  2. Worker threads that do not change the results. Each island's constraint shuffle starts from
+#     its own seed: the world's step seed (dWorldSetIslandSeed, below) plus the island's index,
+#     set on whichever thread steps the island; and each island is solved by one thread, so an
+#     island's result does not depend on how many threads the world has. (Island 0 gets the
+#     world seed itself: a world with one island steps exactly as before the change.)
+#  3. Never kill the host. With an error or debug handler installed, dError and dDebug return
+#     after calling it instead of calling exit() or abort(), and dICHECK no longer writes through
+#     a null pointer after reporting.
+
+function(_rc_ode_replace file old new)
+  file(READ "${file}" text)
+  string(FIND "${text}" "${old}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "patch_ode: '${old}' not found in ${file}: not the ODE 0.16.x this build knows")
+  endif()
+  string(REPLACE "${old}" "${new}" text "${text}")
+  file(WRITE "${file}" "${text}")
+endfunction()
+
+function(rc_patch_ode src out)
+  set(stamp "${out}/.react_c_patched")
+  file(SHA256 "${CMAKE_CURRENT_FUNCTION_LIST_FILE}" patch_hash)
+  set(want "${src} ${patch_hash}")
+  if(EXISTS "${stamp}")
+    file(READ "${stamp}" have)
+    if(have STREQUAL want)
+      return()
+    endif()
+  endif()
+  file(REMOVE_RECURSE "${out}")
+  file(COPY "${src}/" DESTINATION "${out}")
+  set(s "${out}/ode/src")
+
+  # 1. the random generator's state, one per thread
+  _rc_ode_replace("${s}/misc.cpp" "static volatile duint32 seed = 0;"
+    "/* react_c: one generator per thread (worlds stepped on different threads share nothing) */\nstatic thread_local duint32 seed = 0;")
+
+  # 2. per-island seeds, one thread per island
+  _rc_ode_replace("${s}/objects.h" "    void* userdata;\n\n    dxWorld();"
+    "    void* userdata;\n    duint32 rc_island_seed; // react_c: the seed of island 0 in this step (dWorldSetIslandSeed)\n\n    dxWorld();")
+  _rc_ode_replace("${s}/objects.cpp" "    userdata(0)\n{"
+    "    userdata(0),\n    rc_island_seed(0)\n{")
+  _rc_ode_replace("${s}/util.cpp"
+    "        unsigned stepperAllowedThreadCount = islandsAllowedThreadCount; // For now, set stepper allowed threads equal to island stepping threads"
+    "        unsigned stepperAllowedThreadCount = 1U; // react_c: one thread per island, so an island's result does not depend on the thread count")
+  _rc_ode_replace("${s}/util.cpp"
+    "void dxIslandsProcessingCallContext::ThreadedProcessIslandStepper(dxSingleIslandCallContext *stepperCallContext)\n{\n    m_stepper(&stepperCallContext->m_stepperCallContext);\n}"
+    "void dxIslandsProcessingCallContext::ThreadedProcessIslandStepper(dxSingleIslandCallContext *stepperCallContext)\n{\n    // react_c: the island's own seed (m_islandIndex is one past the island being stepped)\n    dRandSetSeed((unsigned long)(m_world->rc_island_seed + (duint32)(stepperCallContext->m_islandIndex - 1) * (duint32)0x9E3779B9u));\n    m_stepper(&stepperCallContext->m_stepperCallContext);\n}\n\nextern \"C\" void dWorldSetIslandSeed(dWorldID w, unsigned long seed)\n{\n    w->rc_island_seed = (duint32)seed;\n}")
+
+  # 3. handlers return; nothing exits, aborts or writes through a null pointer
+  file(READ "${s}/error.cpp" text)
+  string(REPLACE "    if (error_function) error_function (num,msg,ap);" "    if (error_function) { error_function (num,msg,ap); va_end (ap); return; } // react_c: the host lives on" text "${text}")
+  string(REPLACE "    if (debug_function) debug_function (num,msg,ap);" "    if (debug_function) { debug_function (num,msg,ap); va_end (ap); return; } // react_c: the host lives on" text "${text}")
+  string(REGEX MATCHALL "the host lives on" n "${text}")
+  list(LENGTH n count)
+  if(NOT count EQUAL 4) # dError and dDebug, for unix and for Windows
+    message(FATAL_ERROR "patch_ode: error.cpp's handler calls not found as expected (${count} of 4)")
+  endif()
+  file(WRITE "${s}/error.cpp" "${text}")
+  # ...so they are no longer noreturn: code after a call to them must be compiled (and run)
+  _rc_ode_replace("${out}/include/ode/error.h" "ODE_API void ODE_NORETURN dError (int num, const char *msg, ...);"
+    "ODE_API void dError (int num, const char *msg, ...); /* react_c: returns after the handler */")
+  _rc_ode_replace("${out}/include/ode/error.h" "ODE_API void ODE_NORETURN dDebug (int num, const char *msg, ...);"
+    "ODE_API void dDebug (int num, const char *msg, ...); /* react_c: returns after the handler */")
+  _rc_ode_replace("${s}/error.h"
+    "      \"assertion \\\"\" #a \"\\\" failed in %s() [%s:%u]\",__FUNCTION__,__FILE__,__LINE__); *(int *)0 = 0; } }"
+    "      \"assertion \\\"\" #a \"\\\" failed in %s() [%s:%u]\",__FUNCTION__,__FILE__,__LINE__); } } /* react_c: reported, no null write */")
+  _rc_ode_replace("${s}/error.h"
+    "      \"assertion \\\"\" #a \"\\\" failed in %s:%u\",__FILE__,__LINE__); *(int *)0 = 0; } }"
+    "      \"assertion \\\"\" #a \"\\\" failed in %s:%u\",__FILE__,__LINE__); } } /* react_c: reported, no null write */")
+
+  file(WRITE "${stamp}" "${want}")
+endfunction()
