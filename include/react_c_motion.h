@@ -51,6 +51,15 @@ extern "C" {
 #define RC_MOTION_MAX_JOINTS 1024   ///< larger hierarchies are rejected (RC_ERR_PARSE)
 #define RC_MOTION_MAX_DEPTH 128     ///< deeper JOINT nesting is rejected (RC_ERR_PARSE)
 #define RC_MOTION_MAX_FRAMES 10000000 ///< larger 'Frames:' counts are rejected (RC_ERR_PARSE)
+#define RC_MOTION_MAX_VALUES 268435456 ///< frames x channels beyond this are rejected (1 GiB of floats)
+#define RC_MOTION_MAX_FILE_BYTES 1073741824 ///< files (and memory texts) larger than 1 GiB are refused
+                                            ///  before they are read (RC_ERR_IO / RC_ERR_INVALID_ARGUMENT)
+#define RC_MOTION_MAX_LENGTH 1.0e6f   ///< m: an OFFSET, End Site or position channel beyond +-1e6 m
+                                      ///  (after the load scale) is rejected
+#define RC_MOTION_MAX_ANGLE 1.0e6f    ///< degrees: a rotation channel beyond +-1e6 deg is rejected
+#define RC_MOTION_MIN_FRAME_TIME 1.0e-5f ///< s: 'Frame Time:' and recording frame times are in
+                                         ///  [1e-5, 60] s (100 kHz down to one frame a minute)
+#define RC_MOTION_MAX_TIME 1.0e9      ///< s: sampling times beyond +-1e9 s are rejected
 
 /* ---------------------------------------------------------------------------------------------
  * Loading, saving, lifetime

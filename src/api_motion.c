@@ -1,11 +1,19 @@
 /* The public motion API (include/react_c_motion.h): argument validation, the motion slot table,
  * and the calls into src/motion/. Every call holds the global lock while it uses a motion, so a
  * motion destroyed on another thread is never touched half-way. */
+#if !defined(_WIN32)
+#define _POSIX_C_SOURCE 200809L
+#endif
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#if !defined(_WIN32)
+#include <fcntl.h>
+#include <unistd.h>
+#endif
 
 #include "core/error.h"
 #include "core/handles.h"
@@ -23,6 +31,7 @@ _Static_assert(RC_LOOP_ADVANCE == RC_CLIP_ADVANCE && RC_LOOP_WRAP == RC_CLIP_WRA
 _Static_assert(RC_MOTION_SLOT_COUNT == RC_SLOT_COUNT && RC_MOTION_SLOT_LEFT_TOE == RC_SLOT_L_TOE, "slot ids");
 _Static_assert(RC_SKELETON_CUSTOM == RC_CONV_CUSTOM && RC_SKELETON_UNITY == RC_CONV_UNITY, "convention ids");
 _Static_assert(RC_MOTION_MAX_JOINTS == RC_BVH_MAX_JOINTS && RC_MOTION_MAX_FRAMES == RC_BVH_MAX_FRAMES, "limits");
+_Static_assert(RC_MOTION_MAX_VALUES == RC_BVH_MAX_VALUES, "limits");
 
 typedef struct rc_motion {
     rc_clip clip;
@@ -225,39 +234,55 @@ RC_API rc_motion_load_def rc_default_motion_load_def(void)
     return d;
 }
 
-RC_API int32_t rc_motion_load_bvh(const char* path, const rc_motion_load_def* def, rc_motion_id* out_motion)
+/* Reads a whole file, refusing early what is not a regular file or is too large: a FIFO with no
+ * writer must not block, and /dev/zero must not grow a buffer without end. */
+static int32_t read_file(const char* path, char** out_buf, size_t* out_len)
 {
-    if (!out_motion) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_motion is NULL");
-    out_motion->index1 = 0, out_motion->generation = 0;
-    if (!path) return rc_fail(RC_ERR_NULL_ARGUMENT, "path is NULL");
-    if (!path[0]) return rc_fail(RC_ERR_INVALID_ARGUMENT, "path is empty");
-    FILE* f = fopen(path, "rb");
+    *out_buf = NULL, *out_len = 0;
+    FILE* f = NULL;
+    int64_t size = -1;
+#if defined(_WIN32)
+    struct _stat64 st;
+    if (_stat64(path, &st) != 0) return rc_fail(RC_ERR_IO, "cannot open '%s'", path);
+    if ((st.st_mode & _S_IFMT) != _S_IFREG) return rc_fail(RC_ERR_IO, "'%s' is not a regular file", path);
+    size = (int64_t)st.st_size;
+    if (size > RC_MOTION_MAX_FILE_BYTES) return rc_fail(RC_ERR_IO, "'%s' is %lld bytes, larger than the limit of %d", path, (long long)size, RC_MOTION_MAX_FILE_BYTES);
+    f = fopen(path, "rb");
     if (!f) return rc_fail(RC_ERR_IO, "cannot open '%s'", path);
-    size_t cap = 1 << 16, len = 0;
+#else
+    /* opened without blocking (a FIFO), then checked on the descriptor itself (no race) */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return rc_fail(RC_ERR_IO, "cannot open '%s'", path);
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        return rc_fail(RC_ERR_IO, "'%s' is not a regular file", path);
+    }
+    size = (int64_t)st.st_size;
+    if (size > RC_MOTION_MAX_FILE_BYTES) {
+        close(fd);
+        return rc_fail(RC_ERR_IO, "'%s' is %lld bytes, larger than the limit of %d", path, (long long)size, RC_MOTION_MAX_FILE_BYTES);
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl >= 0) fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    f = fdopen(fd, "rb");
+    if (!f) {
+        close(fd);
+        return rc_fail(RC_ERR_IO, "cannot open '%s'", path);
+    }
+#endif
+    /* The size is known: one buffer, one byte more to see a file that grew meanwhile. */
+    size_t cap = (size_t)size + 1;
     char* buf = (char*)malloc(cap);
     if (!buf) {
         fclose(f);
-        return rc_fail(RC_ERR_OUT_OF_MEMORY, "out of memory reading '%s'", path);
+        return rc_fail(RC_ERR_OUT_OF_MEMORY, "out of memory reading '%s' (%lld bytes)", path, (long long)size);
     }
-    for (;;) {
-        if (len == cap) {
-            if (cap >= (size_t)INT32_MAX) {
-                free(buf);
-                fclose(f);
-                return rc_fail(RC_ERR_IO, "'%s' is larger than 2 GiB", path);
-            }
-            size_t nc = cap * 2 > (size_t)INT32_MAX ? (size_t)INT32_MAX : cap * 2;
-            char* nb = (char*)realloc(buf, nc);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return rc_fail(RC_ERR_OUT_OF_MEMORY, "out of memory reading '%s'", path);
-            }
-            buf = nb, cap = nc;
-        }
+    size_t len = 0;
+    while (len < cap) {
         size_t got = fread(buf + len, 1, cap - len, f);
-        len += got;
         if (got == 0) break;
+        len += got;
     }
     int err = ferror(f);
     fclose(f);
@@ -265,7 +290,25 @@ RC_API int32_t rc_motion_load_bvh(const char* path, const rc_motion_load_def* de
         free(buf);
         return rc_fail(RC_ERR_IO, "error reading '%s'", path);
     }
-    int32_t r = load_text(buf, len, def, out_motion);
+    if (len > (size_t)size) {
+        free(buf);
+        return rc_fail(RC_ERR_IO, "'%s' grew while it was read", path);
+    }
+    *out_buf = buf, *out_len = len;
+    return RC_OK;
+}
+
+RC_API int32_t rc_motion_load_bvh(const char* path, const rc_motion_load_def* def, rc_motion_id* out_motion)
+{
+    if (!out_motion) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_motion is NULL");
+    out_motion->index1 = 0, out_motion->generation = 0;
+    if (!path) return rc_fail(RC_ERR_NULL_ARGUMENT, "path is NULL");
+    if (!path[0]) return rc_fail(RC_ERR_INVALID_ARGUMENT, "path is empty");
+    char* buf;
+    size_t len;
+    int32_t r = read_file(path, &buf, &len);
+    if (r != RC_OK) return r;
+    r = load_text(buf, len, def, out_motion);
     free(buf);
     return r;
 }
@@ -277,6 +320,8 @@ RC_API int32_t rc_motion_load_bvh_memory(const char* data, int32_t length, const
     out_motion->index1 = 0, out_motion->generation = 0;
     if (!data) return rc_fail(RC_ERR_NULL_ARGUMENT, "data is NULL");
     if (length <= 0) return rc_fail(RC_ERR_INVALID_ARGUMENT, "length %d is not positive", (int)length);
+    if (length > RC_MOTION_MAX_FILE_BYTES)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "length %d is larger than the limit of %d", (int)length, RC_MOTION_MAX_FILE_BYTES);
     return load_text(data, (size_t)length, def, out_motion);
 }
 
@@ -500,10 +545,29 @@ RC_API int32_t rc_motion_get_frame(rc_motion_id motion, int32_t frame, float* ou
  * Sampling
  * ------------------------------------------------------------------------------------------- */
 
+/* Every value a call writes is finite, or the call fails. The inputs are bounded (lengths, angles,
+ * times), so this is the last line, not the first. */
+static int32_t check_output(const float* v, size_t n, const char* what)
+{
+    for (size_t i = 0; i < n; ++i)
+        if (!rc_finitef(v[i]))
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "the %s would not be finite (value %d): the time or the clip's values are out of range",
+                           what, (int)i);
+    return RC_OK;
+}
+
+static int32_t check_pose_output(const rc_pose* p)
+{
+    int32_t r = check_output(p->root_position, 3, "sampled pose");
+    if (r == RC_OK) r = check_output(p->root_rotation, 4, "sampled pose");
+    if (r == RC_OK) r = check_output(&p->joint_rotations[0][0], 4 * RC_JOINT_COUNT, "sampled pose");
+    return r;
+}
+
 static int32_t check_time(double t, int32_t loop)
 {
     if (!isfinite(t)) return rc_fail(RC_ERR_NOT_FINITE, "time is not finite");
-    if (fabs(t) > 1e9) return rc_fail(RC_ERR_INVALID_ARGUMENT, "time %g s is beyond +-1e9 s", t);
+    if (fabs(t) > RC_MOTION_MAX_TIME) return rc_fail(RC_ERR_INVALID_ARGUMENT, "time %g s is beyond +-%g s", t, RC_MOTION_MAX_TIME);
     if (loop < RC_LOOP_NONE || loop > RC_LOOP_ADVANCE) return rc_fail(RC_ERR_INVALID_ARGUMENT, "loop %d is not an RC_LOOP_*", (int)loop);
     return RC_OK;
 }
@@ -525,6 +589,10 @@ RC_API int32_t rc_motion_sample_joints(rc_motion_id motion, double t, int32_t lo
         return release(rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%d joints, capacity is %d", (int)m->clip.joint_count, (int)capacity));
     if (m->clip.frame_count == 0) return release(rc_fail(RC_ERR_WRONG_STATE, "the motion has no frames"));
     rc_clip_sample_local(&m->clip, t, loop, m->lq, m->lp);
+    size_t nj = (size_t)m->clip.joint_count;
+    if ((r = check_output(&m->lq[0][0], 4 * nj, "sampled rotations")) != RC_OK ||
+        (r = check_output(&m->lp[0][0], 3 * nj, "sampled translations")) != RC_OK)
+        return release(r);
     memcpy(out_rotations, m->lq, (size_t)m->clip.joint_count * sizeof *m->lq);
     if (out_translations) memcpy(out_translations, m->lp, (size_t)m->clip.joint_count * sizeof *m->lp);
     return release(rc_ok());
@@ -569,7 +637,12 @@ RC_API int32_t rc_motion_sample_pose(rc_motion_id motion, double t, int32_t loop
     if ((r = acquire(motion, &m)) != RC_OK) return r;
     if (m->clip.frame_count == 0) return release(rc_fail(RC_ERR_WRONG_STATE, "the motion has no frames"));
     if (!m->rt.ready) return release(rc_fail(RC_ERR_WRONG_STATE, "cannot retarget: %s", m->rt.why));
-    sample_pose_locked(m, t, loop, out_pose, out_error);
+    rc_pose pose;
+    rc_retarget_error e;
+    sample_pose_locked(m, t, loop, &pose, &e);
+    if ((r = check_pose_output(&pose)) != RC_OK) return release(r);
+    *out_pose = pose;
+    if (out_error) *out_error = e;
     return release(rc_ok());
 }
 
@@ -588,8 +661,10 @@ RC_API int32_t rc_motion_get_poses(rc_motion_id motion, rc_pose* out_poses, rc_r
     if (capacity < m->clip.frame_count)
         return release(rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%d frames, capacity is %d", (int)m->clip.frame_count, (int)capacity));
     if (!m->rt.ready) return release(rc_fail(RC_ERR_WRONG_STATE, "cannot retarget: %s", m->rt.why));
-    for (int32_t f = 0; f < m->clip.frame_count; ++f)
+    for (int32_t f = 0; f < m->clip.frame_count; ++f) {
         sample_pose_locked(m, (double)f * (double)m->clip.frame_time, RC_LOOP_NONE, &out_poses[f], out_errors ? &out_errors[f] : NULL);
+        if ((r = check_pose_output(&out_poses[f])) != RC_OK) return release(r);
+    }
     return release(rc_ok());
 }
 
@@ -740,18 +815,22 @@ RC_API int32_t rc_motion_set_target(rc_motion_id motion, float height, const rc_
  * Ragdoll poses back onto the source skeleton, and recording
  * ------------------------------------------------------------------------------------------- */
 
-static int32_t check_pose(const rc_pose* p)
+/* Checks a ragdoll pose and copies it with its rotations normalised (so that a huge but valid
+ * quaternion cannot overflow what is computed from it). */
+static int32_t check_pose(const rc_pose* p, rc_pose* out)
 {
     if (!p) return rc_fail(RC_ERR_NULL_ARGUMENT, "pose is NULL");
     if (!rc_finite3(p->root_position) || !rc_finite4(p->root_rotation))
         return rc_fail(RC_ERR_NOT_FINITE, "pose root is not finite");
-    float q[4];
-    memcpy(q, p->root_rotation, sizeof q);
-    if (!rc_quat_normalize_checked(q)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "pose root_rotation is zero");
+    for (int k = 0; k < 3; ++k)
+        if (fabsf(p->root_position[k]) > 1e5f)
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "pose root_position[%d] = %g is beyond 1e5 m", k, (double)p->root_position[k]);
+    *out = *p;
+    if (!rc_quat_normalize_checked(out->root_rotation)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "pose root_rotation is zero");
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         if (!rc_finite4(p->joint_rotations[j])) return rc_fail(RC_ERR_NOT_FINITE, "pose joint_rotations[%d] is not finite", j);
-        memcpy(q, p->joint_rotations[j], sizeof q);
-        if (!rc_quat_normalize_checked(q)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "pose joint_rotations[%d] is zero", j);
+        if (!rc_quat_normalize_checked(out->joint_rotations[j]))
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "pose joint_rotations[%d] is zero", j);
     }
     for (int s = 0; s < 2; ++s)
         if (p->foot_contact[s] < RC_CONTACT_UNKNOWN || p->foot_contact[s] > RC_CONTACT_ON)
@@ -770,7 +849,8 @@ static int32_t pose_to_source(rc_motion_id motion, const rc_pose* pose, const vo
     *out_count = 0;
     if (capacity < 0) return rc_fail(RC_ERR_INVALID_ARGUMENT, "capacity %d is negative", (int)capacity);
     if (capacity > 0 && !out) return rc_fail(RC_ERR_NULL_ARGUMENT, "%s is NULL with capacity %d", out_name, (int)capacity);
-    int32_t r = check_pose(pose);
+    rc_pose pn;
+    int32_t r = check_pose(pose, &pn);
     if (r != RC_OK) return r;
     rc_motion* m;
     if ((r = acquire(motion, &m)) != RC_OK) return r;
@@ -781,7 +861,7 @@ static int32_t pose_to_source(rc_motion_id motion, const rc_pose* pose, const vo
         return release(rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%d %s, capacity is %d", (int)need, per_channel ? "channels" : "joints",
                                (int)capacity));
     if (!m->rt.ready) return release(rc_fail(RC_ERR_WRONG_STATE, "cannot retarget: %s", m->rt.why));
-    rc_retarget_from_pose(&m->clip, &m->map, &m->rt, pose, m->lq, root);
+    rc_retarget_from_pose(&m->clip, &m->map, &m->rt, &pn, m->lq, root);
     *out_m = m;
     return RC_OK;
 }
@@ -814,8 +894,9 @@ RC_API int32_t rc_motion_create_recording(rc_motion_id source, float frame_time,
     if (!out_motion) return rc_fail(RC_ERR_NULL_ARGUMENT, "out_motion is NULL");
     out_motion->index1 = 0, out_motion->generation = 0;
     if (!rc_finitef(frame_time)) return rc_fail(RC_ERR_NOT_FINITE, "frame_time is not finite");
-    if (!(frame_time > 0.0f && frame_time <= 60.0f))
-        return rc_fail(RC_ERR_INVALID_ARGUMENT, "frame_time %g s is not in (0, 60]", (double)frame_time);
+    if (!(frame_time >= RC_MOTION_MIN_FRAME_TIME && frame_time <= 60.0f))
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "frame_time %g s is not in [%g, 60]", (double)frame_time,
+                       (double)RC_MOTION_MIN_FRAME_TIME);
     rc_motion* n = (rc_motion*)calloc(1, sizeof *n);
     if (!n) return rc_fail(RC_ERR_OUT_OF_MEMORY, "out of memory");
     rc_motion* m;
@@ -847,13 +928,14 @@ RC_API int32_t rc_motion_create_recording(rc_motion_id source, float frame_time,
 
 RC_API int32_t rc_motion_append_pose(rc_motion_id motion, const rc_pose* pose)
 {
-    int32_t r = check_pose(pose);
+    rc_pose pn;
+    int32_t r = check_pose(pose, &pn);
     if (r != RC_OK) return r;
     rc_motion* m;
     if ((r = acquire(motion, &m)) != RC_OK) return r;
     if (!m->rt.ready) return release(rc_fail(RC_ERR_WRONG_STATE, "cannot retarget: %s", m->rt.why));
     float root[3];
-    rc_retarget_from_pose(&m->clip, &m->map, &m->rt, pose, m->lq, root);
+    rc_retarget_from_pose(&m->clip, &m->map, &m->rt, &pn, m->lq, root);
     float* row = rc_clip_push_frame(&m->clip);
     if (!row) return release(rc_fail(RC_ERR_OUT_OF_MEMORY, "cannot grow the motion past %d frames", (int)m->clip.frame_count));
     const float* prev = m->clip.frame_count >= 2 ? row - m->clip.channel_count : NULL;
@@ -873,6 +955,17 @@ RC_API int32_t rc_motion_append_frame(rc_motion_id motion, const float* values, 
         return release(rc_fail(RC_ERR_INVALID_ARGUMENT, "count %d is not the channel count %d", (int)count, (int)m->clip.channel_count));
     for (int32_t i = 0; i < count; ++i)
         if (!rc_finitef(values[i])) return release(rc_fail(RC_ERR_NOT_FINITE, "values[%d] is not finite", (int)i));
+    for (int32_t i = 0; i < m->clip.joint_count; ++i) {
+        const rc_bvh_joint* j = &m->clip.joints[i];
+        for (int32_t c = 0; c < j->channel_count; ++c) {
+            int length = j->channels[c] <= RC_CH_ZPOS;
+            float v = values[j->first_channel + c], lim = length ? RC_MOTION_MAX_LENGTH : RC_MOTION_MAX_ANGLE;
+            if (!(fabsf(v) <= lim))
+                return release(rc_fail(RC_ERR_INVALID_ARGUMENT, "values[%d] = %g (joint '%s', a %s) is beyond +-%g %s",
+                                       (int)(j->first_channel + c), (double)v, j->name, length ? "position" : "rotation",
+                                       (double)lim, length ? "m" : "deg"));
+        }
+    }
     float* row = rc_clip_push_frame(&m->clip);
     if (!row) return release(rc_fail(RC_ERR_OUT_OF_MEMORY, "cannot grow the motion past %d frames", (int)m->clip.frame_count));
     memcpy(row, values, (size_t)count * sizeof(float));

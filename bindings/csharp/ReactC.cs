@@ -68,6 +68,9 @@ namespace ReactC
         public const int MOTION_SLOT_LEFT_HAND = 14, MOTION_SLOT_RIGHT_HAND = 15, MOTION_SLOT_LEFT_TOE = 16;
         public const int MOTION_SLOT_RIGHT_TOE = 17, MOTION_SLOT_NECK = 18, MOTION_SLOT_COUNT = 19;
         public const int MOTION_MAX_JOINTS = 1024, MOTION_MAX_DEPTH = 128, MOTION_MAX_FRAMES = 10000000;
+        public const int MOTION_MAX_VALUES = 268435456, MOTION_MAX_FILE_BYTES = 1073741824;
+        public const float MOTION_MAX_LENGTH = 1.0e6f, MOTION_MAX_ANGLE = 1.0e6f, MOTION_MIN_FRAME_TIME = 1.0e-5f;
+        public const double MOTION_MAX_TIME = 1.0e9;
 
         static readonly string[] PhaseNames = { "KINEMATIC", "REACTING", "BLENDING", "FALLEN" };
         static readonly string[] EventNames = { "?", "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL", "RESET" };

@@ -22,9 +22,17 @@ int rc_quat_normalize_checked(float q[4])
 {
     if (!rc_finite4(q)) return 0;
     float n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    if (!(n2 > 1e-12f)) return 0;
-    float inv = 1.0f / sqrtf(n2);
-    for (int i = 0; i < 4; ++i) q[i] *= inv;
+    if (n2 > 1e-12f && n2 < 1e30f) {
+        float inv = 1.0f / sqrtf(n2);
+        for (int i = 0; i < 4; ++i) q[i] *= inv;
+        return 1;
+    }
+    /* A float's square overflows from 1.8e19 on, and a huge quaternion is a valid direction all
+     * the same: in double. */
+    double d2 = (double)q[0] * q[0] + (double)q[1] * q[1] + (double)q[2] * q[2] + (double)q[3] * q[3];
+    if (!(d2 > 1e-12)) return 0;
+    double inv = 1.0 / sqrt(d2);
+    for (int i = 0; i < 4; ++i) q[i] = (float)(q[i] * inv);
     return 1;
 }
 

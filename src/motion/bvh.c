@@ -137,6 +137,9 @@ static int32_t parse_offset(lexer* lx, float scale, float v[3], rc_clip* out)
         if (!tok_float(n, &v[i]))
             return PARSE_FAIL(n.line ? n.line : lx->line, "OFFSET needs 3 numbers; found %s", tok_show(n, b));
         v[i] *= scale;
+        if (!(fabsf(v[i]) <= RC_BVH_MAX_LENGTH))
+            return PARSE_FAIL(n.line, "OFFSET %s is %g m after the load scale, beyond +-%g m", tok_show(n, b), (double)v[i],
+                              (double)RC_BVH_MAX_LENGTH);
     }
     return RC_OK;
 }
@@ -283,8 +286,9 @@ static int32_t parse_motion(lexer* lx, float scale, rc_clip* out)
         return PARSE_FAIL(f1.line ? f1.line : lx->line, "expected 'Frame Time:', found %s", tok_show(f1, b));
     token ft = next_token(lx);
     float frame_time = 0.0f;
-    if (!tok_float(ft, &frame_time) || !(frame_time > 0.0f) || frame_time > 60.0f)
-        return PARSE_FAIL(ft.line ? ft.line : lx->line, "'Frame Time:' needs seconds in (0, 60], found %s", tok_show(ft, b));
+    if (!tok_float(ft, &frame_time) || !(frame_time >= RC_BVH_MIN_FRAME_TIME) || frame_time > RC_BVH_MAX_FRAME_TIME)
+        return PARSE_FAIL(ft.line ? ft.line : lx->line, "'Frame Time:' needs seconds in [%g, %g], found %s",
+                          (double)RC_BVH_MIN_FRAME_TIME, (double)RC_BVH_MAX_FRAME_TIME, tok_show(ft, b));
     out->frame_time = frame_time;
 
     /* Reserve no more than the remaining text could hold (2 bytes a value), so a lying count
@@ -319,11 +323,17 @@ static int32_t parse_motion(lexer* lx, float scale, rc_clip* out)
         if (k != out->channel_count)
             return PARSE_FAIL(line, "frame %lld has %d values, expected %d", (long long)f + 1, (int)k,
                               (int)out->channel_count);
-        if (scale != 1.0f) {
-            for (int32_t i = 0; i < out->joint_count; ++i) {
-                const rc_bvh_joint* j = &out->joints[i];
-                for (int32_t c = 0; c < j->channel_count; ++c)
-                    if (j->channels[c] <= RC_CH_ZPOS) row[j->first_channel + c] *= scale;
+        for (int32_t i = 0; i < out->joint_count; ++i) {
+            const rc_bvh_joint* j = &out->joints[i];
+            for (int32_t c = 0; c < j->channel_count; ++c) {
+                float* x = &row[j->first_channel + c];
+                int length = j->channels[c] <= RC_CH_ZPOS;
+                if (length) *x *= scale;
+                float lim = length ? RC_BVH_MAX_LENGTH : RC_BVH_MAX_ANGLE;
+                if (!(fabsf(*x) <= lim))
+                    return PARSE_FAIL(line, "frame %lld, joint '%s': a %s of %g %s is beyond +-%g", (long long)f + 1, j->name,
+                                      length ? "position" : "rotation", (double)*x, length ? "m (after the load scale)" : "deg",
+                                      (double)lim);
             }
         }
     }
@@ -332,9 +342,25 @@ static int32_t parse_motion(lexer* lx, float scale, rc_clip* out)
     return RC_OK;
 }
 
+/* BVH is text: a NUL or another control byte is a binary file (or a corrupt one), and a joint
+ * name holding one would not survive being saved. Tab, CR, LF, FF and VT are whitespace. */
+static int32_t check_text(const char* text, size_t length, rc_clip* out)
+{
+    int32_t line = 1;
+    for (size_t i = 0; i < length; ++i) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n') line++;
+        else if ((c < 32 && !is_space((char)c)) || c == 127)
+            return PARSE_FAIL(line, "control byte 0x%02x in the text (not a BVH text file?)", (unsigned)c);
+    }
+    return RC_OK;
+}
+
 int32_t rc_bvh_parse(const char* text, size_t length, float scale, rc_clip* out)
 {
     memset(out, 0, sizeof *out);
+    int32_t bad = check_text(text, length, out);
+    if (bad != RC_OK) return bad;
     lexer lx = {text, text + length, 1};
     /* Skip a UTF-8 byte order mark. */
     if (length >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)

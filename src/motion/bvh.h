@@ -15,6 +15,10 @@
 #define RC_BVH_MAX_DEPTH 128      /* nesting of JOINT blocks */
 #define RC_BVH_MAX_FRAMES 10000000
 #define RC_BVH_MAX_VALUES 268435456 /* frames x channels (1 GiB of floats) */
+#define RC_BVH_MAX_LENGTH 1.0e6f     /* m, after the load scale */
+#define RC_BVH_MAX_ANGLE 1.0e6f      /* degrees */
+#define RC_BVH_MIN_FRAME_TIME 1.0e-5f /* s */
+#define RC_BVH_MAX_FRAME_TIME 60.0f   /* s */
 
 /* Channel types; the public header names the same values RC_CHANNEL_*. */
 #define RC_CH_XPOS 0
@@ -47,7 +51,11 @@ typedef struct rc_clip {
 } rc_clip;
 
 /* Parses BVH text (need not be NUL-terminated). Lengths are multiplied by scale. On failure
- * returns RC_ERR_PARSE / RC_ERR_OUT_OF_MEMORY with the message (and line) in rc_last_error(). */
+ * returns RC_ERR_PARSE / RC_ERR_OUT_OF_MEMORY with the message (and line) in rc_last_error().
+ * Text with NUL or other control bytes (but tab, CR, LF, FF, VT), lengths beyond
+ * RC_BVH_MAX_LENGTH after scaling, angles beyond RC_BVH_MAX_ANGLE and frame times outside
+ * [RC_BVH_MIN_FRAME_TIME, RC_BVH_MAX_FRAME_TIME] are rejected, so every clip that loads samples
+ * to finite values and saves to text that loads again. Linear in the length of the text. */
 int32_t rc_bvh_parse(const char* text, size_t length, float scale, rc_clip* out);
 /* Writes the clip as BVH text; lengths are divided by scale. Returns the text length and writes
  * at most capacity bytes (NUL-terminated when it fits), like snprintf; -1 on an internal error. */

@@ -37,15 +37,18 @@ void rc_clip_locate(const rc_clip* clip, double t, int32_t loop, int32_t* f0, in
         return;
     }
     double u = t / ft;
+    if (!isfinite(u)) u = 0.0; /* the API bounds t and frame_time; this only keeps the index safe */
     if (loop == RC_CLIP_CLAMP) {
         if (!(u > 0.0)) u = 0.0;
         if (u > (double)(n - 1)) u = (double)(n - 1);
     } else {
+        /* fmod is exact, so the phase within the cycle stays in [0, n) however many cycles t is
+         * away; the cycle count is only used for a root's travel */
         double c = floor(u / (double)n);
-        u -= c * (double)n;
-        if (u >= (double)n) u -= (double)n, c += 1.0; /* rounding at the period's end */
-        if (u < 0.0) u = 0.0;
-        *cycle = (int64_t)c;
+        u = fmod(u, (double)n);
+        if (u < 0.0) u += (double)n;
+        if (!(u < (double)n)) u = 0.0; /* -tiny + n rounds to n: the next cycle's start */
+        *cycle = (c > -9.0e18 && c < 9.0e18) ? (int64_t)c : 0;
     }
     double fl = floor(u);
     double a = u - fl;
@@ -56,10 +59,12 @@ void rc_clip_locate(const rc_clip* clip, double t, int32_t loop, int32_t* f0, in
     if (a < 1e-4) a = 0.0;
     if (loop == RC_CLIP_CLAMP) {
         if (i0 >= n - 1) i0 = n - 1, a = 0.0;
+        if (i0 < 0) i0 = 0;
         *f0 = (int32_t)i0;
         *f1 = (int32_t)(i0 + 1 < n ? i0 + 1 : n - 1);
     } else {
         if (i0 >= n) i0 -= n, *cycle += 1;
+        if (i0 < 0 || i0 >= n) i0 = 0;
         *f0 = (int32_t)i0;
         *f1 = (int32_t)((i0 + 1) % n);
     }

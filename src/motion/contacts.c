@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "math/pose_math.h"
 #include "motion/clip.h"
 
 int32_t rc_clip_has_reference_frame(const rc_clip* clip)
@@ -68,14 +69,43 @@ int32_t rc_contacts_detect(rc_clip* clip, const int32_t points[2][2], int32_t fi
     float(*wp)[3] = (float(*)[3])malloc((size_t)nj * sizeof *wp);
     float* pos = (float*)malloc((size_t)n * 4 * 3 * sizeof(float)); /* frame x point x xyz */
     float* sorted = (float*)malloc((size_t)n * sizeof(float));
-    if (!q || !p || !wq || !wp || !pos || !sorted) {
-        free(q), free(p), free(wq), free(wp), free(pos), free(sorted);
+    int32_t* chain = (int32_t*)malloc((size_t)nj * sizeof(int32_t));
+    if (!q || !p || !wq || !wp || !pos || !sorted || !chain) {
+        free(q), free(p), free(wq), free(wp), free(pos), free(sorted), free(chain);
         return RC_ERR_OUT_OF_MEMORY;
+    }
+    /* Only the joints from the root to the four points are needed: the cost per frame is bounded
+     * by the hierarchy's depth, not its size (a hostile file with a thousand joints and a
+     * million frames must not take minutes). Parents precede children, so the marked joints in
+     * index order are a valid forward-kinematics order. */
+    int32_t chain_len = 0;
+    {
+        uint8_t* need = (uint8_t*)calloc((size_t)nj, 1);
+        if (!need) {
+            free(q), free(p), free(wq), free(wp), free(pos), free(sorted), free(chain);
+            return RC_ERR_OUT_OF_MEMORY;
+        }
+        for (int k = 0; k < 4; ++k)
+            for (int32_t j = points[k / 2][k % 2]; j >= 0 && !need[j]; j = clip->joints[j].parent) need[j] = 1;
+        for (int32_t j = 0; j < nj; ++j)
+            if (need[j]) chain[chain_len++] = j;
+        free(need);
     }
     for (int32_t f = 0; f < n; ++f) {
         const float* row = clip->data + (size_t)f * (size_t)clip->channel_count;
-        for (int32_t j = 0; j < nj; ++j) rc_clip_joint_local(clip, row, j, q[j], p[j]);
-        rc_clip_fk(clip, (const float(*)[4])q, (const float(*)[3])p, wq, wp);
+        for (int32_t i = 0; i < chain_len; ++i) {
+            int32_t j = chain[i], pa = clip->joints[j].parent;
+            rc_clip_joint_local(clip, row, j, q[j], p[j]);
+            if (pa < 0) {
+                memcpy(wq[j], q[j], sizeof wq[j]);
+                memcpy(wp[j], p[j], sizeof wp[j]);
+            } else {
+                float d[3];
+                rc_qmul(wq[pa], q[j], wq[j]);
+                rc_qrot(wq[pa], p[j], d);
+                for (int k = 0; k < 3; ++k) wp[j][k] = wp[pa][k] + d[k];
+            }
+        }
         for (int k = 0; k < 4; ++k) {
             int32_t j = points[k / 2][k % 2];
             float* dst = pos + ((size_t)f * 4 + (size_t)k) * 3;
@@ -119,6 +149,6 @@ int32_t rc_contacts_detect(rc_clip* clip, const int32_t points[2][2], int32_t fi
         remove_short_runs(clip->contacts + foot, n, 2, first_frame, prm->min_frames);
         for (int32_t f = 0; f < first_frame; ++f) clip->contacts[2 * f + foot] = clip->contacts[2 * first_frame + foot];
     }
-    free(q), free(p), free(wq), free(wp), free(pos), free(sorted);
+    free(q), free(p), free(wq), free(wp), free(pos), free(sorted), free(chain);
     return RC_OK;
 }
