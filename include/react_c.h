@@ -12,9 +12,13 @@
  *    fields you need. Fields are only ever appended: a struct from an older released header (a
  *    smaller struct_size) is accepted and the fields it lacks take their defaults (0.1.0 is the
  *    first release, so today the only smaller size accepted is rc_params' 0.1 core block).
- *  - Threads: calls on one world and its characters must not overlap. Different worlds may be
- *    used from different threads; bit-exact determinism is guaranteed for a world stepped while no
- *    other world is stepping (ODE's constraint shuffling shares one seed per process).
+ *  - Threads: calls on one world and its characters must not overlap (one thread at a time per
+ *    world). Different worlds may be created, stepped and destroyed at the same time on different
+ *    threads, and each steps bit for bit as it would alone (every world has its own ODE threading
+ *    object and solver random state). Motion calls (react_c_motion.h) may come from any thread.
+ *    rc_last_error() is per thread. The log callback is called on the thread whose call logged,
+ *    after the call's work is done (never inside a world step or with a lock held), so it may call
+ *    the library, even destroy the world that logged.
  *  - Nullable: marks a pointer argument that may be NULL.
  */
 #ifndef REACT_C_H
@@ -89,7 +93,9 @@ RC_API const char* rc_last_error(void);
 #define RC_LOG_INFO 2
 #define RC_LOG_DEBUG 3
 
-/// Log callback: level is RC_LOG_*, message is valid only during the call.
+/// Log callback: level is RC_LOG_*, message is valid only during the call. It runs when the call
+/// that logged has finished its work (not inside a step), on that call's thread; it may call the
+/// library, and what those calls do to rc_last_error() is undone when it returns.
 typedef void (*rc_log_fn)(int32_t level, const char* message, void* user_data);
 /// Sets the process-wide log callback (Nullable: fn, NULL turns logging off) and the most verbose
 /// level passed to it. user_data is passed back unchanged. Default: no callback.
@@ -240,7 +246,9 @@ RC_API int32_t rc_world_is_valid(rc_world_id world);
 /// Advances the world by dt seconds (0 <= dt <= 10) in fixed substeps with an accumulator: the
 /// remainder is carried to the next call. Nullable: out_substeps receives the number run.
 /// Returns RC_ERR_SIMULATION (after stepping) if a character produced non-finite state and was
-/// reset to its target pose; the world remains usable.
+/// reset to its target pose, and RC_ERR_INTERNAL if ODE reported an internal error during the
+/// step (its simulated characters are reset); the world remains usable either way.
+/// RC_ERR_WRONG_STATE if called from inside this world's own step.
 RC_API int32_t rc_world_step(rc_world_id world, float dt, int32_t* out_substeps);
 /// Simulated time (s): substeps run times the substep.
 RC_API int32_t rc_world_get_time(rc_world_id world, double* out_time);
