@@ -39,6 +39,11 @@ extern "C" {
 #define RC_SKELETON_MIXAMO 2  ///< Mixamo: [mixamorig:]Hips, Spine, Spine1, Spine2, LeftUpLeg, LeftArm, ...
 #define RC_SKELETON_UNITY 3   ///< Unity Humanoid: Hips, Spine, Chest, UpperChest, LeftUpperLeg, LeftUpperArm, ...
 #define RC_SKELETON_CUSTOM 4  ///< a mapping the caller changed with rc_motion_map_body()
+#define RC_SKELETON_BIPED 5   ///< 3ds Max Biped (Bip01 Pelvis, Bip01 L Thigh, ...) or Biovision-style names
+                              ///  (Hips, LeftHip, LeftKnee, LeftAnkle, Chest, LeftShoulder, LeftElbow, ...)
+#define RC_SKELETON_UNREAL 6  ///< the Unreal mannequin: pelvis, spine_01..03, thigh_l, calf_l, upperarm_l, ...
+#define RC_SKELETON_GUESSED 7 ///< no convention matched: mapped from the words of the joint names (left/
+                              ///  right, thigh, calf, foot, arm, forearm, hand, ...) and the hierarchy
 
 /// Mapping slots beyond the 14 bodies (RC_BODY_* are slots 0..13): helper joints the retarget uses.
 #define RC_MOTION_SLOT_LEFT_HAND 14  ///< left wrist: the forearm's far end
@@ -204,7 +209,9 @@ RC_API int32_t rc_motion_set_contacts(rc_motion_id motion, int32_t frame, const 
  * Skeleton mapping and the fitted ragdoll
  * ------------------------------------------------------------------------------------------- */
 
-/// The convention detected at load (RC_SKELETON_*), or RC_SKELETON_CUSTOM after an override.
+/// The convention detected at load (RC_SKELETON_*), or RC_SKELETON_CUSTOM after an override. A
+/// convention that maps every body wins; with none, the mapping is guessed (RC_SKELETON_GUESSED)
+/// or left incomplete (RC_SKELETON_UNKNOWN: rc_motion_is_mapped says which body is missing).
 RC_API int32_t rc_motion_get_skeleton_convention(rc_motion_id motion, int32_t* out_convention);
 /// Sets the source joint that drives a mapping slot: a ragdoll body (RC_BODY_*) or an
 /// RC_MOTION_SLOT_*. joint_name is matched as in rc_motion_find_joint; NULL or "" clears the slot.

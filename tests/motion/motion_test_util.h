@@ -69,17 +69,36 @@ static inline void pose_body_rotations(const rc_pose* p, float out[RC_BODY_COUNT
 }
 
 /* A humanoid BVH in a chosen naming convention: standing, arms hanging down, facing +Z, with
- * lengths (m) scaled by s (toe joints 3 cm above the floor). names: 0 = Mixamo ("mixamorig:" prefix), 1 = Unity Humanoid. yaw_deg
- * turns the whole bind skeleton about +Y (a rig that faces another way). Frame 0 is all zero;
- * frame 1 bends the left knee 40 deg (about X) and turns the root 30 deg about Y. */
+ * lengths (m) scaled by s (toe joints 3 cm above the floor). names: 0 = Mixamo ("mixamorig:"
+ * prefix), 1 = Unity Humanoid, 2 = Biovision-style (Hips, LeftHip, LeftKnee, LeftShoulder = the
+ * upper arm, LeftElbow...), 3 = 3ds Max Biped ("Bip01 L Thigh", names with spaces), 4 = the
+ * Unreal mannequin (thigh_l, calf_l...), 5 = no known convention (words only: "leg_upper_left").
+ * yaw_deg turns the whole bind skeleton about +Y (a rig that faces another way). Frame 0 is all
+ * zero; frame 1 bends the left knee 40 deg (about X) and turns the root 30 deg about Y. */
 static inline int synth_humanoid(char* buf, size_t cap, int names, float s, double yaw_deg)
 {
     const char* pre = names == 0 ? "mixamorig:" : "";
-    const char* N[] = {"Hips", "Spine", names == 0 ? "Spine1" : "Chest", names == 0 ? "Spine2" : "UpperChest", "Neck", "Head",
-                       "LeftShoulder", names == 0 ? "LeftArm" : "LeftUpperArm", names == 0 ? "LeftForeArm" : "LeftLowerArm", "LeftHand",
-                       "RightShoulder", names == 0 ? "RightArm" : "RightUpperArm", names == 0 ? "RightForeArm" : "RightLowerArm", "RightHand",
-                       names == 0 ? "LeftUpLeg" : "LeftUpperLeg", names == 0 ? "LeftLeg" : "LeftLowerLeg", "LeftFoot", names == 0 ? "LeftToeBase" : "LeftToes",
-                       names == 0 ? "RightUpLeg" : "RightUpperLeg", names == 0 ? "RightLeg" : "RightLowerLeg", "RightFoot", names == 0 ? "RightToeBase" : "RightToes"};
+    static const char* const T[6][22] = {
+        {"Hips", "Spine", "Spine1", "Spine2", "Neck", "Head", "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand",
+         "RightShoulder", "RightArm", "RightForeArm", "RightHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase",
+         "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"},
+        {"Hips", "Spine", "Chest", "UpperChest", "Neck", "Head", "LeftShoulder", "LeftUpperArm", "LeftLowerArm", "LeftHand",
+         "RightShoulder", "RightUpperArm", "RightLowerArm", "RightHand", "LeftUpperLeg", "LeftLowerLeg", "LeftFoot", "LeftToes",
+         "RightUpperLeg", "RightLowerLeg", "RightFoot", "RightToes"},
+        {"Hips", "Chest", "Chest2", "Chest3", "Neck", "Head", "LeftCollar", "LeftShoulder", "LeftElbow", "LeftWrist",
+         "RightCollar", "RightShoulder", "RightElbow", "RightWrist", "LeftHip", "LeftKnee", "LeftAnkle", "LeftToe",
+         "RightHip", "RightKnee", "RightAnkle", "RightToe"},
+        {"Bip01 Pelvis", "Bip01 Spine", "Bip01 Spine1", "Bip01 Spine2", "Bip01 Neck", "Bip01 Head", "Bip01 L Clavicle",
+         "Bip01 L UpperArm", "Bip01 L Forearm", "Bip01 L Hand", "Bip01 R Clavicle", "Bip01 R UpperArm", "Bip01 R Forearm",
+         "Bip01 R Hand", "Bip01 L Thigh", "Bip01 L Calf", "Bip01 L Foot", "Bip01 L Toe0", "Bip01 R Thigh", "Bip01 R Calf",
+         "Bip01 R Foot", "Bip01 R Toe0"},
+        {"pelvis", "spine_01", "spine_02", "spine_03", "neck_01", "head", "clavicle_l", "upperarm_l", "lowerarm_l", "hand_l",
+         "clavicle_r", "upperarm_r", "lowerarm_r", "hand_r", "thigh_l", "calf_l", "foot_l", "ball_l", "thigh_r", "calf_r",
+         "foot_r", "ball_r"},
+        {"body_root", "back_low", "back_mid", "back_high", "neck_joint", "head_joint", "clav_left", "arm_upper_left",
+         "arm_lower_left", "hand_left", "clav_right", "arm_upper_right", "arm_lower_right", "hand_right", "leg_upper_left",
+         "leg_lower_left", "foot_left", "toe_left", "leg_upper_right", "leg_lower_right", "foot_right", "toe_right"}};
+    const char* const* N = T[names];
     /* parent index and offset (x, y, z) in metres for a 1.0-scale, ~1.75 m figure */
     static const int P[] = {-1, 0, 1, 2, 3, 4, 3, 6, 7, 8, 3, 10, 11, 12, 0, 14, 15, 16, 0, 18, 19, 20};
     static const float O[][3] = {{0, 1.0f, 0},     {0, 0.10f, 0},      {0, 0.12f, 0},     {0, 0.12f, 0},    {0, 0.14f, 0},

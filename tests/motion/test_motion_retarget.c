@@ -193,12 +193,16 @@ static void test_geometry(void)
     CHECK_OK(rc_motion_destroy(m));
 }
 
-/* Synthetic Mixamo and Unity rigs standing with the arms down: the bind pose maps to the ragdoll's
- * bind pose (identity joints), whichever way the rig faces and whatever its size. */
+/* Synthetic rigs of every naming convention standing with the arms down: the convention is
+ * detected and the bind pose maps to the ragdoll's bind pose (identity joints), whichever way the
+ * rig faces and whatever its size. (A Biovision-style rig was taken for Unity and could not be
+ * sampled; a rig of no known convention had no mapping.) */
 static void test_conventions(void)
 {
     static char buf[32768];
-    for (int names = 0; names < 2; ++names) {
+    static const int32_t expect[6] = {RC_SKELETON_MIXAMO, RC_SKELETON_UNITY, RC_SKELETON_BIPED, RC_SKELETON_BIPED,
+                                      RC_SKELETON_UNREAL, RC_SKELETON_GUESSED};
+    for (int names = 0; names < 6; ++names) {
         for (int v = 0; v < 3; ++v) {
             float scale = v == 2 ? 1.95f / 1.75f : (v == 1 ? 1.5f / 1.75f : 1.0f);
             double yaw = v == 1 ? 90.0 : (v == 2 ? -135.0 : 0.0);
@@ -208,7 +212,7 @@ static void test_conventions(void)
             CHECK_OK(rc_motion_load_bvh_memory(buf, len, NULL, &m));
             int32_t conv = -1, ready = 0;
             CHECK_OK(rc_motion_get_skeleton_convention(m, &conv));
-            CHECK_MSG(conv == (names == 0 ? RC_SKELETON_MIXAMO : RC_SKELETON_UNITY), "names %d: convention %d", names, conv);
+            CHECK_MSG(conv == expect[names], "names %d: convention %d", names, conv);
             CHECK_OK(rc_motion_is_mapped(m, &ready));
             CHECK_MSG(ready == 1, "%s", rc_last_error());
             rc_proportions d;
@@ -241,6 +245,64 @@ static void test_conventions(void)
             CHECK_OK(rc_motion_destroy(m));
         }
     }
+}
+
+/* A rig with a one-joint spine (Hips, Chest, Neck, Head), as many BVH exports have: the ragdoll's
+ * abdomen and chest both follow the one joint, and its bind pose is the ragdoll's. */
+static void test_one_joint_spine(void)
+{
+    static const char* head =
+        "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+        "JOINT Chest\n{\nOFFSET 0 0.12 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT Neck\n{\nOFFSET 0 0.36 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT Head\n{\nOFFSET 0 0.10 0.02\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 0.12 0\n}\n}\n}\n"
+        "JOINT LeftCollar\n{\nOFFSET 0.04 0.33 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT LeftShoulder\n{\nOFFSET 0.14 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT LeftElbow\n{\nOFFSET 0 -0.28 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT LeftWrist\n{\nOFFSET 0 -0.26 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -0.15 0\n}\n}\n}\n}\n}\n"
+        "JOINT RightCollar\n{\nOFFSET -0.04 0.33 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT RightShoulder\n{\nOFFSET -0.14 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT RightElbow\n{\nOFFSET 0 -0.28 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT RightWrist\n{\nOFFSET 0 -0.26 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -0.15 0\n}\n}\n}\n}\n}\n"
+        "}\n"
+        "JOINT LeftHip\n{\nOFFSET 0.09 -0.06 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT LeftKnee\n{\nOFFSET 0 -0.43 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT LeftAnkle\n{\nOFFSET 0 -0.42 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -0.06 0.14\n}\n}\n}\n}\n"
+        "JOINT RightHip\n{\nOFFSET -0.09 -0.06 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT RightKnee\n{\nOFFSET 0 -0.43 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "JOINT RightAnkle\n{\nOFFSET 0 -0.42 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 -0.06 0.14\n}\n}\n}\n}\n"
+        "}\nMOTION\nFrames: 2\nFrame Time: 0.033333\n";
+    /* 57 channels: the root's 6 and 3 for each of 17 joints; frame 1 turns the chest 3 deg about X */
+    static char text[8192];
+    size_t len = (size_t)snprintf(text, sizeof text, "%s", head);
+    for (int f = 0; f < 2; ++f) {
+        len += (size_t)snprintf(text + len, sizeof text - len, "0 1 0 0 0 0");
+        for (int k = 0; k < 51; ++k) len += (size_t)snprintf(text + len, sizeof text - len, " %d", (f == 1 && k == 1) ? 3 : 0);
+        len += (size_t)snprintf(text + len, sizeof text - len, "\n");
+    }
+    rc_motion_id m;
+    CHECK_OK(rc_motion_load_bvh_memory(text, (int32_t)strlen(text), NULL, &m));
+    int32_t conv = -1, ready = 0, ab = -1, ch = -2;
+    CHECK_OK(rc_motion_get_skeleton_convention(m, &conv));
+    CHECK(conv == RC_SKELETON_BIPED);
+    CHECK_OK(rc_motion_is_mapped(m, &ready));
+    CHECK_MSG(ready == 1, "%s", rc_last_error());
+    CHECK_OK(rc_motion_get_body_joint(m, RC_BODY_ABDOMEN, &ab));
+    CHECK_OK(rc_motion_get_body_joint(m, RC_BODY_CHEST, &ch));
+    CHECK(ab == ch && ab == 1);
+    rc_pose p;
+    rc_retarget_error e;
+    CHECK_OK(rc_motion_sample_pose(m, 0.0, RC_LOOP_NONE, &p, &e));
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        float id[4] = {0, 0, 0, 1};
+        CHECK_MSG(qangle_t(p.joint_rotations[j], id) < 2e-3, "joint %s %g", rc_joint_name(j), qangle_t(p.joint_rotations[j], id));
+    }
+    /* frame 1 turns the chest 3 deg about X (inside Table 1's waist range): the waist takes it all */
+    CHECK_OK(rc_motion_sample_pose(m, 0.033333, RC_LOOP_NONE, &p, &e));
+    double waist = 2.0 * atan2(p.joint_rotations[RC_JOINT_WAIST][0], p.joint_rotations[RC_JOINT_WAIST][3]) * 57.29578;
+    double back = 2.0 * atan2(p.joint_rotations[RC_JOINT_BACK][0], p.joint_rotations[RC_JOINT_BACK][3]) * 57.29578;
+    CHECK_MSG(fabs(waist - 3.0) < 0.2 && fabs(back) < 0.2, "waist %g back %g deg", waist, back);
+    CHECK_OK(rc_motion_destroy(m));
 }
 
 static void test_mapping_overrides(void)
@@ -357,6 +419,7 @@ int main(void)
     test_errors();
     test_geometry();
     test_conventions();
+    test_one_joint_spine();
     test_mapping_overrides();
     test_inverse();
     return test_finish("test_motion_retarget");
