@@ -10,8 +10,8 @@
  *    stale handle is reported as RC_ERR_INVALID_HANDLE, never dereferenced.
  *  - Def and params structs start with struct_size; get them from rc_default_*() and change the
  *    fields you need. Fields are only ever appended: a struct from an older released header (a
- *    smaller struct_size) is accepted and the fields it lacks take their defaults (0.1.0 is the
- *    first release, so today the only smaller size accepted is rc_params' 0.1 core block).
+ *    smaller struct_size) is accepted and the fields it lacks take their defaults (rc_params: its
+ *    0.1 core block, its 0.1.0 size, and today's).
  *  - Threads: calls on one world and its characters must not overlap (one thread at a time per
  *    world). Different worlds may be created, stepped and destroyed at the same time on different
  *    threads, and each steps bit for bit as it would alone (every world has its own ODE threading
@@ -332,6 +332,16 @@ typedef struct rc_params {
                                         ///  turn away (hip, knee) when the legs come closer;
                                         ///  blending keeps them 3 mm apart; 0 turns both off;
                                         ///  default 0.02
+    /* appended in 0.2 */
+    int32_t ground_feet;                ///< 1: the animation's planted feet are stood on the ground
+                                        ///  in KINEMATIC and BLENDING (the pose is shifted up or
+                                        ///  down by up to 10% of the height, moving at most 0.5 m/s;
+                                        ///  errors under 5 mm are left), so an animation whose feet
+                                        ///  float or sink starts the physics without a drop or a pop;
+                                        ///  0: the KINEMATIC output is exactly the target; default 1
+    int32_t foot_locks;                 ///< 1: a foot on the ground at the hand-back stays where it
+                                        ///  stands (leg IK on the output pose) until the animation
+                                        ///  lifts it, then lets go over 0.25 s; default 1
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4
@@ -380,7 +390,8 @@ RC_API int32_t rc_character_is_valid(rc_character_id character);
 RC_API int32_t rc_character_get_world(rc_character_id character, rc_world_id* out_world);
 RC_API int32_t rc_character_get_user_data(rc_character_id character, uint32_t* out_user_data);
 
-/// Sets the kinematic (animation) pose the character follows: exactly in KINEMATIC, as the
+/// Sets the kinematic (animation) pose the character follows: in KINEMATIC (stood on the ground,
+/// and with the feet locked after a recovery, see rc_params.ground_feet and foot_locks), as the
 /// target to return to while REACTING/BLENDING. Rotations need not be normalised (but nonzero).
 RC_API int32_t rc_character_set_target_pose(rc_character_id character, const rc_pose* pose);
 /// Sets the target pose of several characters in one call: poses[i] goes to characters[i].

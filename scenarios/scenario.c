@@ -40,6 +40,7 @@ rc_scn_case rc_scn_make(rc_scn_motion motion, const char* part, float dir_deg, f
     memset(&c, 0, sizeof c);
     c.motion = motion;
     c.onset = onset;
+    c.onset_clip_s = -1.0; /* the gait phase decides */
     c.placement = placement;
     c.push_count = 1;
     snprintf(c.pushes[0].part, sizeof c.pushes[0].part, "%s", part);
@@ -72,6 +73,62 @@ rc_scn_case rc_scn_sustained(int32_t placement)
     return c;
 }
 
+/* A small deterministic generator for the random sequences (the same seed, the same case on
+ * every machine). */
+static uint32_t lcg_next(uint32_t* state)
+{
+    *state = *state * 1664525u + 1013904223u;
+    return *state;
+}
+
+static float lcg_uniform(uint32_t* state, float lo, float hi)
+{
+    return lo + (hi - lo) * (float)((lcg_next(state) >> 8) & 0xFFFFFFu) / 16777216.0f;
+}
+
+rc_scn_case rc_scn_random(rc_scn_motion motion, uint32_t seed, int32_t small, int32_t placement, double clip_duration)
+{
+    static const char* parts[] = {"pelvis",         "belly",          "chest",         "head",
+                                  "left_shoulder",  "right_shoulder", "left_forearm",  "right_forearm",
+                                  "left_thigh",     "right_thigh",    "left_shin",     "right_shin"};
+    const int n_parts = (int)(sizeof parts / sizeof parts[0]);
+    uint32_t st = seed * 2654435761u + 12345u;
+    for (int i = 0; i < 4; ++i) lcg_next(&st);
+    rc_scn_case c;
+    memset(&c, 0, sizeof c);
+    snprintf(c.family, sizeof c.family, "%s", small ? "random_small" : "random");
+    c.motion = motion;
+    c.placement = placement;
+    c.seed = seed;
+    c.onset_clip_s = motion == RC_SCN_STAND ? -1.0 : (double)lcg_uniform(&st, 0.0f, (float)clip_duration);
+    c.push_count = 1 + (int32_t)(lcg_next(&st) % 6u);
+    float delay = 0.0f;
+    for (int i = 0; i < c.push_count; ++i) {
+        rc_scn_push* p = &c.pushes[i];
+        snprintf(p->part, sizeof p->part, "%s", parts[lcg_next(&st) % (uint32_t)n_parts]);
+        p->dir_deg = lcg_uniform(&st, 0.0f, 360.0f);
+        p->duration_s = lcg_uniform(&st, 0.05f, 0.25f);
+        float imp = small ? lcg_uniform(&st, 5.0f, 19.9f) : lcg_uniform(&st, 10.0f, 60.0f);
+        p->force_n = imp / p->duration_s;
+        if (i > 0) delay += lcg_uniform(&st, 0.05f, 1.5f);
+        p->delay_s = delay;
+    }
+    c.impulse_ns = c.pushes[0].force_n * c.pushes[0].duration_s;
+    return c;
+}
+
+rc_scn_case rc_scn_activation(rc_scn_motion motion, double clip_s, int32_t placement)
+{
+    rc_scn_case c;
+    memset(&c, 0, sizeof c);
+    snprintf(c.family, sizeof c.family, "activation");
+    c.motion = motion;
+    c.placement = placement;
+    c.onset_clip_s = clip_s;
+    c.activate = 1;
+    return c;
+}
+
 static float wrap_pi(float a)
 {
     while (a > 3.14159265f) a -= 6.2831853f;
@@ -85,42 +142,99 @@ static float quat_angle(const float a[4], const float b[4])
     return 2.0f * acosf(d > 1.0f ? 1.0f : d);
 }
 
-/* The clip a case plays, retargeted onto the case's character; NULL motion for stand. */
-static int32_t load_clip(const rc_scn_env* env, const rc_scn_case* sc, float height, rc_motion_id* out)
+/* A skeleton map file: one "slot = joint" per line ('#' starts a comment), where slot is a body
+ * name (pelvis, abdomen, ..., right_foot) or left_hand, right_hand, left_toe, right_toe, neck. */
+static int32_t apply_map_file(rc_motion_id m, const char* path)
 {
-    char path[1024];
-    if (sc->motion == RC_SCN_CLIP) snprintf(path, sizeof path, "%s", sc->clip);
-    else snprintf(path, sizeof path, "%s/mocap/cmu/%s", env->shared_dir, sc->motion == RC_SCN_WALK ? "35_01.bvh" : "35_17.bvh");
-    rc_motion_load_def ld = rc_default_motion_load_def();
-    ld.scale = 0.056444f;
-    ld.first_frame = 1; /* the T-pose reference frame */
-    int32_t r = rc_motion_load_bvh(path, &ld, out);
-    if (r != RC_OK) return r;
-    return rc_motion_set_target(*out, height, NULL);
+    FILE* f = fopen(path, "r");
+    if (!f) return RC_ERR_IO;
+    char line[512];
+    int32_t r = RC_OK;
+    while (r == RC_OK && fgets(line, sizeof line, f)) {
+        char* hash = strchr(line, '#');
+        if (hash) *hash = '\0';
+        char* eq = strchr(line, '=');
+        if (!eq) continue;
+        *eq = '\0';
+        char slot[64] = {0}, joint[256] = {0};
+        if (sscanf(line, " %63s", slot) != 1 || sscanf(eq + 1, " %255[^\r\n]", joint) != 1) continue;
+        for (size_t k = strlen(joint); k > 0 && (joint[k - 1] == ' ' || joint[k - 1] == '\t'); --k) joint[k - 1] = '\0';
+        int32_t id = -1;
+        static const struct { const char* name; int32_t slot; } extra[] = {
+            {"left_hand", RC_MOTION_SLOT_LEFT_HAND}, {"right_hand", RC_MOTION_SLOT_RIGHT_HAND},
+            {"left_toe", RC_MOTION_SLOT_LEFT_TOE},   {"right_toe", RC_MOTION_SLOT_RIGHT_TOE},
+            {"neck", RC_MOTION_SLOT_NECK}};
+        for (size_t k = 0; k < sizeof extra / sizeof extra[0]; ++k)
+            if (strcmp(slot, extra[k].name) == 0) id = extra[k].slot;
+        for (int32_t b = 0; b < RC_BODY_COUNT && id < 0; ++b)
+            if (strcmp(slot, rc_body_name(b)) == 0) id = b;
+        r = id < 0 ? RC_ERR_UNKNOWN_NAME : rc_motion_map_body(m, id, joint);
+    }
+    fclose(f);
+    return r;
 }
 
-/* Onset time in the clip for a gait phase: the first left heel strike inside the clip's own
- * cycle (away from its ends, where a clip that does not loop seamlessly jumps), the following
- * right heel strike, and mid-stance halfway between them. */
-static double onset_time(rc_motion_id clip, int32_t onset, double after)
+int32_t rc_scn_load_clip(const rc_scn_env* env, rc_scn_motion motion, const char* clip, const char* map, float height,
+                         rc_motion_id* out)
+{
+    char path[1024];
+    if (motion == RC_SCN_CLIP) snprintf(path, sizeof path, "%s", clip);
+    else snprintf(path, sizeof path, "%s/mocap/cmu/%s", env->shared_dir, motion == RC_SCN_WALK ? "35_01.bvh" : "35_17.bvh");
+    rc_motion_load_def ld = rc_default_motion_load_def();
+    ld.scale = 0.056444f;
+    ld.first_frame = 1; /* the T-pose reference frame of CMU/cgspeed files (one frame lost elsewhere) */
+    int32_t r = rc_motion_load_bvh(path, &ld, out);
+    if (r != RC_OK) return r;
+    if (map && map[0] && (r = apply_map_file(*out, map)) != RC_OK) {
+        rc_motion_destroy(*out);
+        return r;
+    }
+    if ((r = rc_motion_set_target(*out, height, NULL)) != RC_OK) rc_motion_destroy(*out);
+    return r;
+}
+
+/* The heel strikes of a clip, inside its own cycle (away from its ends, where a clip that does
+ * not loop seamlessly jumps). */
+static void heel_strikes(rc_motion_id clip, double after_start, double* lhs, double* rhs, double* lhs2, double* dur)
 {
     int32_t frames = 0;
     float ft = 0;
     rc_motion_get_frame_count(clip, &frames);
     rc_motion_get_frame_time(clip, &ft);
-    double dur = frames * (double)ft;
+    *dur = frames * (double)ft;
     int32_t prev[2] = {1, 1};
-    double lhs = -1, rhs = -1;
+    *lhs = *rhs = *lhs2 = -1;
     for (int32_t i = 0; i < frames; ++i) {
         int32_t c[2];
         rc_motion_get_contacts(clip, i, c);
         double t = i * (double)ft;
-        if (t >= 0.15 && t <= dur - 0.15) {
-            if (c[0] && !prev[0] && lhs < 0) lhs = t;
-            if (c[1] && !prev[1] && lhs >= 0 && rhs < 0) rhs = t;
+        if (t >= after_start && t <= *dur - 0.15) {
+            if (c[0] == RC_CONTACT_ON && prev[0] != RC_CONTACT_ON) {
+                if (*lhs < 0) *lhs = t;
+                else if (*rhs >= 0 && *lhs2 < 0) *lhs2 = t;
+            }
+            if (c[1] == RC_CONTACT_ON && prev[1] != RC_CONTACT_ON && *lhs >= 0 && *rhs < 0) *rhs = t;
         }
         prev[0] = c[0], prev[1] = c[1];
     }
+}
+
+int32_t rc_scn_gait_cycle(rc_motion_id clip, double* left_strike, double* cycle, double* duration)
+{
+    double lhs, rhs, lhs2, dur;
+    heel_strikes(clip, 0.15, &lhs, &rhs, &lhs2, &dur);
+    *duration = dur;
+    *left_strike = lhs >= 0 ? lhs : 0.0;
+    *cycle = (lhs >= 0 && lhs2 > lhs) ? lhs2 - lhs : dur;
+    return lhs >= 0;
+}
+
+/* Onset time in the clip for a gait phase: the first left heel strike inside the clip's own
+ * cycle, the following right heel strike, and mid-stance halfway between them. */
+static double onset_time(rc_motion_id clip, int32_t onset, double after)
+{
+    double lhs, rhs, lhs2, dur;
+    heel_strikes(clip, 0.15, &lhs, &rhs, &lhs2, &dur);
     if (lhs < 0) lhs = 0.3 * dur;
     if (rhs < 0) rhs = fmin(lhs + 0.3 * dur, dur - 0.15);
     double t = onset == RC_ONSET_LEFT_STRIKE ? lhs : onset == RC_ONSET_MID_STANCE ? 0.5 * (lhs + rhs) : rhs;
@@ -129,12 +243,20 @@ static double onset_time(rc_motion_id clip, int32_t onset, double after)
 }
 
 typedef struct foot_track {
-    int planted;          /* bearing weight while reacting */
+    int planted;          /* bearing weight (see rc_scn_run) */
     float at[3];          /* where it was when it started bearing weight */
     float lift_pos[3];
     int lifting;          /* a LIFT event was seen and the foot has not planted yet */
     int lifted_1cm;
 } foot_track;
+
+/* The angle of a foot body's up axis from vertical (rad). */
+static float foot_tilt(const rc_transform* t)
+{
+    const float* q = t->rotation;
+    float up_y = 1.0f - 2.0f * (q[0] * q[0] + q[2] * q[2]);
+    return acosf(up_y > 1.0f ? 1.0f : up_y < -1.0f ? -1.0f : up_y);
+}
 
 int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* out, rc_scn_frame_fn fn, void* user)
 {
@@ -142,6 +264,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     out->first_lift_s = -1.0f;
     out->return_err_deg = -1.0f;
     out->recover_time_s = -1.0f;
+    out->walk_on_ratio = -1.0f;
     const float dt = env->frame_dt > 0 ? env->frame_dt : 1.0f / 60.0f;
     float height = sc->height > 0 ? sc->height : 1.75f, mass = sc->mass > 0 ? sc->mass : 70.0f;
 
@@ -158,7 +281,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     if (sc->no_leg_clearance) cd.params.leg_clearance = 0.0f;
     rc_motion_id clip = {0, 0};
     if (sc->motion != RC_SCN_STAND) {
-        r = load_clip(env, sc, height, &clip);
+        r = rc_scn_load_clip(env, sc->motion, sc->clip, sc->map, height, &clip);
         if (r != RC_OK) {
             rc_world_destroy(w);
             return out->error = r;
@@ -184,27 +307,42 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     double onset = 0.5;
     double clip_offset = 0.0; /* clip time = world time + clip_offset */
     if (clip.index1) {
-        double t_on = onset_time(clip, sc->onset, 1.0);
-        onset = 1.0; /* a second of walking first */
+        double t_on;
+        if (sc->onset_clip_s >= 0.0) {
+            float d = 0.0f;
+            rc_motion_get_duration(clip, &d);
+            t_on = sc->onset_clip_s + (double)d; /* in the clip's second pass */
+        } else {
+            t_on = onset_time(clip, sc->onset, 1.0);
+        }
+        onset = 1.0; /* a second of the animation first */
         clip_offset = t_on - onset;
     }
     double last_end = onset;
+    out->max_push_ns = 0.0f;
     for (int i = 0; i < sc->push_count; ++i) {
         double e = onset + sc->pushes[i].delay_s + sc->pushes[i].duration_s;
         if (e > last_end) last_end = e;
+        float imp = sc->pushes[i].force_n * sc->pushes[i].duration_s;
+        if (imp > out->max_push_ns) out->max_push_ns = imp;
     }
     double t_end = last_end + (env->after_s > 0 ? env->after_s : 6.0);
 
     rc_pose target;
     rc_character_get_pose(c, &target);
     int pushed[RC_SCN_MAX_PUSHES] = {0};
+    int activated = 0;
     float heading_onset = 0;
     foot_track feet[2];
     memset(feet, 0, sizeof feet);
     double cpu = 0;
     int kinematic_again = 0;
     double kinematic_at = -1;
+    float walk_from[2][3] = {{0}}; /* output root and animation root at the hand-back */
     int reacted = 0;
+    /* the kinematic bodies of the last frames (the animation's own body speeds at an activation) */
+    rc_transform hist[3][RC_BODY_COUNT];
+    int hist_n = 0;
     int frames = (int)ceil(t_end / dt);
     for (int fr = 0; fr < frames; ++fr) {
         double t = fr * (double)dt;
@@ -237,7 +375,42 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         if (r != RC_OK) break;
         int32_t sub = 0;
         double t0 = wall_now();
-        int32_t sr = rc_world_step(w, dt, &sub);
+        int32_t sr = RC_OK;
+        if (sc->activate && !activated && t + 1e-9 >= onset) {
+            /* a bare activation: physics takes over with the animation's state; its first substep
+             * shows what velocities the bodies start with */
+            activated = 1;
+            rc_character_state st;
+            rc_character_get_state(c, &st);
+            heading_onset = st.heading;
+            rc_transform a[RC_BODY_COUNT], b[RC_BODY_COUNT];
+            int32_t n;
+            r = rc_character_activate(c, 0);
+            if (r != RC_OK) break;
+            rc_character_get_body_transforms(c, a, RC_BODY_COUNT, &n);
+            sr = rc_world_step(w, wd.substep, &sub);
+            out->substeps += sub;
+            rc_character_get_body_transforms(c, b, RC_BODY_COUNT, &n);
+            for (int i = 0; i < RC_BODY_COUNT; ++i) {
+                float v = 0.0f, va[3] = {0.0f, 0.0f, 0.0f};
+                for (int k = 0; k < 3; ++k) v += (b[i].position[k] - a[i].position[k]) * (b[i].position[k] - a[i].position[k]);
+                v = sqrtf(v) / wd.substep;
+                /* the animation's speed of this body over its last two frames: the larger, unless the
+                 * two differ by more than 3 m/s (a jump of the clip in one frame is not its speed) */
+                for (int h = 0; h + 1 < hist_n; ++h) {
+                    float dd = 0.0f;
+                    for (int k = 0; k < 3; ++k) {
+                        float x = hist[h + 1][i].position[k] - hist[h][i].position[k];
+                        dd += x * x;
+                    }
+                    va[h] = sqrtf(dd) / dt;
+                }
+                float anim = hist_n < 2 ? 0.0f : va[0];
+                if (hist_n == 3) anim = fabsf(va[1] - va[0]) > 3.0f ? fminf(va[0], va[1]) : fmaxf(va[0], va[1]);
+                if (v - anim > out->start_speed_excess) out->start_speed_excess = v - anim;
+            }
+        }
+        if (sr == RC_OK) sr = rc_world_step(w, dt, &sub);
         cpu += wall_now() - t0;
         out->substeps += sub;
         if (sr != RC_OK && sr != RC_ERR_SIMULATION) {
@@ -249,6 +422,10 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         rc_transform tr[RC_BODY_COUNT];
         int32_t n;
         rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
+        if (!activated && !reacted) {
+            if (hist_n == 3) memmove(hist[0], hist[1], 2 * sizeof hist[0]), hist_n = 2;
+            memcpy(hist[hist_n++], tr, sizeof tr);
+        }
         double now = (fr + 1) * (double)dt;
 
         rc_event ev[64];
@@ -281,6 +458,10 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             if (ev[i].type == RC_EVENT_KINEMATIC && reacted && !kinematic_again) {
                 kinematic_again = 1;
                 kinematic_at = now;
+                rc_pose o;
+                rc_character_get_pose(c, &o);
+                memcpy(walk_from[0], o.root_position, sizeof walk_from[0]);
+                memcpy(walk_from[1], target.root_position, sizeof walk_from[1]);
             }
         }
         /* leg contact counts while the controller is in charge (REACTING, BLENDING): under
@@ -292,17 +473,24 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         if (st.phase == RC_PHASE_FALLEN) out->fell = 1;
         if (now > onset && st.tilt / DEG > out->max_tilt_deg) out->max_tilt_deg = st.tilt / DEG;
 
-        /* first lift: the stepping foot above 1 cm after its LIFT event */
         for (int leg = 0; leg < 2; ++leg) {
             int32_t b = leg == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT;
             float hgt = tr[b].position[1] - heel_half;
             foot_track* ft = &feet[leg];
+            /* first lift: the stepping foot above 1 cm after its LIFT event */
             if (ft->lifting && !ft->lifted_1cm && hgt > 0.01f) {
                 ft->lifted_1cm = 1;
                 if (out->first_lift_s < 0) out->first_lift_s = (float)(now - onset);
             }
-            /* foot slide: a foot on the ground, not stepping, while the body is simulated */
-            int bearing = st.foot_contact[leg] && st.phase == RC_PHASE_REACTING && !(st.stepping_leg == leg);
+            /* foot slide, over the whole episode: while REACTING, a foot on the ground that is not
+             * stepping; while BLENDING back, a flat foot on the ground that the animation has
+             * planted (its heel-to-toe roll is not a slide). A foot that bears weight through the
+             * hand-back keeps its anchor: it must not move from the reaction into the blend. */
+            int bearing = 0;
+            if (st.phase == RC_PHASE_REACTING) bearing = st.foot_contact[leg] && st.stepping_leg != leg;
+            else if (st.phase == RC_PHASE_BLENDING) /* kinematic bodies: on the ground, or within 5 mm of it */
+                bearing = (st.foot_contact[leg] || hgt < 0.005f) && target.foot_contact[leg] != RC_CONTACT_OFF &&
+                          foot_tilt(&tr[b]) < 10.0f * DEG;
             if (bearing && !ft->planted) {
                 ft->planted = 1;
                 memcpy(ft->at, tr[b].position, sizeof ft->at);
@@ -311,6 +499,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             } else {
                 float dx = tr[b].position[0] - ft->at[0], dz = tr[b].position[2] - ft->at[2];
                 float s = sqrtf(dx * dx + dz * dz);
+                float* m = st.phase == RC_PHASE_REACTING ? &out->foot_slide_react_m : &out->foot_slide_blend_m;
+                if (s > *m) *m = s;
                 if (s > out->foot_slide_m) out->foot_slide_m = s;
             }
         }
@@ -327,6 +517,15 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             float sum = 0;
             for (int j = 0; j < RC_JOINT_COUNT; ++j) sum += quat_angle(o.joint_rotations[j], target.joint_rotations[j]);
             out->return_err_deg = sum / RC_JOINT_COUNT / DEG;
+            /* and a clip walks on at its own speed: the output root against the animation's */
+            if (clip.index1) {
+                float dout = 0.0f, danim = 0.0f;
+                for (int k = 0; k < 3; k += 2) {
+                    dout += (o.root_position[k] - walk_from[0][k]) * (o.root_position[k] - walk_from[0][k]);
+                    danim += (target.root_position[k] - walk_from[1][k]) * (target.root_position[k] - walk_from[1][k]);
+                }
+                out->walk_on_ratio = danim > 1e-6f ? sqrtf(dout / danim) : -1.0f;
+            }
         }
         if (kinematic_again && !out->recovered && !out->fell) {
             /* speed relative to the kinematic motion (a walk recovers into walking): under
@@ -347,6 +546,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         out->yaw_deg = wrap_pi(st.heading - heading_onset) / DEG;
     }
     if (out->fell) out->recovered = 0;
+    out->small_push_fall = out->fell && out->max_push_ns < 20.0f;
     float sum = 0;
     for (int i = 0; i < out->step_length_count; ++i) {
         sum += out->step_lengths_m[i];
@@ -360,23 +560,38 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     return r;
 }
 
-void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r)
+void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, int32_t timings)
 {
-    fprintf(f, "{\"name\": \"%s\", \"motion\": \"%s\", \"part\": \"%s\", \"dir_deg\": %.0f, \"impulse_ns\": %.1f, ",
-            sc->name, rc_scn_motion_name(sc->motion), sc->pushes[0].part, (double)sc->pushes[0].dir_deg,
-            (double)sc->impulse_ns);
-    fprintf(f, "\"onset\": \"%s\", \"placement\": \"%s\", ", rc_scn_onset_name(sc->onset),
-            sc->placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper");
-    fprintf(f, "\"recovered\": %s, \"fell\": %s, \"steps\": %d, \"first_lift_s\": %s", r->recovered ? "true" : "false",
-            r->fell ? "true" : "false", (int)r->steps, "");
+    fprintf(f, "{\"name\": \"%s\", \"family\": \"%s\", \"motion\": \"%s\", \"part\": \"%s\", \"dir_deg\": %.0f, \"impulse_ns\": %.1f, ",
+            sc->name, sc->family[0] ? sc->family : "matrix", rc_scn_motion_name(sc->motion), sc->push_count ? sc->pushes[0].part : "",
+            sc->push_count ? (double)sc->pushes[0].dir_deg : 0.0, (double)sc->impulse_ns);
+    fprintf(f, "\"onset\": \"%s\", ", rc_scn_onset_name(sc->onset));
+    if (sc->onset_clip_s >= 0.0) fprintf(f, "\"onset_clip_s\": %.4f, ", sc->onset_clip_s);
+    if (sc->family[0] && strncmp(sc->family, "random", 6) == 0) {
+        fprintf(f, "\"seed\": %u, \"pushes\": [", (unsigned)sc->seed);
+        for (int i = 0; i < sc->push_count; ++i)
+            fprintf(f, "%s[\"%s\", %.0f, %.1f, %.3f, %.3f]", i ? ", " : "", sc->pushes[i].part, (double)sc->pushes[i].dir_deg,
+                    (double)(sc->pushes[i].force_n * sc->pushes[i].duration_s), (double)sc->pushes[i].duration_s,
+                    (double)sc->pushes[i].delay_s);
+        fprintf(f, "], ");
+    }
+    if (sc->clip[0]) fprintf(f, "\"clip\": \"%s\", ", sc->clip);
+    fprintf(f, "\"placement\": \"%s\", ", sc->placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper");
+    fprintf(f, "\"recovered\": %s, \"fell\": %s, \"steps\": %d, \"first_lift_s\": ", r->recovered ? "true" : "false",
+            r->fell ? "true" : "false", (int)r->steps);
     if (r->first_lift_s >= 0) fprintf(f, "%.3f", (double)r->first_lift_s);
     else fprintf(f, "null");
     fprintf(f, ", \"step_lengths_m\": [");
     for (int i = 0; i < r->step_length_count; ++i) fprintf(f, "%s%.3f", i ? ", " : "", (double)r->step_lengths_m[i]);
     fprintf(f, "], \"max_tilt_deg\": %.1f, \"yaw_deg\": %.1f, \"leg_cross\": %d, \"crossed_plants\": %d, "
-               "\"leg_contact_frames\": %d, \"foot_slide_m\": %.4f, ",
+               "\"leg_contact_frames\": %d, \"foot_slide_m\": %.4f, \"foot_slide_react_m\": %.4f, \"foot_slide_blend_m\": %.4f, ",
             (double)r->max_tilt_deg, (double)r->yaw_deg, (int)r->leg_cross, (int)r->crossed_plants,
-            (int)r->leg_contact_frames, (double)r->foot_slide_m);
+            (int)r->leg_contact_frames, (double)r->foot_slide_m, (double)r->foot_slide_react_m, (double)r->foot_slide_blend_m);
+    fprintf(f, "\"max_push_ns\": %.1f, \"small_push_fall\": %s, ", (double)r->max_push_ns, r->small_push_fall ? "true" : "false");
+    if (sc->activate) fprintf(f, "\"start_speed_excess\": %.3f, ", (double)r->start_speed_excess);
+    fprintf(f, "\"walk_on_ratio\": ");
+    if (r->walk_on_ratio >= 0) fprintf(f, "%.3f, ", (double)r->walk_on_ratio);
+    else fprintf(f, "null, ");
     static const char* names[4] = {"head_upright", "foot_guide", "foot_pin", "root_yaw_torque"};
     fprintf(f, "\"assist\": {");
     for (int k = 0; k < 4; ++k) {
@@ -392,5 +607,6 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r)
     fprintf(f, ", \"recover_time_s\": ");
     if (r->recover_time_s >= 0) fprintf(f, "%.2f", (double)r->recover_time_s);
     else fprintf(f, "null");
-    fprintf(f, ", \"cpu_us_per_step\": %.2f, \"error\": %d}", (double)r->cpu_us_per_step, (int)r->error);
+    if (timings) fprintf(f, ", \"cpu_us_per_step\": %.2f", (double)r->cpu_us_per_step);
+    fprintf(f, ", \"error\": %d}", (int)r->error);
 }

@@ -9,16 +9,16 @@
 #include "react_c.h"
 
 #define RC_SCN_MAX_STEPS 64
-#define RC_SCN_MAX_PUSHES 4
+#define RC_SCN_MAX_PUSHES 8
 
 /* RC_SCN_CLIP: any BVH (rc_scn_case.clip), loaded like the CMU clips (scale 0.056444, frame 0
- * skipped as the reference frame). */
+ * skipped as the reference frame), with an optional skeleton map file (rc_scn_case.map). */
 typedef enum { RC_SCN_STAND = 0, RC_SCN_WALK = 1, RC_SCN_RUN = 2, RC_SCN_CLIP = 3 } rc_scn_motion;
 typedef enum { RC_ONSET_NONE = 0, RC_ONSET_LEFT_STRIKE = 1, RC_ONSET_MID_STANCE = 2, RC_ONSET_RIGHT_STRIKE = 3 } rc_scn_onset;
 
-/* One push: a body part, a direction in the heading frame at its onset (deg about +Y: 0 =
- * forward, 90 = toward the character's left), a force magnitude and duration, a delay after the
- * case's onset. */
+/* One push: a body part (any rc_body_from_name name), a direction in the heading frame at its
+ * onset (deg about +Y: 0 = forward, 90 = toward the character's left), a force magnitude and
+ * duration, a delay after the case's onset. */
 typedef struct rc_scn_push {
     char part[24];
     float dir_deg;
@@ -29,8 +29,11 @@ typedef struct rc_scn_push {
 
 typedef struct rc_scn_case {
     char name[48];          /* "" for a matrix case; "successive", "sustained" */
+    char family[24];        /* "" (the core matrix), "sweep", "random", "random_small", "activation" */
     rc_scn_motion motion;
-    int32_t onset;          /* rc_scn_onset */
+    int32_t onset;          /* rc_scn_onset: the core matrix's gait phases */
+    double onset_clip_s;    /* >= 0: the clip time at the onset instead (in the clip's second pass) */
+    int32_t activate;       /* 1: no push, rc_character_activate(.., 0) at the onset */
     int32_t placement;      /* RC_PLACEMENT_* */
     rc_scn_push pushes[RC_SCN_MAX_PUSHES];
     int32_t push_count;
@@ -38,6 +41,8 @@ typedef struct rc_scn_case {
     float height, mass;     /* the character: 0 = defaults (1.75 m, 70 kg) */
     int32_t no_leg_clearance; /* 1: params.leg_clearance = 0 (to compare with the correction off) */
     char clip[256];         /* RC_SCN_CLIP: the BVH file's path */
+    char map[256];          /* RC_SCN_CLIP: a skeleton map file ("" = the detected convention) */
+    uint32_t seed;          /* random sequences: the seed the case was drawn with */
 } rc_scn_case;
 
 typedef struct rc_scn_result {
@@ -50,12 +55,20 @@ typedef struct rc_scn_result {
     int32_t leg_cross;       /* crossed_plants + leg_contact_frames */
     int32_t crossed_plants;  /* steps planted with the swing foot on the stance foot's side */
     int32_t leg_contact_frames; /* frames with a left-leg body touching a right-leg body */
-    float foot_slide_m;
+    float foot_slide_m;      /* whole episode: the largest of the two below */
+    float foot_slide_react_m; /* while REACTING: a planted foot (not the stepping one) on the ground */
+    float foot_slide_blend_m; /* while BLENDING: a flat foot on the ground the animation has planted */
     float assist_peak[4];    /* head N, foot N, pin N, yaw N*m */
     float assist_impulse[4]; /* N*s, N*s, N*s, N*m*s */
     float body_weight_n;
     float return_err_deg;    /* -1 if it never returned */
     float recover_time_s;    /* from the force's end to KINEMATIC; -1 if never */
+    float max_push_ns;       /* the largest push of the case (N*s) */
+    int32_t small_push_fall; /* fell although every push was under 20 N*s (or there was none) */
+    float start_speed_excess; /* activation: the largest body speed after the first substep of physics
+                                 minus that body's speed in the animation (m/s); 0 otherwise */
+    float walk_on_ratio;     /* clips: the output root's horizontal speed over 1 s after the hand-back
+                                over the animation's; -1 if not measured */
     float cpu_us_per_step;
     int32_t substeps;
     int32_t error;           /* RC_OK, or the first failing call's code */
@@ -74,16 +87,33 @@ typedef struct rc_scn_env {
 
 const char* rc_scn_motion_name(rc_scn_motion m);
 const char* rc_scn_onset_name(int32_t onset);
-/* Body and local point for a part name: pelvis, belly, chest, head, right/left_shoulder. */
+/* Body and local point for a part name: any body name or alias of rc_body_from_name; the
+ * shoulders (upper arms) are hit at their top. */
 int32_t rc_scn_part_body(const char* part, int32_t* body, int32_t* at_top);
 /* A single push of impulse_ns over 0.1 s (the matrix cases). */
 rc_scn_case rc_scn_make(rc_scn_motion motion, const char* part, float dir_deg, float impulse_ns, int32_t onset,
                         int32_t placement);
 rc_scn_case rc_scn_successive(int32_t placement);
 rc_scn_case rc_scn_sustained(int32_t placement);
+/* A random push sequence (what a game does), drawn from seed: 1-6 pushes at random parts (limbs
+ * included), directions, durations (0.05-0.25 s) and impulses (small: 5-20 N*s, else 10-60),
+ * 0.05-1.5 s apart; for a clip, the onset is a random time of the cycle (clip_duration s). */
+rc_scn_case rc_scn_random(rc_scn_motion motion, uint32_t seed, int32_t small, int32_t placement, double clip_duration);
+/* A bare activation (no force) at clip time clip_s. */
+rc_scn_case rc_scn_activation(rc_scn_motion motion, double clip_s, int32_t placement);
+
+/* The clip of a motion, loaded as the cases load it (Nullable: map, a skeleton map file). */
+int32_t rc_scn_load_clip(const rc_scn_env* env, rc_scn_motion motion, const char* clip, const char* map, float height,
+                         rc_motion_id* out);
+/* A gait cycle of a loaded clip: the first left heel strike inside the clip, the cycle's length
+ * (to the next left heel strike, or the clip's duration if there is none), the wrap time (the
+ * clip's duration) and the duration. Returns 0 if the clip has no contacts to go by. */
+int32_t rc_scn_gait_cycle(rc_motion_id clip, double* left_strike, double* cycle, double* duration);
+
 /* Runs one case; returns RC_OK or an error code (result->error too). */
 int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* out, rc_scn_frame_fn fn, void* user);
-/* Writes one case's JSON object (no trailing comma). */
-void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r);
+/* Writes one case's JSON object (no trailing comma). Wall-time measures are written only when
+ * timings is 1 (so that a re-run that changes no verdict writes the same report). */
+void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, int32_t timings);
 
 #endif

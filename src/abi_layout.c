@@ -12,7 +12,7 @@ _Static_assert(sizeof(rc_pose) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT + 2), "rc_pose
 _Static_assert(offsetof(rc_pose, foot_contact) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT), "rc_pose.foot_contact");
 _Static_assert(sizeof(rc_world_def) == 4 * 17, "rc_world_def");
 _Static_assert(sizeof(rc_proportions) == 4 * 16, "rc_proportions");
-_Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 24), "rc_params");
+_Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 26), "rc_params");
 _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2), "rc_character_def.params");
 _Static_assert(sizeof(rc_character_def) == offsetof(rc_character_def, params) + sizeof(rc_params), "rc_character_def");
 _Static_assert(sizeof(rc_assist) == 4 * 14, "rc_assist");
@@ -45,6 +45,7 @@ static const field k_fields[] = {
     F(rc_params, foot_force_max), F(rc_params, head_force_gain), F(rc_params, head_force_max),
     F(rc_params, pin_force_max), F(rc_params, balanced_speed), F(rc_params, blend_time), F(rc_params, max_steps),
     F(rc_params, placement), F(rc_params, capture_margin), F(rc_params, handback_speed), F(rc_params, step_delay), F(rc_params, leg_clearance),
+    F(rc_params, ground_feet), F(rc_params, foot_locks),
     F(rc_character_def, struct_size), F(rc_character_def, height), F(rc_character_def, mass),
     F(rc_character_def, proportions), F(rc_character_def, position), F(rc_character_def, heading),
     F(rc_character_def, foot_friction), F(rc_character_def, body_friction), F(rc_character_def, self_collision),

@@ -92,6 +92,7 @@ static rc_world* get_world(rc_world_id id, const char* fn)
 }
 
 rc_world* rc_world_lookup(rc_world_id id) { return rc_slot_get(&g_worlds, id.index1, id.generation); }
+rc_character* rc_character_lookup(rc_character_id id) { return rc_slot_get(&g_characters, id.index1, id.generation); }
 
 static rc_character* get_character(rc_character_id id, const char* fn)
 {
@@ -240,6 +241,8 @@ RC_API rc_params rc_default_params(void)
     p.handback_speed = 0.08f;
     p.step_delay = 0.1f;
     p.leg_clearance = 0.02f;
+    p.ground_feet = 1;
+    p.foot_locks = 1;
     return p;
 }
 
@@ -307,6 +310,10 @@ static int32_t check_params(const char* fn, const rc_params* p)
     TRY(check_range(fn, "params.leg_clearance", p->leg_clearance, 0.0f, 0.2f));
     if (p->max_steps < 0 || p->max_steps > 1000)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.max_steps = %d is not in [0, 1000]", fn, (int)p->max_steps);
+    if (p->ground_feet != 0 && p->ground_feet != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.ground_feet = %d is not 0 or 1", fn, (int)p->ground_feet);
+    if (p->foot_locks != 0 && p->foot_locks != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.foot_locks = %d is not 0 or 1", fn, (int)p->foot_locks);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.placement = %d is not an RC_PLACEMENT_* value", fn,
                        (int)p->placement);
@@ -655,23 +662,11 @@ RC_API int32_t rc_characters_set_target_poses(const rc_character_id* characters,
     return rc_ok();
 }
 
-static void output_pose(const rc_character* c, rc_pose* out)
-{
-    if (c->phase == RC_PHASE_KINEMATIC) {
-        *out = c->aligned;
-    } else if (c->phase == RC_PHASE_BLENDING) {
-        float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
-        rc_stepping_blend_pose(c, w, out);
-    } else {
-        rc_character_bodies_to_pose(c, out);
-    }
-}
-
 RC_API int32_t rc_character_get_pose(rc_character_id character, rc_pose* out_pose)
 {
     REQUIRE_PTR(out_pose);
     CHARACTER_OR_FAIL(c, character);
-    output_pose(c, out_pose);
+    rc_controller_output_pose(c, out_pose);
     return rc_ok();
 }
 
@@ -704,7 +699,9 @@ RC_API int32_t rc_character_get_body_transforms(rc_character_id character, rc_tr
     CHARACTER_OR_FAIL(c, character);
     if (q == 1) return rc_ok();
     if (c->phase == RC_PHASE_KINEMATIC) {
-        rc_character_pose_to_bodies(c, &c->aligned, out_transforms);
+        rc_pose p;
+        rc_controller_output_pose(c, &p);
+        rc_character_pose_to_bodies(c, &p, out_transforms);
     } else {
         rc_character_read_bodies(c, out_transforms);
     }

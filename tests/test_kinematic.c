@@ -6,6 +6,12 @@ static void test_pass_through_exact(void)
 {
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_id c = scene_character(w, 0, 0, 0);
+    /* with the ground correction off (it stands planted feet on the ground, which these random
+     * poses do not have) */
+    rc_params prm;
+    CHECK_OK(rc_character_get_params(c, &prm));
+    prm.ground_feet = 0;
+    CHECK_OK(rc_character_set_params(c, &prm));
     rc_pose target;
     CHECK_OK(rc_character_get_pose(c, &target));
     /* arbitrary 3-DOF rotations, including ones the joints cannot represent */

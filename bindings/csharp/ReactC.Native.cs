@@ -242,6 +242,8 @@ namespace ReactC
         public float handback_speed;
         public float step_delay;
         public float leg_clearance;
+        public int ground_feet;
+        public int foot_locks;
     }
 
     [StructLayout(LayoutKind.Sequential)]

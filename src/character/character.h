@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include "character/humanoid.h"
+#include "reaction/foot_lock.h"
 #include "reaction/stepping.h"
 #include "react_c.h"
 
@@ -51,7 +52,8 @@ struct rc_character {
     rc_transform prev_bodies[RC_BODY_COUNT]; /* kinematic bodies at the start of this step */
     int32_t target_changed;
     float kin_lin[RC_BODY_COUNT][3], kin_ang[RC_BODY_COUNT][3]; /* the animation's velocities */
-    float kin_root_implied[3];       /* the root velocity the last target change implied */
+    float kin_implied_lin[RC_BODY_COUNT][3], kin_implied_ang[RC_BODY_COUNT][3]; /* what the last target
+                                        change implied, jump or not (the next one is judged against it) */
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
     float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */
@@ -74,6 +76,9 @@ struct rc_character {
     float align_yaw;                 /* the kinematic motion re-aligned after a recovery */
     float align_pos[3];
     rc_pose aligned;                 /* the target with the alignment applied */
+    float ground_offset;             /* KINEMATIC/BLENDING: the vertical shift that stands the animation's
+                                        planted feet on the ground (m) */
+    rc_foot_locks locks;             /* planted feet held through the hand-back and after it */
     float kin_com_vel[3];            /* the kinematic motion's COM velocity */
     rc_transform kin_reference[RC_BODY_COUNT]; /* the kinematic bodies last step (for it) */
     int32_t kin_reference_valid;

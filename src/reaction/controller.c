@@ -5,9 +5,20 @@
 
 #include "core/error.h"
 #include "math/pose_math.h"
+#include "reaction/foot_lock.h"
 #include "reaction/leg_clearance.h"
 #include "reaction/stepping.h"
 #include "world/world.h"
+
+/* A body whose animated velocity changes faster than this from one target to the next has jumped
+ * (a clip's loop seam, a teleport): the velocity it had before is kept (m/s^2, rad/s^2). */
+#define RC_KIN_JUMP_ACCEL 300.0f
+#define RC_KIN_JUMP_ANG_ACCEL 1800.0f
+/* The ground correction of the animation (ground_offset) moves at most this fast (m/s), ignores
+ * errors below RC_GROUND_DEADBAND (m) and reaches RC_GROUND_REACH of the height at most. */
+#define RC_GROUND_RATE 0.5f
+#define RC_GROUND_DEADBAND 0.005f
+#define RC_GROUND_REACH 0.1f
 
 /* A kinematic character starts to react when a dynamic body pushes into it this deep (m). */
 #define RC_KINEMATIC_PUSH_DEPTH 0.002f
@@ -48,18 +59,93 @@ static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUN
     for (int k = 0; k < 3; ++k) out[k] /= m;
 }
 
-/* The bodies a kinematic (or blending) character follows this step. */
+/* The lowest point of a foot's box at a transform, above the ground (m). */
+static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
+{
+    const float* e = c->desc.bodies[foot].half_extents;
+    float lowest = 1e9f;
+    for (int i = 0; i < 8; ++i) {
+        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
+        rc_qrot(t[foot].rotation, v, v);
+        lowest = fminf(lowest, t[foot].position[1] + v[1]);
+    }
+    return lowest - rc_world_ground_y(c->world);
+}
+
+/* The shift that stands the aligned animation's planted feet on the ground (the lower one on it),
+ * or `keep` when no foot is planted (a run's flight keeps the shift it had). An animation whose
+ * planted feet float or sink a little (a retargeted clip, a hand-made pose) would otherwise start
+ * the physics with a drop or a pop. A foot counts as planted by its contact flag, or, unknown,
+ * when it is near the ground. */
+static float ground_shift(const rc_character* c, float keep)
+{
+    if (!c->world->def.ground_enabled || !c->params.ground_feet) return 0.0f;
+    static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+    const float reach = RC_GROUND_REACH * c->def.height;
+    rc_transform t[RC_BODY_COUNT];
+    rc_character_pose_to_bodies(c, &c->aligned, t);
+    float lowest = 1e9f;
+    for (int leg = 0; leg < 2; ++leg) {
+        float hgt = sole_height(c, t, feet[leg]);
+        int32_t flag = c->aligned.foot_contact[leg];
+        if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
+    }
+    if (lowest > 1e8f) return keep;
+    if (lowest > reach || lowest < -reach || fabsf(lowest) < RC_GROUND_DEADBAND) return 0.0f;
+    return -lowest;
+}
+
+static void update_ground_offset(rc_character* c, float dt, int snap)
+{
+    float want = ground_shift(c, c->ground_offset);
+    if (snap) c->ground_offset = want;
+    else c->ground_offset += glm_clamp(want - c->ground_offset, -RC_GROUND_RATE * dt, RC_GROUND_RATE * dt);
+}
+
+/* The animation the character follows when it is not simulated: aligned and set on the ground. */
+static void target_pose(const rc_character* c, rc_pose* out)
+{
+    *out = c->aligned;
+    out->root_position[1] += c->ground_offset;
+}
+
+static float blend_weight(const rc_character* c)
+{
+    return c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
+}
+
+void rc_controller_output_pose(const rc_character* c, rc_pose* out)
+{
+    switch (c->phase) {
+    case RC_PHASE_KINEMATIC: {
+        target_pose(c, out);
+        if (rc_foot_locks_any(c)) {
+            rc_pose anim = *out;
+            rc_foot_locks_apply(c, &anim, out, 1.0f);
+        }
+        break;
+    }
+    case RC_PHASE_BLENDING: {
+        rc_pose to;
+        target_pose(c, &to);
+        float w = blend_weight(c);
+        rc_stepping_blend_pose(c, &to, w, out);
+        int32_t locked = rc_foot_locks_apply(c, &to, out, w);
+        /* the legs kept apart, a locked leg staying where it stands */
+        if (blend_leg_gap(c) > 0.0f && locked != 3)
+            rc_legs_clear_pose((rc_character*)c, out, blend_leg_gap(c), locked == 1 ? RC_RIGHT : locked == 2 ? RC_LEFT : -1);
+        break;
+    }
+    default: rc_character_bodies_to_pose(c, out); break;
+    }
+}
+
+/* The bodies a kinematic (or blending) character follows this step: the output pose's. */
 static void kinematic_goal(rc_character* c, rc_transform out[RC_BODY_COUNT])
 {
-    if (c->phase == RC_PHASE_BLENDING) {
-        rc_pose p;
-        float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
-        rc_stepping_blend_pose(c, w, &p);
-        if (blend_leg_gap(c) > 0.0f) rc_legs_clear_pose(c, &p, blend_leg_gap(c), -1);
-        rc_character_pose_to_bodies(c, &p, out);
-    } else {
-        rc_character_pose_to_bodies(c, &c->aligned, out);
-    }
+    rc_pose p;
+    rc_controller_output_pose(c, &p);
+    rc_character_pose_to_bodies(c, &p, out);
 }
 
 void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
@@ -69,7 +155,9 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     if (c->target_changed) {
         float a[3], b[3];
         rc_transform nb[RC_BODY_COUNT];
-        rc_character_pose_to_bodies(c, &c->aligned, nb);
+        rc_pose tp;
+        target_pose(c, &tp);
+        rc_character_pose_to_bodies(c, &tp, nb);
         mass_centre(c, c->kin_reference, a);
         mass_centre(c, nb, b);
         for (int k = 0; k < 3; ++k) c->kin_com_vel[k] = c->kin_reference_valid ? (b[k] - a[k]) / dt : 0.0f;
@@ -89,28 +177,43 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         return;
     }
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+    /* the animation's ground correction and the foot locks move on once per frame */
+    update_ground_offset(c, dt, 0);
+    if (rc_foot_locks_any(c)) {
+        rc_pose anim, now;
+        rc_controller_output_pose(c, &now);
+        target_pose(c, &anim);
+        rc_foot_locks_update(c, &anim, &now, 0.0f, dt);
+        c->target_changed = 1;
+    }
     if (c->target_changed) kinematic_goal(c, c->target_bodies);
     c->target_changed = 0;
-    /* A jump of the animation (a clip that does not loop seamlessly, a teleport) would read as a
-     * huge velocity that the bodies take into physics: when the root's implied velocity changes
-     * by more than 15 g could in one frame, from the frame before, the velocities of the frame
-     * before are kept (a steady new velocity is taken a frame later). */
-    float root_v[3], dv = 0.0f;
-    for (int k = 0; k < 3; ++k) {
-        root_v[k] = (c->target_bodies[0].position[k] - c->prev_bodies[0].position[k]) / dt;
-        dv += (root_v[k] - c->kin_root_implied[k]) * (root_v[k] - c->kin_root_implied[k]);
-    }
-    memcpy(c->kin_root_implied, root_v, sizeof root_v);
-    if (sqrtf(dv) > 150.0f * dt) {
-        rc_log(RC_LOG_DEBUG, "character %d: the animation jumped (%.2f m/s in one frame); velocities kept",
-               (int)c->index1, (double)sqrtf(dv));
-        return;
-    }
+    /* The bodies take the velocities this motion implies. A body whose implied velocity changes by
+     * more than RC_KIN_JUMP_ACCEL allows in one frame has jumped (a clip that does not loop
+     * seamlessly, a teleport, a foot snapped by a lock): it keeps the velocity of the frame
+     * before, which would otherwise launch it when the physics takes over; a steady new velocity
+     * is taken a frame later. */
+    int jumps = 0;
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
-        for (int k = 0; k < 3; ++k)
-            c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
-        angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, c->kin_ang[i]);
+        float v[3], w[3], dv = 0.0f, dw = 0.0f;
+        for (int k = 0; k < 3; ++k) v[k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
+        angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, w);
+        for (int k = 0; k < 3; ++k) {
+            dv += (v[k] - c->kin_implied_lin[i][k]) * (v[k] - c->kin_implied_lin[i][k]);
+            dw += (w[k] - c->kin_implied_ang[i][k]) * (w[k] - c->kin_implied_ang[i][k]);
+        }
+        memcpy(c->kin_implied_lin[i], v, sizeof v);
+        memcpy(c->kin_implied_ang[i], w, sizeof w);
+        if (sqrtf(dv) > RC_KIN_JUMP_ACCEL * dt || sqrtf(dw) > RC_KIN_JUMP_ANG_ACCEL * dt) {
+            jumps++;
+            continue;
+        }
+        memcpy(c->kin_lin[i], v, sizeof v);
+        memcpy(c->kin_ang[i], w, sizeof w);
     }
+    if (jumps)
+        rc_log(RC_LOG_DEBUG, "character %d: %d bodies of the animation jumped this frame; their velocities kept", (int)c->index1,
+               jumps);
 }
 
 void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
@@ -120,6 +223,10 @@ void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
         /* the blend moves on by one substep, independent of how the engine splits its frames */
         memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
         c->blend_elapsed += h;
+        rc_pose anim, now;
+        target_pose(c, &anim);
+        rc_controller_output_pose(c, &now);
+        rc_foot_locks_update(c, &anim, &now, fmaxf(0.0f, c->params.blend_time - c->blend_elapsed), h);
         kinematic_goal(c, c->target_bodies);
         for (int i = 0; i < RC_BODY_COUNT; ++i) {
             for (int k = 0; k < 3; ++k) c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / h;
@@ -206,10 +313,25 @@ static void fall(rc_character* c)
     rc_character_push_event(c, RC_EVENT_FELL, 0, c->state.com);
 }
 
+/* The animation's own legs (with the locks) are apart: the blend may end. */
+static int kinematic_legs_apart(rc_character* c)
+{
+    rc_pose anim, p;
+    target_pose(c, &anim);
+    p = anim;
+    rc_foot_locks_apply(c, &anim, &p, 1.0f);
+    return rc_legs_overlap(c, &p, blend_leg_gap(c)) <= 0.0f;
+}
+
 static void start_blending(rc_character* c)
 {
     c->blend_start = 0;
     rc_character_update_aligned(c);
+    if (c->params.foot_locks) { /* planted feet stay where they stand */
+        rc_pose anim;
+        target_pose(c, &anim);
+        rc_foot_locks_take(c, &anim, c->params.blend_time);
+    }
     rc_character_read_bodies(c, c->target_bodies); /* the blend starts where the bodies are */
     rc_character_set_dynamic(c, 0);
     rc_character_release_drives(c);
@@ -244,15 +366,14 @@ void rc_controller_post_substep(rc_character* c, float h)
         /* the blend ends once the animation's own legs are apart (the blended pose keeps them
          * apart until then), or at the latest a second later */
         if (c->blend_elapsed >= c->params.blend_time &&
-            (c->blend_elapsed >= c->params.blend_time + 1.0f || blend_leg_gap(c) <= 0.0f ||
-             rc_legs_overlap(c, &c->aligned, blend_leg_gap(c)) <= 0.0f)) {
+            (c->blend_elapsed >= c->params.blend_time + 1.0f || blend_leg_gap(c) <= 0.0f || kinematic_legs_apart(c))) {
             /* the rest of this frame's substeps hold the animation's pose, wherever in the frame
              * the blend ended (so replays do not depend on how the engine splits its frames) */
-            rc_character_pose_to_bodies(c, &c->aligned, c->target_bodies);
+            set_phase(c, RC_PHASE_KINEMATIC);
+            kinematic_goal(c, c->target_bodies);
             memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
             memset(c->kin_lin, 0, sizeof c->kin_lin);
             memset(c->kin_ang, 0, sizeof c->kin_ang);
-            set_phase(c, RC_PHASE_KINEMATIC);
             float at[3] = {c->align_pos[0], c->align_yaw, c->align_pos[2]};
             rc_character_push_event(c, RC_EVENT_KINEMATIC, 0, at);
         }
@@ -265,39 +386,6 @@ void rc_controller_end_step(rc_character* c)
 {
     /* A kinematic (or blending) character ends the step exactly on its goal. */
     if (!c->dynamic) rc_character_place(c, c->target_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
-}
-
-/* The lowest point of a foot's box at a transform, above the ground (m). */
-static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
-{
-    const float* e = c->desc.bodies[foot].half_extents;
-    float lowest = 1e9f;
-    for (int i = 0; i < 8; ++i) {
-        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
-        rc_qrot(t[foot].rotation, v, v);
-        lowest = fminf(lowest, t[foot].position[1] + v[1]);
-    }
-    return lowest - c->world->def.ground_height;
-}
-
-/* Beyond the paper: an animation whose planted feet float a little above the ground (or sink
- * into it), as retargeted clips and hand-made poses often do, would start the physics with a
- * drop (or a pop): the bodies start with the planted foot on the ground instead (at most 10% of
- * the height away). A foot in the air (a run's flight) is left as it is. */
-static void ground_planted_feet(const rc_character* c, rc_transform t[RC_BODY_COUNT])
-{
-    if (!c->world->def.ground_enabled) return;
-    static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
-    const float reach = 0.1f * c->def.height;
-    float lowest = 1e9f;
-    for (int leg = 0; leg < 2; ++leg) {
-        float hgt = sole_height(c, t, feet[leg]);
-        int32_t flag = c->target.foot_contact[leg];
-        int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && hgt < 0.3f * reach);
-        if (planted) lowest = fminf(lowest, hgt);
-    }
-    if (lowest > reach || lowest < -reach || fabsf(lowest) < 0.002f) return;
-    for (int i = 0; i < RC_BODY_COUNT; ++i) t[i].position[1] -= lowest;
 }
 
 void rc_controller_activate(rc_character* c, int go_limp)
@@ -313,13 +401,11 @@ void rc_controller_activate(rc_character* c, int go_limp)
             const dReal* w = dBodyGetAngularVel(c->body[i]);
             for (int k = 0; k < 3; ++k) lin[i][k] = (float)v[k], ang[i][k] = (float)w[k];
         }
+        /* what the character shows now: the animation on the ground (KINEMATIC) or the blend
+         * (BLENDING), with its locked feet where they stand */
         rc_pose from;
-        if (c->phase == RC_PHASE_BLENDING) {
-            float w = c->params.blend_time > 0 ? fminf(1.0f, c->blend_elapsed / c->params.blend_time) : 1.0f;
-            rc_stepping_blend_pose(c, w, &from);
-        } else {
-            from = c->aligned;
-        }
+        rc_controller_output_pose(c, &from);
+        rc_foot_locks_clear(c); /* the stepping controller's pins hold planted feet from here */
         rc_character_pose_angles(c, &from, c->hold);
         rc_pose held = from;
         rc_character_angles_to_rotations(c, (const float(*)[2])c->hold, held.joint_rotations);
@@ -330,7 +416,6 @@ void rc_controller_activate(rc_character* c, int go_limp)
         }
         rc_transform t[RC_BODY_COUNT];
         rc_character_pose_to_bodies(c, &held, t);
-        ground_planted_feet(c, t);
         rc_character_set_dynamic(c, 1);
         rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
         c->gain_scale = 1.0f;
@@ -360,9 +445,14 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     rc_character_release_drives(c);
     memset(c->kin_lin, 0, sizeof c->kin_lin);
     memset(c->kin_ang, 0, sizeof c->kin_ang);
-    memset(c->kin_root_implied, 0, sizeof c->kin_root_implied);
+    memset(c->kin_implied_lin, 0, sizeof c->kin_implied_lin);
+    memset(c->kin_implied_ang, 0, sizeof c->kin_implied_ang);
     rc_character_update_aligned(c);
-    rc_character_pose_to_bodies(c, &c->aligned, c->target_bodies);
+    rc_foot_locks_clear(c);
+    update_ground_offset(c, 0.0f, 1);
+    rc_pose tp;
+    target_pose(c, &tp);
+    rc_character_pose_to_bodies(c, &tp, c->target_bodies);
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
     rc_character_place(c, c->target_bodies, NULL, NULL);
     c->target_changed = 0;

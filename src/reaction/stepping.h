@@ -49,7 +49,8 @@ void rc_stepping_new_force(rc_character* c, const float force[3]);
 void rc_stepping_apply(rc_character* c, float h);
 /* After the ODE step: plants, phase changes, recovery, falls. */
 void rc_stepping_post(rc_character* c, float h);
-/* BLENDING: the output pose at blend weight w in [0, 1]. */
-void rc_stepping_blend_pose(const rc_character* c, float w, rc_pose* out);
+/* BLENDING: the pose at blend weight w in [0, 1] from the simulated pose the blend started from
+ * to the animation `to`. */
+void rc_stepping_blend_pose(const rc_character* c, const rc_pose* to, float w, rc_pose* out);
 
 #endif

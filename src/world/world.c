@@ -49,6 +49,8 @@ void rc_ode_init_once(void)
     dAllocateODEDataForThread(dAllocateMaskAll);
 }
 
+float rc_world_ground_y(const rc_world* w) { return w->def.ground_enabled ? w->def.ground_height : -1e9f; }
+
 int32_t rc_world_build(rc_world* w, const rc_world_def* def)
 {
     w->def = *def;

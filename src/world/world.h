@@ -37,8 +37,12 @@ void rc_world_remove_character(rc_world* w, rc_character* c);
 /* Runs the accumulator loop; returns RC_OK or RC_ERR_SIMULATION (a character was reset). */
 int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps);
 
-/* The world behind a handle, or NULL (for the library's internal tests). */
+/* The ground's height (the plane; -1e9 without one). */
+float rc_world_ground_y(const rc_world* w);
+
+/* The world or character behind a handle, or NULL (for the library's internal tests). */
 rc_world* rc_world_lookup(rc_world_id id);
+rc_character* rc_character_lookup(rc_character_id id);
 
 /* Installs ODE's error, debug and message handlers once (they log; they never exit). */
 void rc_ode_init_once(void);

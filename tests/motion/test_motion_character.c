@@ -89,6 +89,7 @@ static void playback_feet(const char* path, const char* name)
 
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_def cd = fitted_def(height, &dims);
+    cd.params.ground_feet = 0; /* the retarget itself is measured here, not the ground correction */
     rc_character_id c = {0, 0};
     CHECK_OK(rc_character_create(w, &cd, &c));
     rc_proportions res;
@@ -195,6 +196,7 @@ static void pushed_recording(void)
     CHECK_OK(rc_motion_get_frame_time(walk, &ft));
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_def cd = fitted_def(height, &dims);
+    cd.params.ground_feet = 0; /* the recording is the animation itself until the push */
     rc_character_id c = {0, 0};
     CHECK_OK(rc_character_create(w, &cd, &c));
     rc_motion_id rec = {0, 0};

@@ -177,6 +177,8 @@ class rc_params(_Struct):
         ("handback_speed", c_float),
         ("step_delay", c_float),
         ("leg_clearance", c_float),
+        ("ground_feet", c_int32),
+        ("foot_locks", c_int32),
     ]
 
 
