@@ -346,9 +346,13 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     int frames = (int)ceil(t_end / dt);
     for (int fr = 0; fr < frames; ++fr) {
         double t = fr * (double)dt;
+        /* a bare activation starts this frame: its first substep runs on the frame before's
+         * target (what the bodies show), then the frame goes on with the new one */
+        int activating = sc->activate && !activated && t + 1e-9 >= onset;
+        rc_pose next = target;
         if (clip.index1) {
-            r = rc_motion_sample_pose(clip, t + clip_offset + dt, RC_LOOP_ADVANCE, &target, NULL);
-            if (r == RC_OK) r = rc_character_set_target_pose(c, &target);
+            r = rc_motion_sample_pose(clip, t + clip_offset + dt, RC_LOOP_ADVANCE, &next, NULL);
+            if (r == RC_OK && !activating) r = rc_character_set_target_pose(c, &next), target = next;
             if (r != RC_OK) break;
         }
         for (int i = 0; i < sc->push_count; ++i) {
@@ -376,7 +380,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         int32_t sub = 0;
         double t0 = wall_now();
         int32_t sr = RC_OK;
-        if (sc->activate && !activated && t + 1e-9 >= onset) {
+        if (activating) {
             /* a bare activation: physics takes over with the animation's state; its first substep
              * shows what velocities the bodies start with */
             activated = 1;
@@ -391,6 +395,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             sr = rc_world_step(w, wd.substep, &sub);
             out->substeps += sub;
             rc_character_get_body_transforms(c, b, RC_BODY_COUNT, &n);
+            if (clip.index1 && (r = rc_character_set_target_pose(c, &next)) != RC_OK) break;
+            target = next;
             for (int i = 0; i < RC_BODY_COUNT; ++i) {
                 float v = 0.0f, va[3] = {0.0f, 0.0f, 0.0f};
                 for (int k = 0; k < 3; ++k) v += (b[i].position[k] - a[i].position[k]) * (b[i].position[k] - a[i].position[k]);
@@ -410,7 +416,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 if (v - anim > out->start_speed_excess) out->start_speed_excess = v - anim;
             }
         }
-        if (sr == RC_OK) sr = rc_world_step(w, dt, &sub);
+        if (sr == RC_OK) sr = rc_world_step(w, activating ? dt - wd.substep : dt, &sub);
         cpu += wall_now() - t0;
         out->substeps += sub;
         if (sr != RC_OK && sr != RC_ERR_SIMULATION) {

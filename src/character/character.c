@@ -516,6 +516,7 @@ void rc_body_add_torque(rc_character* c, int32_t body, const float t[3]) { dBody
 
 void rc_character_update_aligned(rc_character* c)
 {
+    c->target_cache_valid = 0;
     c->aligned = c->target;
     if (c->align_yaw == 0.0f && c->align_pos[0] == 0.0f && c->align_pos[1] == 0.0f && c->align_pos[2] == 0.0f) return;
     const float up[3] = {0, 1, 0};

@@ -78,8 +78,13 @@ struct rc_character {
     rc_pose aligned;                 /* the target with the alignment applied */
     float ground_offset;             /* KINEMATIC/BLENDING: the vertical shift that stands the animation's
                                         planted feet on the ground (m) */
+    float foot_lift[2];              /* then each foot raised (or lowered) by leg IK: a planted foot onto
+                                        the ground, a swinging one above it (m) */
+    rc_pose target_cache;            /* rc_controller_target_pose(), while target_cache_valid */
+    int32_t target_cache_valid;
     rc_foot_locks locks;             /* planted feet held through the hand-back and after it */
     float kin_com_vel[3];            /* the kinematic motion's COM velocity */
+    float kin_stale_time;            /* time since the target last changed (s) */
     rc_transform kin_reference[RC_BODY_COUNT]; /* the kinematic bodies last step (for it) */
     int32_t kin_reference_valid;
 

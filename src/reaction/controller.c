@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "character/leg_ik.h"
 #include "core/error.h"
 #include "math/pose_math.h"
 #include "reaction/foot_lock.h"
@@ -19,6 +20,8 @@
 #define RC_GROUND_RATE 0.5f
 #define RC_GROUND_DEADBAND 0.005f
 #define RC_GROUND_REACH 0.1f
+/* A swinging foot of the animation keeps its sole this far above the ground (m, for 1.75 m). */
+#define RC_SWING_CLEARANCE 0.015f
 
 /* A kinematic character starts to react when a dynamic body pushes into it this deep (m). */
 #define RC_KINEMATIC_PUSH_DEPTH 0.002f
@@ -95,19 +98,77 @@ static float ground_shift(const rc_character* c, float keep)
     return -lowest;
 }
 
-static void update_ground_offset(rc_character* c, float dt, int snap)
-{
-    float want = ground_shift(c, c->ground_offset);
-    if (snap) c->ground_offset = want;
-    else c->ground_offset += glm_clamp(want - c->ground_offset, -RC_GROUND_RATE * dt, RC_GROUND_RATE * dt);
-}
-
-/* The animation the character follows when it is not simulated: aligned and set on the ground. */
-static void target_pose(const rc_character* c, rc_pose* out)
+/* The animation with the ground shift, before the feet are set on the ground. */
+static void shifted_pose(const rc_character* c, rc_pose* out)
 {
     *out = c->aligned;
     out->root_position[1] += c->ground_offset;
 }
+
+/* Each foot's lift: a planted foot onto the ground (a retargeted skeleton with unequal legs
+ * stands one foot above the ground and the other in it), a foot the animation swings through
+ * the air at least RC_SWING_CLEARANCE above it (a box foot where the capture had a heel grazes
+ * the ground late in the swing, and a simulated foot that touches the ground at swing speed
+ * trips the body). The lifts move at most twice RC_GROUND_RATE, so the switch between the two
+ * at a heel strike or a toe-off is gradual. */
+static void update_foot_lifts(rc_character* c, float dt, int snap)
+{
+    static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+    float want[2] = {0.0f, 0.0f};
+    if (c->world->def.ground_enabled && c->params.ground_feet) {
+        const float reach = RC_GROUND_REACH * c->def.height, clear = RC_SWING_CLEARANCE * c->def.height / 1.75f;
+        rc_pose p;
+        rc_transform t[RC_BODY_COUNT];
+        shifted_pose(c, &p);
+        rc_character_pose_to_bodies(c, &p, t);
+        for (int leg = 0; leg < 2; ++leg) {
+            float low = sole_height(c, t, feet[leg]);
+            int32_t flag = p.foot_contact[leg];
+            int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(low) < 0.3f * reach);
+            if (planted) want[leg] = fabsf(low) <= reach && fabsf(low) >= RC_GROUND_DEADBAND ? -low : 0.0f;
+            else if (flag == RC_CONTACT_OFF) want[leg] = fmaxf(0.0f, clear - low);
+        }
+    }
+    for (int leg = 0; leg < 2; ++leg) {
+        float was = c->foot_lift[leg];
+        if (snap) c->foot_lift[leg] = want[leg];
+        else c->foot_lift[leg] += glm_clamp(want[leg] - was, -2.0f * RC_GROUND_RATE * dt, 2.0f * RC_GROUND_RATE * dt);
+        if (c->foot_lift[leg] != was) c->target_cache_valid = 0;
+    }
+}
+
+static void update_ground_offset(rc_character* c, float dt, int snap)
+{
+    float want = ground_shift(c, c->ground_offset), was = c->ground_offset;
+    if (snap) c->ground_offset = want;
+    else c->ground_offset += glm_clamp(want - c->ground_offset, -RC_GROUND_RATE * dt, RC_GROUND_RATE * dt);
+    if (c->ground_offset != was) c->target_cache_valid = 0;
+    update_foot_lifts(c, dt, snap);
+}
+
+void rc_controller_target_pose(const rc_character* c, rc_pose* out)
+{
+    if (c->target_cache_valid) {
+        *out = c->target_cache;
+        return;
+    }
+    static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+    shifted_pose(c, out);
+    if (fabsf(c->foot_lift[0]) > 1e-4f || fabsf(c->foot_lift[1]) > 1e-4f) {
+        rc_transform t[RC_BODY_COUNT];
+        rc_character_pose_to_bodies(c, out, t);
+        for (int leg = 0; leg < 2; ++leg) {
+            if (fabsf(c->foot_lift[leg]) <= 1e-4f) continue;
+            float p[3] = {t[feet[leg]].position[0], t[feet[leg]].position[1] + c->foot_lift[leg], t[feet[leg]].position[2]};
+            rc_leg_ik_pose(c, out, leg, p, t[feet[leg]].rotation);
+        }
+    }
+    rc_character* m = (rc_character*)c; /* a cache of a pure function of the state */
+    m->target_cache = *out;
+    m->target_cache_valid = 1;
+}
+
+static void target_pose(const rc_character* c, rc_pose* out) { rc_controller_target_pose(c, out); }
 
 static float blend_weight(const rc_character* c)
 {
@@ -163,8 +224,14 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         for (int k = 0; k < 3; ++k) c->kin_com_vel[k] = c->kin_reference_valid ? (b[k] - a[k]) / dt : 0.0f;
         memcpy(c->kin_reference, nb, sizeof nb);
         c->kin_reference_valid = 1;
+        c->kin_stale_time = 0.0f;
     } else {
-        memset(c->kin_com_vel, 0, sizeof c->kin_com_vel);
+        /* no new target this step: an engine stepping twice a rendered frame, or a frame split;
+         * the animation is taken to move on as it did, until it has not moved for 0.1 s */
+        c->kin_stale_time += dt;
+        if (c->kin_stale_time > 0.1f) {
+            memset(c->kin_com_vel, 0, sizeof c->kin_com_vel);
+        }
     }
     if (c->dynamic) {
         c->target_changed = 0;

@@ -21,6 +21,9 @@ void rc_controller_activate(rc_character* c, int go_limp);
 void rc_controller_new_force(rc_character* c, const float force[3]);
 /* Back to KINEMATIC at the target pose; nonfinite = 1 when caused by a bad simulation state. */
 void rc_controller_reset(rc_character* c, int nonfinite);
+/* The animation the character follows when it is not simulated (and returns to): aligned, and
+ * stood on the ground (params.ground_feet). */
+void rc_controller_target_pose(const rc_character* c, rc_pose* out);
 /* What the character shows: the aligned animation on the ground with its locked feet
  * (KINEMATIC), the blend back to it (BLENDING), or the simulated pose. */
 void rc_controller_output_pose(const rc_character* c, rc_pose* out);

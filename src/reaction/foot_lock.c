@@ -1,8 +1,6 @@
 #include "reaction/foot_lock.h"
 
 #include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "character/character.h"
@@ -118,7 +116,6 @@ void rc_foot_locks_update(rc_character* c, const rc_pose* anim, const rc_pose* o
             float dx = af->position[0] - of->position[0], dz = af->position[2] - of->position[2];
             if (sqrtf(dx * dx + dz * dz) > RC_SWING_NEEDED) start_swing(L, leg, of, blend_left);
         }
-        if (getenv("RC_DEBUG_LOCKS")) fprintf(stderr, "lock t=%.3f leg %d mode %d planted %d af %.3f %.3f %.3f at %.3f %.3f %.3f left %.3f\n", c->world->time, leg, L->mode[leg], planted, af->position[0], af->position[1], af->position[2], L->at[leg].position[0], L->at[leg].position[1], L->at[leg].position[2], blend_left);
         L->planted[leg] = planted;
     }
 }

@@ -701,14 +701,6 @@ static void recovery_guard(rc_character* c)
     c->state.foot_target[1] = ground_y(c);
 }
 
-/* The animation has this foot planted: by its contact flag, or, not known, near the ground. */
-static int anim_foot_planted(const rc_character* c, const rc_transform tb[RC_BODY_COUNT], int leg)
-{
-    int32_t flag = c->target.foot_contact[leg];
-    if (flag != RC_CONTACT_UNKNOWN) return flag == RC_CONTACT_ON;
-    return tb[k_foot[leg]].position[1] - c->desc.bodies[k_foot[leg]].half_extents[1] - ground_y(c) < 0.02f;
-}
-
 /* Recovery (4.2): align the kinematic motion around the planted foot; if the other foot is
  * already where the aligned motion has it, hand back; else step there. */
 static void try_recover(rc_character* c, int may_hand_back)
@@ -734,17 +726,9 @@ static void try_recover(rc_character* c, int may_hand_back)
     foot_ground(c, other, now_other);
     float kin_speed = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
     const float hs = c->def.height / 1.75f;
-    int in_place = dist_xz(kin_other, now_other) < 0.06f * hs;
-    if (kin_speed > 0.3f) {
-        /* A moving animation is rejoined in step with it: the foot the body stands on must be one
-         * the animation has planted, and the other foot where the animation has it (or in the
-         * air in the animation, to be caught up through the air); in the middle of the
-         * animation's stride the hand-back would have to drag a planted foot to where the
-         * animation stands it. Until then the body keeps walking on its own. */
-        int stance_down = anim_foot_planted(c, tb, stance), other_down = anim_foot_planted(c, tb, other);
-        in_place = stance_down && (!other_down || dist_xz(kin_other, now_other) < 0.15f * hs);
-        if (!in_place) return;
-    }
+    /* A moving animation is rejoined on the go, whichever foot stands where: the blend back
+     * makes up the difference in the air (src/reaction/foot_lock.c) */
+    int in_place = dist_xz(kin_other, now_other) < 0.06f * hs || kin_speed > 0.3f;
     if (!may_hand_back && (in_place || s->recovering)) return; /* nothing to step; wait to settle */
     if (in_place || s->recovering) {
         /* hand back: BLENDING from the simulated pose to the aligned kinematic motion */

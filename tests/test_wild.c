@@ -1,0 +1,99 @@
+/* Reactions in the wild (the issue's failures on 86670f3, each as a case): bare activations at
+ * many moments of a walk, at the loop seam too; small pushes again and again while walking; the
+ * blend back with planted feet; a clip whose feet sink into the floor. Through the same scenario
+ * runner as rc_eval (docs/eval has the full sweeps). */
+#include "scenario.h"
+#include "test_util.h"
+
+static rc_scn_env g_env = {RC_SHARED_DIR, 1.0f / 60.0f, 6.0f, 0.0f, 0};
+
+static rc_scn_result run(rc_scn_case c, const char* what)
+{
+    rc_scn_result r;
+    int32_t e = rc_scn_run(&g_env, &c, &r, NULL, NULL);
+    CHECK_MSG(e == RC_OK, "%s: %s", what, rc_result_string(e));
+    printf("%-40s %s, %d steps, slide %.4f m (blend %.4f), leg contact %d, start excess %.2f m/s\n", what,
+           r.recovered ? "recovered" : r.fell ? "fell" : "still reacting", (int)r.steps, (double)r.foot_slide_m,
+           (double)r.foot_slide_blend_m, (int)r.leg_contact_frames, (double)r.start_speed_excess);
+    return r;
+}
+
+static double clip_duration(rc_scn_motion m)
+{
+    rc_motion_id clip;
+    double lhs = 0, cycle = 0, dur = 0;
+    if (rc_scn_load_clip(&g_env, m, "", NULL, 1.75f, &clip) == RC_OK) {
+        rc_scn_gait_cycle(clip, &lhs, &cycle, &dur);
+        rc_motion_destroy(clip);
+    }
+    return dur;
+}
+
+/* A bare rc_character_activate, no force: 35_01 fell at 2.094 s and 2.144 s of its second pass
+ * (50 ms either side it recovered), and 14-24 ms after the loop wrapped the feet were launched
+ * 0.7-0.9 m up. No fall, and no body faster than the animation's own speed plus 0.5 m/s. */
+static void test_bare_activation(void)
+{
+    double dur = clip_duration(RC_SCN_WALK);
+    CHECK(dur > 2.5);
+    const double times[] = {2.044, 2.094, 2.144, 2.194, 0.014, 0.019, 0.024, dur - 0.01};
+    for (size_t i = 0; i < sizeof times / sizeof times[0]; ++i) {
+        char what[64];
+        snprintf(what, sizeof what, "walk, activation at %.3f s", times[i]);
+        rc_scn_result r = run(rc_scn_activation(RC_SCN_WALK, times[i], RC_PLACEMENT_PAPER), what);
+        CHECK_MSG(!r.fell && r.recovered, "%s", what);
+        CHECK_MSG(r.start_speed_excess <= 0.5f, "%s: a body %.2f m/s faster than in the animation", what,
+                  (double)r.start_speed_excess);
+    }
+}
+
+/* Small pushes again and again while walking (all under 20 N*s, random parts, directions and
+ * times 0.05-1.5 s apart): 8 of 50 fell on 86670f3. None may. */
+static void test_small_pushes_while_walking(void)
+{
+    double dur = clip_duration(RC_SCN_WALK);
+    int fell = 0, n = 0;
+    for (uint32_t seed = 0; seed < 24; ++seed) {
+        rc_scn_case c = rc_scn_random(RC_SCN_WALK, 7000u + seed, 1, RC_PLACEMENT_PAPER, dur);
+        char what[64];
+        snprintf(what, sizeof what, "walk, small pushes, seed %u", (unsigned)c.seed);
+        rc_scn_result r = run(c, what);
+        fell += r.fell, n++;
+        CHECK_MSG(!r.small_push_fall, "%s fell after %d pushes under 20 N*s", what, (int)c.push_count);
+    }
+    printf("small pushes while walking: %d of %d fell\n", fell, n);
+}
+
+/* The blend back keeps planted feet where they stand: 35_17, chest, 30 N*s forward at clip time
+ * 2.042 s slid the left foot 0.62 m; standing, head, 40 N*s from 315 deg, 8 cm. At most 2 cm
+ * over the whole episode. */
+static void test_blend_keeps_feet(void)
+{
+    double dur = clip_duration(RC_SCN_RUN);
+    rc_scn_case run_case = rc_scn_make(RC_SCN_RUN, "chest", 0.0f, 30.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER);
+    run_case.onset_clip_s = 2.042 > dur ? 2.042 - dur : 2.042;
+    rc_scn_result a = run(run_case, "run, chest 30 N*s forward at 2.042 s");
+    if (a.recovered) CHECK_MSG(a.foot_slide_m <= 0.02f, "run: slide %.3f m", (double)a.foot_slide_m);
+    CHECK(!a.fell);
+    rc_scn_result b = run(rc_scn_make(RC_SCN_STAND, "head", 315.0f, 40.0f, RC_ONSET_NONE, RC_PLACEMENT_PAPER),
+                          "stand, head 40 N*s from 315 deg");
+    CHECK(b.recovered);
+    CHECK_MSG(b.foot_slide_m <= 0.02f, "stand: slide %.3f m", (double)b.foot_slide_m);
+    /* the standing matrix's recoveries of the belly and chest at 20-60 N*s: none slides */
+    const float imp[] = {20, 40, 60};
+    for (int d = 0; d < 8; ++d)
+        for (int i = 0; i < 3; ++i) {
+            char what[64];
+            snprintf(what, sizeof what, "stand, chest %.0f N*s from %d deg", (double)imp[i], 45 * d);
+            rc_scn_result r = run(rc_scn_make(RC_SCN_STAND, "chest", 45.0f * (float)d, imp[i], RC_ONSET_NONE, RC_PLACEMENT_PAPER), what);
+            if (r.recovered) CHECK_MSG(r.foot_slide_m <= 0.02f, "%s: slide %.3f m", what, (double)r.foot_slide_m);
+        }
+}
+
+int main(void)
+{
+    test_bare_activation();
+    test_blend_keeps_feet();
+    test_small_pushes_while_walking();
+    return test_finish("test_wild");
+}
