@@ -340,8 +340,16 @@ typedef struct rc_params {
                                         ///  float or sink starts the physics without a drop or a pop;
                                         ///  0: the KINEMATIC output is exactly the target; default 1
     int32_t foot_locks;                 ///< 1: a foot on the ground at the hand-back stays where it
-                                        ///  stands (leg IK on the output pose) until the animation
-                                        ///  lifts it, then lets go over 0.25 s; default 1
+                                        ///  stands (leg IK on the output pose) while the animation
+                                        ///  has it planted; feet that differ from the animation's
+                                        ///  catch up through the air; default 1
+    float absorb_limit;                 ///< a push on a moving animation (a walk, a run) that moves
+                                        ///  the capture point at most this far (m, for a 1.75 m body)
+                                        ///  is absorbed by the animation's own gait: the body sways
+                                        ///  (a damped offset and lean driven by the push) and steps
+                                        ///  on with its feet locked, no physics; a bigger one starts
+                                        ///  the physics (REACTING). In [0, 1]; 0 never absorbs;
+                                        ///  default 0.10 (about 22 N*s on a 70 kg body)
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4
@@ -482,6 +490,10 @@ typedef struct rc_character_state {
                               ///  (N*s) and |yaw torque| impulse (N*m*s)
     int32_t legs_touching;    ///< 1 if a left-leg body touched a right-leg body in the last substep
     float last_step_length;   ///< horizontal lift-to-plant distance of the last planted step (m)
+    /* appended in 0.2 */
+    int32_t absorbing;        ///< 1 while a push absorbed by the gait sways the body (KINEMATIC or
+                              ///  BLENDING; see rc_params.absorb_limit)
+    float sway_offset[3];     ///< that sway: the animation's horizontal offset (m)
 } rc_character_state;
 
 RC_API int32_t rc_character_get_state(rc_character_id character,
@@ -496,6 +508,8 @@ RC_API int32_t rc_character_get_state(rc_character_id character,
                              ///  heading in radians, and its z; see rc_character_get_alignment)
 #define RC_EVENT_FELL 6      ///< went ragdoll
 #define RC_EVENT_RESET 7     ///< reset (by the caller, or after non-finite state: value 1)
+#define RC_EVENT_ABSORBED 8  ///< a push on a moving animation was absorbed by its gait (value 1,
+                             ///  position: the COM), or the sway it caused has settled (value 0)
 
 typedef struct rc_event {
     int32_t type;   ///< RC_EVENT_*

@@ -12,11 +12,11 @@ _Static_assert(sizeof(rc_pose) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT + 2), "rc_pose
 _Static_assert(offsetof(rc_pose, foot_contact) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT), "rc_pose.foot_contact");
 _Static_assert(sizeof(rc_world_def) == 4 * 17, "rc_world_def");
 _Static_assert(sizeof(rc_proportions) == 4 * 16, "rc_proportions");
-_Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 26), "rc_params");
+_Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 27), "rc_params");
 _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2), "rc_character_def.params");
 _Static_assert(sizeof(rc_character_def) == offsetof(rc_character_def, params) + sizeof(rc_params), "rc_character_def");
 _Static_assert(sizeof(rc_assist) == 4 * 14, "rc_assist");
-_Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4 + 4 + 1 + 1), "rc_character_state");
+_Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4 + 4 + 1 + 1 + 1 + 3), "rc_character_state");
 _Static_assert(sizeof(rc_event) == 32 && offsetof(rc_event, time) == 8, "rc_event");
 
 typedef struct field { const char* s; const char* f; int32_t off; } field;
@@ -45,7 +45,7 @@ static const field k_fields[] = {
     F(rc_params, foot_force_max), F(rc_params, head_force_gain), F(rc_params, head_force_max),
     F(rc_params, pin_force_max), F(rc_params, balanced_speed), F(rc_params, blend_time), F(rc_params, max_steps),
     F(rc_params, placement), F(rc_params, capture_margin), F(rc_params, handback_speed), F(rc_params, step_delay), F(rc_params, leg_clearance),
-    F(rc_params, ground_feet), F(rc_params, foot_locks),
+    F(rc_params, ground_feet), F(rc_params, foot_locks), F(rc_params, absorb_limit),
     F(rc_character_def, struct_size), F(rc_character_def, height), F(rc_character_def, mass),
     F(rc_character_def, proportions), F(rc_character_def, position), F(rc_character_def, heading),
     F(rc_character_def, foot_friction), F(rc_character_def, body_friction), F(rc_character_def, self_collision),
@@ -58,6 +58,7 @@ static const field k_fields[] = {
     F(rc_character_state, phase_time), F(rc_character_state, foot_contact), F(rc_character_state, ground_contacts),
     F(rc_character_state, assist), F(rc_character_state, root_offset), F(rc_character_state, root_yaw_offset),
     F(rc_character_state, assist_impulse), F(rc_character_state, legs_touching), F(rc_character_state, last_step_length),
+    F(rc_character_state, absorbing), F(rc_character_state, sway_offset),
     F(rc_event, type), F(rc_event, value), F(rc_event, time), F(rc_event, position), F(rc_event, pad_),
     F(rc_contact_def, struct_size), F(rc_contact_def, height_on), F(rc_contact_def, height_off),
     F(rc_contact_def, speed_on), F(rc_contact_def, speed_off), F(rc_contact_def, min_frames),

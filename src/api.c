@@ -243,6 +243,7 @@ RC_API rc_params rc_default_params(void)
     p.leg_clearance = 0.02f;
     p.ground_feet = 1;
     p.foot_locks = 1;
+    p.absorb_limit = 0.10f;
     return p;
 }
 
@@ -308,6 +309,7 @@ static int32_t check_params(const char* fn, const rc_params* p)
     TRY(check_range(fn, "params.handback_speed", p->handback_speed, 0.0f, 10.0f));
     TRY(check_range(fn, "params.step_delay", p->step_delay, 0.0f, 2.0f));
     TRY(check_range(fn, "params.leg_clearance", p->leg_clearance, 0.0f, 0.2f));
+    TRY(check_range(fn, "params.absorb_limit", p->absorb_limit, 0.0f, 1.0f));
     if (p->max_steps < 0 || p->max_steps > 1000)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.max_steps = %d is not in [0, 1000]", fn, (int)p->max_steps);
     if (p->ground_feet != 0 && p->ground_feet != 1)
@@ -749,7 +751,7 @@ static int32_t add_timed_force(rc_character* c, const char* fn, int32_t body, co
 {
     if (c->force_count == RC_MAX_TIMED_FORCES)
         return rc_fail(RC_ERR_CAPACITY, "%s: %d forces are pending on this character already", fn, RC_MAX_TIMED_FORCES);
-    rc_controller_new_force(c, force);
+    rc_controller_new_force(c, force, duration);
     rc_timed_force* f = &c->forces[c->force_count++];
     f->body = body;
     memcpy(f->force, force, sizeof f->force);

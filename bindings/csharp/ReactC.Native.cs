@@ -244,6 +244,7 @@ namespace ReactC
         public float leg_clearance;
         public int ground_feet;
         public int foot_locks;
+        public float absorb_limit;
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -296,6 +297,8 @@ namespace ReactC
         public Float4 assist_impulse; // |head|, |foot|, |pin| force impulses (N*s), |yaw torque| impulse (N*m*s)
         public int legs_touching;
         public float last_step_length;
+        public int absorbing;
+        public Vec3 sway_offset;
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -58,7 +58,7 @@ namespace ReactC
         public const int STEP_NONE = 0, STEP_LIFT = 1, STEP_PLACE = 2;
         public const int SPACE_WORLD = 0, SPACE_LOCAL = 1;
         public const int EVENT_REACT = 1, EVENT_LIFT = 2, EVENT_PLANT = 3, EVENT_RECOVERED = 4;
-        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7;
+        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8;
 
         // react_c_motion.h
         public const int CHANNEL_XPOSITION = 0, CHANNEL_YPOSITION = 1, CHANNEL_ZPOSITION = 2;

@@ -8,6 +8,7 @@
 #include "character/humanoid.h"
 #include "reaction/foot_lock.h"
 #include "reaction/stepping.h"
+#include "reaction/sway.h"
 #include "react_c.h"
 
 typedef struct rc_world rc_world;
@@ -83,6 +84,7 @@ struct rc_character {
     rc_pose target_cache;            /* rc_controller_target_pose(), while target_cache_valid */
     int32_t target_cache_valid;
     rc_foot_locks locks;             /* planted feet held through the hand-back and after it */
+    rc_sway sway;                    /* a push the moving animation absorbs */
     float kin_com_vel[3];            /* the kinematic motion's COM velocity */
     float kin_stale_time;            /* time since the target last changed (s) */
     rc_transform kin_reference[RC_BODY_COUNT]; /* the kinematic bodies last step (for it) */

@@ -1,5 +1,6 @@
-/* Leg inverse kinematics on a pose: the hip (2 DOF), knee (1) and ankle (2) angles that put a
- * foot body where it is wanted, for the pelvis where the pose has it. Pure pose math over the
+/* Leg inverse kinematics on a pose: the hip, knee and ankle rotations that put a
+ * foot body where it is wanted, for the pelvis where the pose has it; the leg keeps the twist and
+ * knee direction the pose gives it. Pure pose math over the
  * character's description (no ODE): used to keep planted feet where they stand while the
  * character blends back to its animation and after (foot locks), and to set an animation's
  * planted feet on the ground. */
@@ -11,9 +12,14 @@
 typedef struct rc_character rc_character;
 
 /* Changes the hip, knee and ankle rotations of leg (RC_LEFT, RC_RIGHT) in pose so that the foot
- * body's centre goes to foot_pos and the foot turns to foot_rot (world), as near as the joint
- * limits allow (the hip has no twist, so the foot's yaw follows the leg's). Returns the distance
+ * body's centre goes to foot_pos and the foot turns to foot_rot (world) exactly, if the leg reaches
+ * (the knee within its limits). Returns the distance
  * (m) left between the foot centre it reached and foot_pos. */
 float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4]);
+
+/* The same within the ragdoll's joints: hip and ankle on their two axes, knee on its one, inside
+ * the joint limits (the hip has no twist, so the foot's yaw follows the leg's), for a pose the
+ * joints hold as it is (the physics taking over). Returns the distance left (m). */
+float rc_leg_ik_joints(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4]);
 
 #endif

@@ -154,6 +154,7 @@ void rc_controller_target_pose(const rc_character* c, rc_pose* out)
     }
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     shifted_pose(c, out);
+    rc_sway_apply(c, out);
     if (fabsf(c->foot_lift[0]) > 1e-4f || fabsf(c->foot_lift[1]) > 1e-4f) {
         rc_transform t[RC_BODY_COUNT];
         rc_character_pose_to_bodies(c, out, t);
@@ -180,10 +181,14 @@ void rc_controller_output_pose(const rc_character* c, rc_pose* out)
     switch (c->phase) {
     case RC_PHASE_KINEMATIC: {
         target_pose(c, out);
+        int32_t locked = 0;
         if (rc_foot_locks_any(c)) {
             rc_pose anim = *out;
-            rc_foot_locks_apply(c, &anim, out, 1.0f);
+            locked = rc_foot_locks_apply(c, &anim, out, 1.0f);
         }
+        /* a swaying gait keeps its legs apart (with room for the motion within a frame) */
+        if (c->sway.active && blend_leg_gap(c) > 0.0f && locked != 3)
+            rc_legs_clear_pose((rc_character*)c, out, 5.0f * blend_leg_gap(c), locked == 1 ? RC_RIGHT : locked == 2 ? RC_LEFT : -1);
         break;
     }
     case RC_PHASE_BLENDING: {
@@ -240,13 +245,18 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     /* The bodies sit on the previous goal; they travel to the new one over this step's
      * substeps, with the velocities that motion implies (over the engine's frame time). */
     if (c->phase == RC_PHASE_BLENDING) { /* blending advances per substep (pre_substep) */
+        update_ground_offset(c, dt, 0);  /* the animation it goes back to stays on the ground */
         c->target_changed = 0;
         return;
     }
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
-    /* the animation's ground correction and the foot locks move on once per frame */
+    /* the animation's ground correction, a sway and the foot locks move on once per frame */
+    if (c->sway.active) {
+        rc_sway_advance(c, dt);
+        c->target_changed = 1;
+    }
     update_ground_offset(c, dt, 0);
-    if (rc_foot_locks_any(c)) {
+    if (rc_foot_locks_any(c) || c->sway.active) {
         rc_pose anim, now;
         rc_controller_output_pose(c, &now);
         target_pose(c, &anim);
@@ -290,6 +300,7 @@ void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
         /* the blend moves on by one substep, independent of how the engine splits its frames */
         memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
         c->blend_elapsed += h;
+        rc_sway_advance(c, h);
         rc_pose anim, now;
         target_pose(c, &anim);
         rc_controller_output_pose(c, &now);
@@ -353,6 +364,8 @@ void rc_controller_update_state(rc_character* c)
     while (d > GLM_PIf) d -= 2.0f * GLM_PIf;
     while (d < -GLM_PIf) d += 2.0f * GLM_PIf;
     st->root_yaw_offset = d;
+    st->absorbing = c->sway.active;
+    st->sway_offset[0] = c->sway.offset[0], st->sway_offset[1] = 0.0f, st->sway_offset[2] = c->sway.offset[2];
 }
 
 static void set_phase(rc_character* c, int32_t phase)
@@ -473,12 +486,37 @@ void rc_controller_activate(rc_character* c, int go_limp)
         rc_pose from;
         rc_controller_output_pose(c, &from);
         rc_foot_locks_clear(c); /* the stepping controller's pins hold planted feet from here */
+        rc_sway_clear(c);       /* the physics carries on from the swaying body */
         rc_character_pose_angles(c, &from, c->hold);
         rc_pose held = from;
+        int32_t down = 0; /* bit per leg: its foot is on the ground */
         rc_character_angles_to_rotations(c, (const float(*)[2])c->hold, held.joint_rotations);
-        /* legs that touch in the animation start a few millimetres apart */
+        /* the joints cannot hold what the shown pose's legs may have (a hip's twist, an ankle's
+         * yaw): a foot on the ground would move when its leg is projected onto them; it is put
+         * back where it stands, by leg IK within the joints */
+        {
+            static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+            rc_transform shown[RC_BODY_COUNT];
+            rc_character_pose_to_bodies(c, &from, shown);
+            int moved = 0;
+            float sole[2];
+            for (int leg = 0; leg < 2; ++leg) {
+                sole[leg] = sole_height(c, shown, feet[leg]);
+                if (sole[leg] > 0.02f * c->def.height / 1.75f) continue;
+                rc_leg_ik_joints(c, &held, leg, shown[feet[leg]].position, shown[feet[leg]].rotation);
+                moved = 1;
+                down |= 1 << leg;
+            }
+            if (down == 3) down = sole[RC_LEFT] <= sole[RC_RIGHT] ? 1 : 2; /* the lower one stands */
+            if (moved) {
+                rc_character_pose_angles(c, &held, c->hold);
+                rc_character_angles_to_rotations(c, (const float(*)[2])c->hold, held.joint_rotations);
+            }
+        }
+        /* legs that touch in the animation start a few millimetres apart (the one in the air
+         * moves, if the other stands) */
         if (blend_leg_gap(c) > 0.0f) {
-            rc_legs_clear_pose(c, &held, blend_leg_gap(c), -1);
+            rc_legs_clear_pose(c, &held, blend_leg_gap(c), down == 1 ? RC_RIGHT : down == 2 ? RC_LEFT : -1);
             rc_character_pose_angles(c, &held, c->hold);
         }
         rc_transform t[RC_BODY_COUNT];
@@ -500,8 +538,12 @@ void rc_controller_activate(rc_character* c, int go_limp)
     if (go_limp) fall(c);
 }
 
-void rc_controller_new_force(rc_character* c, const float force[3])
+void rc_controller_new_force(rc_character* c, const float force[3], float duration)
 {
+    if (rc_sway_absorbs(c, force, duration)) {
+        rc_sway_take(c);
+        return;
+    }
     if (c->phase == RC_PHASE_KINEMATIC || c->phase == RC_PHASE_BLENDING) rc_controller_activate(c, 0);
     if (c->phase == RC_PHASE_REACTING) rc_stepping_new_force(c, force);
 }
@@ -516,6 +558,7 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     memset(c->kin_implied_ang, 0, sizeof c->kin_implied_ang);
     rc_character_update_aligned(c);
     rc_foot_locks_clear(c);
+    rc_sway_clear(c);
     update_ground_offset(c, 0.0f, 1);
     rc_pose tp;
     target_pose(c, &tp);

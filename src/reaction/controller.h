@@ -17,8 +17,9 @@ void rc_controller_end_step(rc_character* c);
 
 /* Physics takes over now (a force, an impulse, a collision, or activate). */
 void rc_controller_activate(rc_character* c, int go_limp);
-/* An external force arrives (horizontal part used for planning): reacts or re-plans. */
-void rc_controller_new_force(rc_character* c, const float force[3]);
+/* An external force arrives, to act for duration s (horizontal part used for planning): a moving
+ * animation absorbs it (sway.h), or the physics reacts, or re-plans. */
+void rc_controller_new_force(rc_character* c, const float force[3], float duration);
 /* Back to KINEMATIC at the target pose; nonfinite = 1 when caused by a bad simulation state. */
 void rc_controller_reset(rc_character* c, int nonfinite);
 /* The animation the character follows when it is not simulated (and returns to): aligned, and

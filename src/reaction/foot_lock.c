@@ -6,6 +6,7 @@
 #include "character/character.h"
 #include "character/leg_ik.h"
 #include "math/pose_math.h"
+#include "reaction/controller.h"
 #include "world/world.h"
 
 #define RC_LOCK_REACH 0.35f        /* of the leg's length: a lock this far from the animation's foot lets go */
@@ -67,6 +68,25 @@ void rc_foot_locks_take(rc_character* c, const rc_pose* anim, float blend_time)
     }
 }
 
+void rc_foot_locks_hold_planted(rc_character* c)
+{
+    rc_foot_locks* L = &c->locks;
+    rc_pose anim, out;
+    rc_transform a[RC_BODY_COUNT], o[RC_BODY_COUNT];
+    rc_controller_target_pose(c, &anim);
+    rc_controller_output_pose(c, &out);
+    rc_character_pose_to_bodies(c, &anim, a);
+    rc_character_pose_to_bodies(c, &out, o);
+    for (int leg = 0; leg < 2; ++leg) {
+        int planted = anim_planted(c, &anim, a, leg);
+        if (L->mode[leg] == RC_FOOT_FREE && planted) {
+            L->mode[leg] = RC_FOOT_LOCKED;
+            L->at[leg] = o[k_foot[leg]];
+        }
+        if (L->mode[leg] == RC_FOOT_FREE) L->planted[leg] = planted;
+    }
+}
+
 void rc_foot_locks_clear(rc_character* c) { memset(&c->locks, 0, sizeof c->locks); }
 
 int32_t rc_foot_locks_any(const rc_character* c) { return c->locks.mode[0] != RC_FOOT_FREE || c->locks.mode[1] != RC_FOOT_FREE; }
@@ -74,6 +94,10 @@ int32_t rc_foot_locks_any(const rc_character* c) { return c->locks.mode[0] != RC
 void rc_foot_locks_update(rc_character* c, const rc_pose* anim, const rc_pose* out, float blend_left, float dt)
 {
     rc_foot_locks* L = &c->locks;
+    if (!c->params.foot_locks) { /* off (perhaps just now, by rc_character_set_params) */
+        memset(L, 0, sizeof *L);
+        return;
+    }
     rc_transform a[RC_BODY_COUNT], o[RC_BODY_COUNT];
     rc_character_pose_to_bodies(c, anim, a);
     int have_out = 0;
@@ -108,6 +132,12 @@ void rc_foot_locks_update(rc_character* c, const rc_pose* anim, const rc_pose* o
                 L->mode[leg] = planted ? RC_FOOT_LOCKED : RC_FOOT_FREE;
                 L->at[leg] = *af;
             }
+        } else if (planted && !L->planted[leg] && out && c->sway.active) {
+            /* a swaying gait puts a foot down: it stands where it lands (the sway's return is made
+             * up in the legs, not by the foot sliding with it) */
+            if (!have_out) rc_character_pose_to_bodies(c, out, o), have_out = 1;
+            L->mode[leg] = RC_FOOT_LOCKED;
+            L->at[leg] = o[k_foot[leg]];
         } else if (planted && !L->planted[leg] && out) {
             /* the animation puts this foot down somewhere else than the character shows it (the
              * blend not over yet): the foot would land short of it and slide there; it swings to it */

@@ -34,6 +34,10 @@ typedef struct rc_foot_locks {
 /* At the hand-back: each foot locked (on the ground) or swinging (in the air). anim: the
  * animation the blend goes to, over blend_time seconds. */
 void rc_foot_locks_take(rc_character* c, const rc_pose* anim, float blend_time);
+/* A push the gait absorbs (sway.h): each free foot the animation has planted is locked where the
+ * character shows it; a foot in the air stays free (and is locked where it lands, for as long as
+ * the sway lasts). Locks already held stay. */
+void rc_foot_locks_hold_planted(rc_character* c);
 /* Lets go of every lock at once (a reset, the physics taking over). */
 void rc_foot_locks_clear(rc_character* c);
 /* Advances the feet by dt, with blend_left seconds of blend to go (0 once KINEMATIC), against the

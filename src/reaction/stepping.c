@@ -630,9 +630,14 @@ void rc_stepping_apply(rc_character* c, float h)
         }
     }
 
-    /* 4.4: a planted foot is held where it landed. */
+    /* 4.4: a planted foot is held where it landed; so is a foot that was in the air when the
+     * reaction began (a walk's swing) and has come down since without a step of the controller. */
     for (int leg = 0; leg < 2; ++leg) {
-        if (!s->pinned[leg] || (stepping && leg == s->leg) || !on_ground(c, leg)) continue;
+        if ((stepping && leg == s->leg) || !on_ground(c, leg)) continue;
+        if (!s->pinned[leg]) {
+            foot_ground(c, leg, s->pin[leg]);
+            s->pinned[leg] = 1;
+        }
         float foot[3], v[3];
         rc_body_pos(c, k_foot[leg], foot);
         rc_body_vel(c, k_foot[leg], v);

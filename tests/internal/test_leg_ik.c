@@ -1,5 +1,7 @@
 /* Leg IK on a pose (src/character/leg_ik.c): for random leg poses inside the joint limits, the IK
- * finds the foot where forward kinematics put it, from a straight leg and from another pose. */
+ * finds the foot where forward kinematics put it, from a straight leg; on an animation's leg
+ * (twisted hip, turned ankle) it reaches a moved and turned foot, and leaves a leg whose foot is
+ * already in place as it is. */
 #include <ode/ode.h>
 
 #include "character/character.h"
@@ -70,6 +72,52 @@ int main(void)
         CHECK_MSG(rot < 0.02f, "trial %d: foot turned %.4f rad off", trial, (double)rot);
         tried++;
     }
+    /* a leg of an animation: the hip twisted (the foot turned out) and the ankle turned about
+     * every axis. The IK reaches the foot exactly, and a foot already where it is wanted leaves
+     * the leg as it was (the twist and the knee's direction are the pose's own) */
+    float worst_keep = 0.0f;
+    for (int trial = 0; trial < 200; ++trial) {
+        rc_pose p;
+        CHECK_OK(rc_character_get_pose(id, &p));
+        int leg = trial & 1;
+        const float ax[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        float q[4];
+        for (int j = 0; j < 3; ++j) {
+            int32_t jj = j == 0 ? hip[leg] : j == 1 ? knee[leg] : ankle[leg];
+            float lim = j == 1 ? 0.0f : 0.5f;
+            p.joint_rotations[jj][0] = p.joint_rotations[jj][1] = p.joint_rotations[jj][2] = 0.0f;
+            p.joint_rotations[jj][3] = 1.0f;
+            for (int k = 0; k < 3; ++k) {
+                rc_quat_axis_angle(ax[k], uniform(-lim, lim), q);
+                rc_qmul(p.joint_rotations[jj], q, p.joint_rotations[jj]);
+            }
+        }
+        rc_quat_axis_angle(ax[0], uniform(0.5f, 1.5f), p.joint_rotations[knee[leg]]); /* the moved foot in reach */
+        rc_transform b[RC_BODY_COUNT];
+        rc_character_pose_to_bodies(c, &p, b);
+        rc_transform want = b[foot[leg]];
+        rc_pose same = p;
+        float left = rc_leg_ik_pose(c, &same, leg, want.position, want.rotation);
+        for (int j = 0; j < 3; ++j) {
+            int32_t jj = j == 0 ? hip[leg] : j == 1 ? knee[leg] : ankle[leg];
+            float d = rc_quat_angle_between(same.joint_rotations[jj], p.joint_rotations[jj]);
+            if (d > worst_keep) worst_keep = d;
+            CHECK_MSG(d < 0.01f, "trial %d: joint %d moved %.4f rad for a foot already in place", trial, (int)jj, (double)d);
+        }
+        CHECK_MSG(left < 1e-3f, "trial %d: foot %.4f m off in place", trial, (double)left);
+        /* and somewhere else: 8 cm away and turned 0.4 rad about the vertical */
+        rc_transform to = want;
+        to.position[0] += 0.06f, to.position[2] -= 0.05f, to.position[1] += 0.02f;
+        rc_quat_axis_angle(ax[1], 0.4f, q);
+        rc_qmul(q, to.rotation, to.rotation);
+        left = rc_leg_ik_pose(c, &p, leg, to.position, to.rotation);
+        rc_character_pose_to_bodies(c, &p, b);
+        float rot = rc_quat_angle_between(b[foot[leg]].rotation, to.rotation);
+        CHECK_MSG(left < 1e-3f, "trial %d: moved foot %.4f m off", trial, (double)left);
+        CHECK_MSG(rot < 0.02f, "trial %d: moved foot turned %.4f rad off", trial, (double)rot);
+    }
+    printf("leg IK: a foot in place moves the leg's joints by at most %.2e rad\n", (double)worst_keep);
+
     /* out of reach: the leg stretches toward it, straight, and says how far it is */
     rc_pose p;
     CHECK_OK(rc_character_get_pose(id, &p));

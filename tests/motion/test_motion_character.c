@@ -197,6 +197,10 @@ static void pushed_recording(void)
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_def cd = fitted_def(height, &dims);
     cd.params.ground_feet = 0; /* the recording is the animation itself until the push */
+    /* the hand-back's foot locks hold a foot by leg IK with the thigh's twist and the foot's yaw,
+     * rotations the ragdoll's joints (and so a retarget onto them) do not have: what is measured
+     * here is the recording and the reload, on poses the joints can hold */
+    cd.params.foot_locks = 0;
     rc_character_id c = {0, 0};
     CHECK_OK(rc_character_create(w, &cd, &c));
     rc_motion_id rec = {0, 0};

@@ -71,7 +71,10 @@ def test_kinematic_pose_pass_through_is_exact(world, character):
 
 
 def test_kinematic_pass_through_of_arbitrary_rotations(world, character):
-    # arbitrary rotations come back normalised (the header: "need not be normalised")
+    # arbitrary rotations come back normalised (the header: "need not be normalised"); the
+    # ground correction (params.ground_feet) would stand the bind pose's feet on the ground by
+    # leg IK, so it is off here as in test_kinematic.c's pass-through
+    character.set_params(ground_feet=0)
     rng = random.Random(11)
     pose = rc.Pose.bind()
     for j in range(rc.JOINT_COUNT):
@@ -178,3 +181,39 @@ def test_loader_honours_the_environment_variable(tmp_path):
 
     paths = [str(p) for p in _loader.candidate_paths()]
     assert any(p.endswith(os.path.join("build", "libreact_c.so")) for p in paths) or sys.platform != "linux"
+
+
+def test_a_moving_animation_absorbs_a_small_push(world, character):
+    # the bind pose gliding forward at 1.2 m/s: a small push sways it (no physics) and settles
+    pose = character.get_pose()
+    events = []
+
+    def glide():
+        p = list(pose.raw.root_position)
+        p[2] += 1.2 * DT
+        pose.root_position = tuple(p)
+        character.set_target_pose(pose)
+        world.step(DT)
+        events.extend(character.poll_events())
+
+    for _ in range(30):
+        glide()
+    character.apply_impulse(rc.BODY_CHEST, (8.0, 0.0, 0.0))
+    glide()
+    s = character.state
+    assert s.phase == rc.PHASE_KINEMATIC and s.absorbing == 1
+    peak = 0.0
+    for _ in range(180):
+        glide()
+        assert character.phase == rc.PHASE_KINEMATIC
+        peak = max(peak, character.state.sway_offset[0])
+    kinds = [(e.type, e.value) for e in events]
+    assert (rc.EVENT_ABSORBED, 1) in kinds and (rc.EVENT_ABSORBED, 0) in kinds
+    assert rc.EVENT_REACT not in [t for t, _ in kinds]
+    assert 0.005 < peak < 0.02  # 8 N*s on 70 kg, critically damped at 4 rad/s: about 1 cm
+    assert character.state.absorbing == 0
+    # with absorb_limit 0 the same push starts the physics
+    character.set_params(absorb_limit=0.0)
+    character.apply_impulse(rc.BODY_CHEST, (8.0, 0.0, 0.0))
+    glide()
+    assert character.phase == rc.PHASE_REACTING

@@ -179,6 +179,7 @@ class rc_params(_Struct):
         ("leg_clearance", c_float),
         ("ground_feet", c_int32),
         ("foot_locks", c_int32),
+        ("absorb_limit", c_float),
     ]
 
 
@@ -231,6 +232,8 @@ class rc_character_state(_Struct):
         ("assist_impulse", c_float * 4),
         ("legs_touching", c_int32),
         ("last_step_length", c_float),
+        ("absorbing", c_int32),
+        ("sway_offset", c_float * 3),
     ]
 
 
