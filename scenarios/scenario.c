@@ -244,7 +244,8 @@ static double onset_time(rc_motion_id clip, int32_t onset, double after)
 
 typedef struct foot_track {
     int planted;          /* bearing weight (see rc_scn_run) */
-    float at[3];          /* where it was when it started bearing weight */
+    int corner_on[9];     /* while planted: this corner of the foot box (8: the sole's centre) is on the ground */
+    float corner_at[9][3]; /* where it was when it came down */
     float lift_pos[3];
     int lifting;          /* a LIFT event was seen and the foot has not planted yet */
     int lifted_1cm;
@@ -256,6 +257,15 @@ static float foot_tilt(const rc_transform* t)
     const float* q = t->rotation;
     float up_y = 1.0f - 2.0f * (q[0] * q[0] + q[2] * q[2]);
     return acosf(up_y > 1.0f ? 1.0f : up_y < -1.0f ? -1.0f : up_y);
+}
+
+/* v = q v q* (in place) */
+static void rotate(const float q[4], float v[3])
+{
+    float tx = 2.0f * (q[1] * v[2] - q[2] * v[1]), ty = 2.0f * (q[2] * v[0] - q[0] * v[2]), tz = 2.0f * (q[0] * v[1] - q[1] * v[0]);
+    float x = v[0] + q[3] * tx + (q[1] * tz - q[2] * ty), y = v[1] + q[3] * ty + (q[2] * tx - q[0] * tz),
+          z = v[2] + q[3] * tz + (q[0] * ty - q[1] * tx);
+    v[0] = x, v[1] = y, v[2] = z;
 }
 
 int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* out, rc_scn_frame_fn fn, void* user)
@@ -295,12 +305,13 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         return out->error = r;
     }
     out->body_weight_n = mass * 9.81f;
-    float heel_half = 0;
+    float heel_half = 0, foot_ext[3] = {0, 0, 0};
     {
         float ext[3 * RC_BODY_COUNT];
         int32_t n;
         rc_character_get_body_sizes(c, ext, RC_BODY_COUNT, &n);
         heel_half = ext[3 * RC_BODY_L_FOOT + 1];
+        memcpy(foot_ext, &ext[3 * RC_BODY_L_FOOT], sizeof foot_ext);
     }
 
     /* timeline: kinematic lead-in, the pushes, then env->after_s */
@@ -339,7 +350,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     int kinematic_again = 0;
     double kinematic_at = -1;
     float walk_from[2][3] = {{0}}; /* output root and animation root at the hand-back */
-    int reacted = 0;
+    int reacted = 0, absorbed = 0;
     /* the kinematic bodies of the last frames (the animation's own body speeds at an activation) */
     rc_transform hist[3][RC_BODY_COUNT];
     int hist_n = 0;
@@ -438,7 +449,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         int32_t ne = 0;
         rc_character_poll_events(c, ev, 64, &ne);
         for (int i = 0; i < ne; ++i) {
-            if (ev[i].type == RC_EVENT_REACT) reacted = 1;
+            if (ev[i].type == RC_EVENT_REACT) reacted = 1, out->reacted = 1;
             if (ev[i].type == RC_EVENT_FELL) out->fell = 1;
             if (ev[i].type == RC_EVENT_LIFT && ev[i].value >= 0 && ev[i].value < 2) {
                 foot_track* ft = &feet[ev[i].value];
@@ -461,18 +472,22 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 float pr = tr[RC_BODY_R_FOOT].position[0] * l[0] + tr[RC_BODY_R_FOOT].position[2] * l[1];
                 if (pl - pr < 0.0f) out->leg_cross += 1, out->crossed_plants += 1;
             }
-            if (ev[i].type == RC_EVENT_KINEMATIC && reacted && !kinematic_again) {
-                kinematic_again = 1;
-                kinematic_at = now;
-                rc_pose o;
-                rc_character_get_pose(c, &o);
-                memcpy(walk_from[0], o.root_position, sizeof walk_from[0]);
-                memcpy(walk_from[1], target.root_position, sizeof walk_from[1]);
-            }
+            if (ev[i].type == RC_EVENT_ABSORBED && ev[i].value == 1) absorbed = 1, out->absorbed += 1;
+        }
+        /* the episode is over when every push has been given and ended and the character is back
+         * on its animation: handed back (after a reaction) or settled (after a sway) */
+        int quiet = st.phase == RC_PHASE_KINEMATIC && !st.absorbing && now + 1e-9 >= last_end;
+        if (quiet && (reacted || absorbed) && !kinematic_again) {
+            kinematic_again = 1;
+            kinematic_at = now;
+            rc_pose o;
+            rc_character_get_pose(c, &o);
+            memcpy(walk_from[0], o.root_position, sizeof walk_from[0]);
+            memcpy(walk_from[1], target.root_position, sizeof walk_from[1]);
         }
         /* leg contact counts while the controller is in charge (REACTING, BLENDING): under
          * KINEMATIC the legs are the animation's, and a FALLEN ragdoll is limp */
-        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING))
+        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING || st.absorbing))
             out->leg_cross += 1, out->leg_contact_frames += 1;
         const uint32_t feet_mask = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
         if (st.ground_contacts & ~feet_mask) out->fell = 1;
@@ -494,20 +509,44 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
              * hand-back keeps its anchor: it must not move from the reaction into the blend. */
             int bearing = 0;
             if (st.phase == RC_PHASE_REACTING) bearing = st.foot_contact[leg] && st.stepping_leg != leg;
-            else if (st.phase == RC_PHASE_BLENDING) /* kinematic bodies: on the ground, or within 5 mm of it */
+            else if (st.phase == RC_PHASE_BLENDING || st.absorbing) /* kinematic bodies: on the ground, or within 5 mm of it */
                 bearing = (st.foot_contact[leg] || hgt < 0.005f) && target.foot_contact[leg] != RC_CONTACT_OFF &&
                           foot_tilt(&tr[b]) < 10.0f * DEG;
-            if (bearing && !ft->planted) {
-                ft->planted = 1;
-                memcpy(ft->at, tr[b].position, sizeof ft->at);
-            } else if (!bearing) {
+            if (!bearing) {
                 ft->planted = 0;
-            } else {
-                float dx = tr[b].position[0] - ft->at[0], dz = tr[b].position[2] - ft->at[2];
-                float s = sqrtf(dx * dx + dz * dz);
+                continue;
+            }
+            if (!ft->planted) {
+                ft->planted = 1;
+                memset(ft->corner_on, 0, sizeof ft->corner_on);
+            }
+            /* the slip of the foot is that of its contact: of the corners of its box on the ground
+             * (within 5 mm), the one that moved least since it came down. A foot that rolls onto
+             * its toes or its heel turns about corners that stay; a foot that slides moves them all. */
+            float slip = -1.0f;
+            int sole_down = 0;
+            for (int i = 0; i < 9; ++i) {
+                /* the corners, then the centre of the sole, which bears weight when the foot is flat
+                 * (its four sole corners down): a foot that turns on the spot turns about it */
+                float v[3] = {(i & 1) ? foot_ext[0] : -foot_ext[0], (i & 2) ? foot_ext[1] : -foot_ext[1],
+                              (i & 4) ? foot_ext[2] : -foot_ext[2]}, q[4];
+                if (i == 8) v[0] = 0.0f, v[1] = -foot_ext[1], v[2] = 0.0f;
+                memcpy(q, tr[b].rotation, sizeof q);
+                rotate(q, v);
+                for (int k = 0; k < 3; ++k) v[k] += tr[b].position[k];
+                int on = i < 8 ? v[1] - wd.ground_height < 0.005f : sole_down == 4;
+                if (i < 8 && !(i & 2) && on) sole_down++;
+                if (on && !ft->corner_on[i]) memcpy(ft->corner_at[i], v, sizeof v);
+                ft->corner_on[i] = on;
+                if (!on) continue;
+                float dx = v[0] - ft->corner_at[i][0], dz = v[2] - ft->corner_at[i][2];
+                float d = sqrtf(dx * dx + dz * dz);
+                if (slip < 0.0f || d < slip) slip = d;
+            }
+            if (slip > 0.0f) {
                 float* m = st.phase == RC_PHASE_REACTING ? &out->foot_slide_react_m : &out->foot_slide_blend_m;
-                if (s > *m) *m = s;
-                if (s > out->foot_slide_m) out->foot_slide_m = s;
+                if (slip > *m) *m = slip;
+                if (slip > out->foot_slide_m) out->foot_slide_m = slip;
             }
         }
         out->assist_peak[0] = fmaxf(out->assist_peak[0], st.assist.peak_head);
@@ -583,8 +622,9 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
     }
     if (sc->clip[0]) fprintf(f, "\"clip\": \"%s\", ", sc->clip);
     fprintf(f, "\"placement\": \"%s\", ", sc->placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper");
-    fprintf(f, "\"recovered\": %s, \"fell\": %s, \"steps\": %d, \"first_lift_s\": ", r->recovered ? "true" : "false",
-            r->fell ? "true" : "false", (int)r->steps);
+    fprintf(f, "\"recovered\": %s, \"fell\": %s, \"reacted\": %s, \"absorbed\": %d, \"steps\": %d, \"first_lift_s\": ",
+            r->recovered ? "true" : "false", r->fell ? "true" : "false", r->reacted ? "true" : "false", (int)r->absorbed,
+            (int)r->steps);
     if (r->first_lift_s >= 0) fprintf(f, "%.3f", (double)r->first_lift_s);
     else fprintf(f, "null");
     fprintf(f, ", \"step_lengths_m\": [");

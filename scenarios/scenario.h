@@ -47,6 +47,8 @@ typedef struct rc_scn_case {
 
 typedef struct rc_scn_result {
     int32_t recovered, fell, steps;
+    int32_t reacted;         /* the physics took over at least once (RC_EVENT_REACT) */
+    int32_t absorbed;        /* pushes the moving animation absorbed (RC_EVENT_ABSORBED 1) */
     float first_lift_s;      /* -1 if no foot lifted to step */
     float step_lengths_m[RC_SCN_MAX_STEPS];
     int32_t step_length_count;

@@ -308,7 +308,7 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
         fprintf(tc->f, ",root_px,root_py,root_pz,root_qx,root_qy,root_qz,root_qw");
         for (int j = 0; j < RC_JOINT_COUNT; ++j)
             fprintf(tc->f, ",%s_qx,%s_qy,%s_qz,%s_qw", rc_joint_name(j), rc_joint_name(j), rc_joint_name(j), rc_joint_name(j));
-        fprintf(tc->f, ",legs_touching,ground_contacts,vx,vz,head_fx,head_fz\n");
+        fprintf(tc->f, ",legs_touching,ground_contacts,vx,vz,head_fx,head_fz,absorbing,sway_x,sway_z\n");
         tc->header = 1;
     }
     rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
@@ -328,9 +328,9 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
     for (int j = 0; j < RC_JOINT_COUNT; ++j)
         fprintf(tc->f, ",%.6f,%.6f,%.6f,%.6f", (double)pose.joint_rotations[j][0], (double)pose.joint_rotations[j][1],
                 (double)pose.joint_rotations[j][2], (double)pose.joint_rotations[j][3]);
-    fprintf(tc->f, ",%d,%u,%.4f,%.4f,%.2f,%.2f\n", (int)st->legs_touching, (unsigned)st->ground_contacts,
+    fprintf(tc->f, ",%d,%u,%.4f,%.4f,%.2f,%.2f,%d,%.4f,%.4f\n", (int)st->legs_touching, (unsigned)st->ground_contacts,
             (double)st->com_velocity[0], (double)st->com_velocity[2], (double)st->assist.head_force[0],
-            (double)st->assist.head_force[2]);
+            (double)st->assist.head_force[2], (int)st->absorbing, (double)st->sway_offset[0], (double)st->sway_offset[2]);
 }
 
 static rc_scn_motion parse_motion(const char* motion)
