@@ -178,6 +178,12 @@ RC_API int32_t rc_joint_dof(int32_t joint);
 /// The joint's limits in radians, the defaults of METHOD.md Table 1: out_limits = {lo_x, hi_x,
 /// lo_2, hi_2} (the second pair is 0 for 1-DOF joints). Axis conventions are in the README.
 RC_API int32_t rc_joint_limits(int32_t joint, float out_limits[4]);
+/// The name of a phase: its RC_PHASE_* suffix ("KINEMATIC", "REACTING", "BLENDING", "FALLEN"),
+/// or "" for any other value. Static storage; never NULL.
+RC_API const char* rc_phase_name(int32_t phase);
+/// The name of an event type: its RC_EVENT_* suffix ("REACT", "LIFT", "PLANT", "RECOVERED",
+/// "KINEMATIC", "FELL", "RESET"), or "" for any other value. Static storage; never NULL.
+RC_API const char* rc_event_name(int32_t type);
 
 /* ---------------------------------------------------------------------------------------------
  * Poses
@@ -389,8 +395,12 @@ RC_API int32_t rc_characters_get_poses(const rc_character_id* characters, rc_pos
 RC_API int32_t rc_character_get_body_transforms(rc_character_id character,
                                                 rc_transform* out_transforms, int32_t capacity,
                                                 int32_t* out_count);
-/// Each body's collision box: half extents (m) in its own frame, 3 floats per body. capacity
-/// counts bodies (the buffer holds 3 * capacity floats). Same size query as above.
+/// Each body's collision shape, 3 floats per body in the body's own frame (m). The pelvis,
+/// abdomen, chest, head and feet are boxes: the floats are the half extents along x, y, z. The
+/// arms and legs (upper arms, forearms, thighs, shins) are capsules along the body's y axis:
+/// {radius, half length, radius}, where the half length runs from the centre to the tip of a
+/// cap (the cylinder between the caps is 2 * (half length - radius) long). capacity counts
+/// bodies (the buffer holds 3 * capacity floats). Same size query as above.
 RC_API int32_t rc_character_get_body_sizes(rc_character_id character, float* out_half_extents,
                                            int32_t capacity, int32_t* out_count);
 /// Each body's mass (kg). Same size query as above.

@@ -118,6 +118,31 @@ RC_API const char* rc_joint_name(int32_t joint)
     return (joint >= 0 && joint < RC_JOINT_COUNT) ? rc_joint_names[joint] : "";
 }
 
+RC_API const char* rc_phase_name(int32_t phase)
+{
+    switch (phase) {
+    case RC_PHASE_KINEMATIC: return "KINEMATIC";
+    case RC_PHASE_REACTING: return "REACTING";
+    case RC_PHASE_BLENDING: return "BLENDING";
+    case RC_PHASE_FALLEN: return "FALLEN";
+    default: return "";
+    }
+}
+
+RC_API const char* rc_event_name(int32_t type)
+{
+    switch (type) {
+    case RC_EVENT_REACT: return "REACT";
+    case RC_EVENT_LIFT: return "LIFT";
+    case RC_EVENT_PLANT: return "PLANT";
+    case RC_EVENT_RECOVERED: return "RECOVERED";
+    case RC_EVENT_KINEMATIC: return "KINEMATIC";
+    case RC_EVENT_FELL: return "FELL";
+    case RC_EVENT_RESET: return "RESET";
+    default: return "";
+    }
+}
+
 RC_API int32_t rc_body_from_name(const char* name, int32_t* out_body)
 {
     REQUIRE_PTR(name);

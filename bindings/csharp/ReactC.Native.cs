@@ -371,6 +371,8 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_body_from_name([MarshalAs(UnmanagedType.LPStr)] string name, out int out_body);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_joint_dof(int joint);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_joint_limits(int joint, [Out] float[] out_limits);
+        [DllImport(Lib, CallingConvention = CC)] public static extern IntPtr rc_phase_name(int phase);
+        [DllImport(Lib, CallingConvention = CC)] public static extern IntPtr rc_event_name(int type);
 
         // poses
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_bind_pose(float height, out rc_pose out_pose);

@@ -69,11 +69,12 @@ namespace ReactC
         public const int MOTION_SLOT_RIGHT_TOE = 17, MOTION_SLOT_NECK = 18, MOTION_SLOT_COUNT = 19;
         public const int MOTION_MAX_JOINTS = 1024, MOTION_MAX_DEPTH = 128, MOTION_MAX_FRAMES = 10000000;
 
-        static readonly string[] PhaseNames = { "KINEMATIC", "REACTING", "BLENDING", "FALLEN" };
-        static readonly string[] EventNames = { "?", "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL", "RESET" };
-
-        public static string PhaseName(int phase) { return phase >= 0 && phase < PhaseNames.Length ? PhaseNames[phase] : "?"; }
-        public static string EventName(int type) { return type > 0 && type < EventNames.Length ? EventNames[type] : "?"; }
+        /// <summary>The library's name of a phase (rc_phase_name), e.g. "KINEMATIC"; "?" for a
+        /// value that is not a phase (ReactCLib.PhaseName gives the library's "" then).</summary>
+        public static string PhaseName(int phase) { string n = ReactCLib.PhaseName(phase); return n.Length > 0 ? n : "?"; }
+        /// <summary>The library's name of an event type (rc_event_name), e.g. "RECOVERED"; "?"
+        /// for any other value.</summary>
+        public static string EventName(int type) { string n = ReactCLib.EventName(type); return n.Length > 0 ? n : "?"; }
     }
 
     /// <summary>A react_c call returned a negative result code.</summary>
@@ -118,6 +119,11 @@ namespace ReactC
         public static string BodyName(int body) { return Str(Native.rc_body_name(body)); }
         public static string JointName(int joint) { return Str(Native.rc_joint_name(joint)); }
         public static int JointDof(int joint) { return Native.rc_joint_dof(joint); }
+        /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", or "".</summary>
+        public static string PhaseName(int phase) { return Str(Native.rc_phase_name(phase)); }
+        /// <summary>rc_event_name: "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL",
+        /// "RESET", or "".</summary>
+        public static string EventName(int type) { return Str(Native.rc_event_name(type)); }
         public static int BodyFromName(string name)
         {
             int body;

@@ -356,6 +356,40 @@ static class Tests
         Eq(0, ReactCLib.JointDof(RC.JOINT_COUNT), "dof out of range");
     }
 
+    static void TestPhaseAndEventNames()
+    {
+        // every RC.PHASE_* / RC.EVENT_* constant is named by the library as its suffix
+        int phases = 0, events = 0;
+        foreach (FieldInfo f in typeof(RC).GetFields().Where(f => f.IsLiteral && f.FieldType == typeof(int)))
+        {
+            int value = (int)f.GetRawConstantValue();
+            if (f.Name.StartsWith("PHASE_"))
+            {
+                Eq(f.Name.Substring(6), ReactCLib.PhaseName(value), "rc_phase_name " + f.Name);
+                Eq(f.Name.Substring(6), RC.PhaseName(value), "RC.PhaseName " + f.Name);
+                phases++;
+            }
+            if (f.Name.StartsWith("EVENT_"))
+            {
+                Eq(f.Name.Substring(6), ReactCLib.EventName(value), "rc_event_name " + f.Name);
+                Eq(f.Name.Substring(6), RC.EventName(value), "RC.EventName " + f.Name);
+                events++;
+            }
+        }
+        Eq(4, phases, "phase constants");
+        Eq(7, events, "event constants");
+        foreach (int bad in new[] { -1, 4, 99, int.MinValue, int.MaxValue })
+        {
+            Eq("", ReactCLib.PhaseName(bad), "rc_phase_name out of range " + bad);
+            Eq("?", RC.PhaseName(bad), "RC.PhaseName out of range " + bad);
+        }
+        foreach (int bad in new[] { 0, -1, 8, int.MaxValue })
+        {
+            Eq("", ReactCLib.EventName(bad), "rc_event_name out of range " + bad);
+            Eq("?", RC.EventName(bad), "RC.EventName out of range " + bad);
+        }
+    }
+
     static void TestDefaults()
     {
         rc_world_def wd = ReactCLib.DefaultWorldDef();
