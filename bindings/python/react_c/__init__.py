@@ -6,10 +6,15 @@ Python binding of the C library libreact_c (ctypes). Quick start::
 
     with rc.World() as world:
         ch = world.add_character()
-        ch.apply_force(rc.BODY_ABDOMEN, (0, 0, 100.0), duration=0.1)
+        ch.apply_force(rc.BODY_ABDOMEN, (0, 0, 600.0), duration=0.1)   # 60 N*s from behind
         for _ in range(120):
             world.step(1 / 60)
-        print(rc.phase_name(ch.state.phase))
+        st = ch.state
+        print(st.phase, st.step_count, st.com)    # e.g. "REACTING 2 [0.01 0.95 0.42]"
+        if st.phase == rc.Phase.FALLEN: ...       # Phase, StepPhase, Event: IntEnums
+
+Struct array fields (``st.com``, ``st.foot_target``, ``pose.joint_rotations``, ...) are numpy
+views onto the C structs.
 
 Conventions (from react_c.h): right-handed, Y up, metres/seconds/kilograms/newtons/radians,
 quaternions (x, y, z, w); the built-in character faces +Z, its left is +X.
@@ -52,10 +57,12 @@ from .api import (
     default_character_def,
     default_params,
     default_world_def,
+    event_name,
     joint_dof,
     joint_limits,
     joint_name,
     last_error,
+    phase_name,
     resolve_proportions,
     result_string,
     set_fields,
@@ -66,7 +73,7 @@ from .api import (
     version_string,
 )
 from .constants import *  # noqa: F401,F403  (the RC_* defines without the prefix)
-from .constants import event_name, phase_name, step_name
+from .constants import Event, Phase, StepPhase, step_name
 from .errors import ReactCError
 from .motion import Motion, default_contact_def, default_motion_load_def, humanoid_skeleton_bvh
 

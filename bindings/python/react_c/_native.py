@@ -3,6 +3,13 @@
 
 Names here are the C names, unchanged. Functions that return a result code raise
 :class:`react_c.ReactCError` instead (through ``errcheck``); the others return their value.
+
+Array fields of the structs read as numpy views onto the struct (``state.com`` prints as
+numbers and writing to it writes the struct; plain lists without numpy) and take any sequence
+of the right shape when assigned. ``rc_character_state.phase`` / ``.step_phase`` and
+``rc_event.type`` read as :class:`~react_c.constants.Phase`, :class:`~react_c.constants.StepPhase`
+and :class:`~react_c.constants.Event` (IntEnums, equal to the ints; an unknown value stays an
+int). ``Struct.field.offset`` and ``.size`` are the C layout, as with plain ctypes.
 ``lib`` is the loaded ``ctypes.CDLL``; ``BOUND`` is every function name bound (the coverage
 test compares it with the library's exports and the header's declarations).
 """
@@ -22,21 +29,76 @@ from ctypes import (
 )
 from typing import Any, Dict, List, Tuple, Type
 
-from . import _loader
-from .constants import BODY_COUNT, JOINT_COUNT
+from . import _arrays, _loader
+from .constants import BODY_COUNT, JOINT_COUNT, Event, Phase, StepPhase
 from .errors import ReactCError
 
 # ---------------------------------------------------------------------------------------------
 # Structs
 # ---------------------------------------------------------------------------------------------
 
+_plain = _arrays.plain
 
-def _plain(value: Any) -> Any:
-    if isinstance(value, ctypes.Array):
-        return [_plain(v) for v in value]
-    if isinstance(value, Structure):
-        return {name: _plain(getattr(value, name)) for name, *_ in value._fields_}
-    return value
+
+class _ArrayField:
+    """Stands in for the ctypes descriptor of an array field: reading gives a numpy view onto
+    the struct (a list copy without numpy), assigning takes any sequence of the field's shape.
+    ``offset`` and ``size`` are the C field's."""
+
+    __slots__ = ("cfield", "offset", "size")
+
+    def __init__(self, cfield: Any) -> None:
+        self.cfield = cfield
+        self.offset = cfield.offset
+        self.size = cfield.size
+
+    def raw(self, obj: Structure) -> ctypes.Array:
+        """The ctypes array itself (shares the struct's memory)."""
+        return self.cfield.__get__(obj, type(obj))
+
+    def __get__(self, obj: Any, cls: Any = None) -> Any:
+        if obj is None:
+            return self
+        return _arrays.view(self.cfield.__get__(obj, cls))
+
+    def __set__(self, obj: Structure, value: Any) -> None:
+        _arrays.assign(self.cfield.__get__(obj, type(obj)), value)
+
+
+class _EnumField:
+    """Stands in for the ctypes descriptor of an int32 field that holds an RC_* enumeration:
+    reading gives the IntEnum member (the plain int for a value the enum lacks)."""
+
+    __slots__ = ("cfield", "enum", "offset", "size")
+
+    def __init__(self, cfield: Any, enum_type: Any) -> None:
+        self.cfield = cfield
+        self.enum = enum_type
+        self.offset = cfield.offset
+        self.size = cfield.size
+
+    def __get__(self, obj: Any, cls: Any = None) -> Any:
+        if obj is None:
+            return self
+        value = self.cfield.__get__(obj, cls)
+        try:
+            return self.enum(value)
+        except ValueError:
+            return value
+
+    def __set__(self, obj: Structure, value: Any) -> None:
+        self.cfield.__set__(obj, int(value))
+
+
+def _wrap_fields(cls: Any, enums: Dict[str, Any]) -> None:
+    for name, ctype, *_ in cls._fields_:
+        cfield = cls.__dict__.get(name)  # None: inherited (the handles' base), no arrays there
+        if cfield is None:
+            continue
+        if name in enums:
+            setattr(cls, name, _EnumField(cfield, enums[name]))
+        elif issubclass(ctype, ctypes.Array):
+            setattr(cls, name, _ArrayField(cfield))
 
 
 class _Struct(Structure):
@@ -274,6 +336,11 @@ class rc_retarget_error(_Struct):
     ]
 
 
+_ENUM_FIELDS: Dict[str, Dict[str, Any]] = {
+    "rc_character_state": {"phase": Phase, "step_phase": StepPhase},
+    "rc_event": {"type": Event},
+}
+
 #: Every public struct by its C name (the layout tests walk this).
 STRUCTS: Dict[str, Type[Structure]] = {
     cls.__name__: cls
@@ -295,6 +362,10 @@ STRUCTS: Dict[str, Type[Structure]] = {
         rc_retarget_error,
     )
 }
+
+for _cls in STRUCTS.values():
+    _wrap_fields(_cls, _ENUM_FIELDS.get(_cls.__name__, {}))
+del _cls
 
 #: typedef void (*rc_log_fn)(int32_t level, const char* message, void* user_data);
 rc_log_fn = CFUNCTYPE(None, c_int32, c_char_p, c_void_p)
@@ -344,6 +415,8 @@ _PROTOTYPES: Dict[str, Tuple[str, Any, List[Any]]] = {
     "rc_body_from_name": (RESULT, c_int32, [c_char_p, P(c_int32)]),
     "rc_joint_dof": (VALUE, c_int32, [c_int32]),
     "rc_joint_limits": (RESULT, c_int32, [c_int32, P(c_float)]),
+    "rc_phase_name": (VALUE, c_char_p, [c_int32]),
+    "rc_event_name": (VALUE, c_char_p, [c_int32]),
     # poses
     "rc_bind_pose": (RESULT, c_int32, [c_float, P(rc_pose)]),
     # world

@@ -2,10 +2,10 @@
 functions. Every default comes from the library's rc_default_*() calls; every failure raises
 :class:`ReactCError` with the library's result code and message.
 
-Arrays (pose rotations, positions, body transforms) are numpy views onto the ctypes structs
-when numpy is importable: writing to them writes the struct, no copies. Without numpy (or with
-``REACT_C_NO_NUMPY=1`` in the environment) they are plain lists (copies), and assigning a whole
-property still writes the struct.
+Arrays (pose rotations, positions, body transforms, every array field of a struct such as
+``state.com``) are numpy views onto the ctypes structs: writing to them writes the struct, no
+copies. With ``REACT_C_NO_NUMPY=1`` in the environment (or without numpy) they are plain lists
+(copies), and assigning a whole property or field still writes the struct.
 """
 from __future__ import annotations
 
@@ -17,20 +17,14 @@ import weakref
 from ctypes import byref, c_double, c_float, c_int32, c_uint32
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Union
 
+from . import _arrays
 from . import _native as N
-from .constants import BODY_COUNT, JOINT_COUNT, LOG_WARNING, SPACE_WORLD, phase_name
+from .constants import BODY_COUNT, JOINT_COUNT, LOG_WARNING, SPACE_WORLD, Phase
 from .errors import ReactCError
 
-if os.environ.get("REACT_C_NO_NUMPY", "") not in ("", "0"):
-    np = None
-else:
-    try:
-        import numpy as np
-    except ImportError:  # pragma: no cover - exercised with REACT_C_NO_NUMPY
-        np = None
-
+np = _arrays.np
 #: True when arrays are numpy views (False: plain lists).
-HAVE_NUMPY: bool = np is not None
+HAVE_NUMPY: bool = _arrays.HAVE_NUMPY
 
 Vector = Sequence[float]
 BodyRef = Union[int, str]
@@ -44,31 +38,8 @@ def _decode(raw: Optional[bytes]) -> str:
     return raw.decode("utf-8", "replace") if raw else ""
 
 
-def _view(arr: ctypes.Array) -> Any:
-    """A numpy view of a ctypes array (shares memory), or a plain list copy without numpy."""
-    if np is not None:
-        return np.ctypeslib.as_array(arr)
-    return N._plain(arr)
-
-
-def _assign(dst: ctypes.Array, values: Any) -> None:
-    """Writes values (nested sequences or an ndarray of dst's shape) into a ctypes array."""
-    if np is not None:
-        src = np.asarray(values)
-        view = np.ctypeslib.as_array(dst)
-        if src.shape != view.shape:
-            raise ValueError(f"expected shape {view.shape}, got {src.shape}")
-        view[...] = src
-        return
-    values = list(values)
-    if len(values) != len(dst):
-        raise ValueError(f"expected {len(dst)} values, got {len(values)}")
-    if len(dst) and isinstance(dst[0], ctypes.Array):
-        for d, v in zip(dst, values):
-            _assign(d, v)
-    else:
-        for i, v in enumerate(values):
-            dst[i] = v
+_view = _arrays.view
+_assign = _arrays.assign
 
 
 def _floats(values: Optional[Vector], n: int, what: str) -> Optional[ctypes.Array]:
@@ -91,9 +62,7 @@ def set_fields(struct: ctypes.Structure, fields: Dict[str, Any]) -> ctypes.Struc
         if key not in names:
             raise TypeError(f"{type(struct).__name__} has no field {key!r}")
         current = getattr(struct, key)
-        if isinstance(current, ctypes.Array):
-            _assign(current, value)
-        elif isinstance(current, ctypes.Structure):
+        if isinstance(current, ctypes.Structure):
             if isinstance(value, ctypes.Structure):
                 setattr(struct, key, value)
             else:
@@ -162,6 +131,18 @@ def set_log_callback(fn: Optional[LogFn], max_level: int = LOG_WARNING) -> None:
         thunk = N.rc_log_fn(trampoline)
     N.rc_set_log_callback(thunk, None, max_level)
     _log_keepalive = thunk if fn is not None else None
+
+
+def phase_name(phase: int) -> str:
+    """The library's name of a phase (rc_phase_name): "KINEMATIC", "REACTING", "BLENDING",
+    "FALLEN"; "?" for a value that is not a phase (the C function returns "")."""
+    return _decode(N.rc_phase_name(int(phase))) or "?"
+
+
+def event_name(event_type: int) -> str:
+    """The library's name of an event type (rc_event_name): "REACT", "LIFT", "PLANT",
+    "RECOVERED", "KINEMATIC", "FELL", "RESET"; "?" for any other value (C: "")."""
+    return _decode(N.rc_event_name(int(event_type))) or "?"
 
 
 def body_parent(body: int) -> int:
@@ -273,44 +254,44 @@ class Pose:
     @property
     def root_position(self) -> Any:
         """World position of the pelvis body's origin (m), (3,)."""
-        return _view(self.raw.root_position)
+        return self.raw.root_position
 
     @root_position.setter
     def root_position(self, value: Vector) -> None:
-        _assign(self.raw.root_position, value)
+        self.raw.root_position = value
 
     @property
     def root_rotation(self) -> Any:
         """World rotation of the pelvis, quaternion (x, y, z, w)."""
-        return _view(self.raw.root_rotation)
+        return self.raw.root_rotation
 
     @root_rotation.setter
     def root_rotation(self, value: Vector) -> None:
-        _assign(self.raw.root_rotation, value)
+        self.raw.root_rotation = value
 
     @property
     def joint_rotations(self) -> Any:
         """Per joint (RC_JOINT_*), the child-relative-to-parent rotation (x, y, z, w), (13, 4)."""
-        return _view(self.raw.joint_rotations)
+        return self.raw.joint_rotations
 
     @joint_rotations.setter
     def joint_rotations(self, value: Any) -> None:
-        _assign(self.raw.joint_rotations, value)
+        self.raw.joint_rotations = value
 
     @property
     def foot_contact(self) -> Any:
         """RC_CONTACT_* for [LEFT], [RIGHT] (int32)."""
-        return _view(self.raw.foot_contact)
+        return self.raw.foot_contact
 
     @foot_contact.setter
     def foot_contact(self, value: Sequence[int]) -> None:
-        _assign(self.raw.foot_contact, value)
+        self.raw.foot_contact = value
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Pose) and bytes(self.raw) == bytes(other.raw)
 
     def __repr__(self) -> str:
-        return f"Pose(root_position={list(self.raw.root_position)}, root_rotation={list(self.raw.root_rotation)})"
+        return f"Pose(root_position={N._plain(self.raw.root_position)}, root_rotation={N._plain(self.raw.root_rotation)})"
 
 
 class BodyTransforms:
@@ -657,8 +638,8 @@ class Character:
         return self.get_state()
 
     @property
-    def phase(self) -> int:
-        """RC_PHASE_* now."""
+    def phase(self) -> Phase:
+        """The phase now (a :class:`Phase`, equal to its RC_PHASE_* int)."""
         return self.get_state().phase
 
     def poll_events(self, capacity: int = 256) -> List[N.rc_event]:

@@ -3,6 +3,7 @@
 body/joint ones with the library's name functions."""
 from __future__ import annotations
 
+import enum
 from typing import Dict
 
 # version the binding was written against (the library reports its own through version())
@@ -164,8 +165,51 @@ JOINT_NAMES = (
     "right_ankle",
 )
 
+class _NamedIntEnum(enum.IntEnum):
+    """An IntEnum that prints as its name ("KINEMATIC") on every Python 3 version, and still
+    equals, hashes and formats with a numeric spec (``f"{x:d}"``) like its int."""
+
+    def __str__(self) -> str:
+        return self.name
+
+    def __format__(self, spec: str) -> str:
+        if spec and spec[-1] in "bcdoxXneEfFgG%":
+            return format(int(self), spec)
+        return format(self.name, spec)
+
+
+class Phase(_NamedIntEnum):
+    """RC_PHASE_*: ``rc_character_state.phase``."""
+
+    KINEMATIC = PHASE_KINEMATIC
+    REACTING = PHASE_REACTING
+    BLENDING = PHASE_BLENDING
+    FALLEN = PHASE_FALLEN
+
+
+class StepPhase(_NamedIntEnum):
+    """RC_STEP_*: ``rc_character_state.step_phase``."""
+
+    NONE = STEP_NONE
+    LIFT = STEP_LIFT
+    PLACE = STEP_PLACE
+
+
+class Event(_NamedIntEnum):
+    """RC_EVENT_*: ``rc_event.type``."""
+
+    REACT = EVENT_REACT
+    LIFT = EVENT_LIFT
+    PLANT = EVENT_PLANT
+    RECOVERED = EVENT_RECOVERED
+    KINEMATIC = EVENT_KINEMATIC
+    FELL = EVENT_FELL
+    RESET = EVENT_RESET
+
+
 def _names(prefix: str) -> Dict[int, str]:
-    return {v: k[len(prefix):] for k, v in globals().items() if k.startswith(prefix) and isinstance(v, int)}
+    return {v: k[len(prefix):] for k, v in globals().items()
+            if k.startswith(prefix) and type(v) is int}
 
 
 PHASE_NAMES: Dict[int, str] = _names("PHASE_")
@@ -174,7 +218,8 @@ EVENT_NAMES: Dict[int, str] = _names("EVENT_")
 
 
 def phase_name(phase: int) -> str:
-    """'KINEMATIC', 'REACTING', 'BLENDING', 'FALLEN', or '?'."""
+    """'KINEMATIC', 'REACTING', 'BLENDING', 'FALLEN', or '?' (a pure-Python mirror of the
+    library's rc_phase_name; ``react_c.phase_name`` asks the library)."""
     return PHASE_NAMES.get(phase, "?")
 
 
@@ -184,5 +229,6 @@ def step_name(step_phase: int) -> str:
 
 
 def event_name(event_type: int) -> str:
-    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', or '?'."""
+    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', or '?' (a
+    pure-Python mirror of rc_event_name; ``react_c.event_name`` asks the library)."""
     return EVENT_NAMES.get(event_type, "?")
