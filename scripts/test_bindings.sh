@@ -4,8 +4,10 @@
 #   bash scripts/test_bindings.sh BUILD_DIR      (e.g. build, where libreact_c.so is)
 #
 #  1. pytest on tests/python (its summary line is printed)
-#  2. pip install of bindings/python into a temporary target; the installed package must find
-#     the library bundled next to itself (REACT_C_LIBRARY unset)
+#  2. the wheel (scripts/build_wheel.sh): its tag (py3-none-<platform>), metadata, contents and
+#     RECORD (scripts/check_wheel.py); installable for Python 3.8 and 3.13; installed into a
+#     temporary target it imports and finds its bundled library (REACT_C_LIBRARY unset); and
+#     pip install of the source without any built library fails with a message saying how
 #  3. the C# tests (tests/csharp/Tests.cs) compiled with mcs and run with mono ("N passed, N failed")
 #  4. the Unity helpers' tests, compiled against the compile-only UnityEngine stand-in
 #     (tests/csharp/UnityStub, not Unity), and the Unity sample compiled against it
@@ -78,22 +80,60 @@ if [ $rc -ne 0 ] && ! grep -qE '[0-9]+ failed' "$out/pytest.log"; then
   echo "test_bindings: pytest exited $rc (see $out/pytest.log)"; failed=$((failed + 1))
 fi
 
-# 2. pip install ------------------------------------------------------------------------------
-echo "== pip install bindings/python (library bundled)"
-pip_check() {
-  rm -rf "$out/pip-src" "$out/pip-site"
-  cp -r "$repo/bindings/python" "$out/pip-src"   # build out of the source tree: no build/ left there
-  "$py" -m pip install -q --disable-pip-version-check --target "$out/pip-site" "$out/pip-src" > "$out/pip.log" 2>&1 ||
-    { tail -n 20 "$out/pip.log"; return 1; }
-  ( cd "$out" && env -u REACT_C_LIBRARY PYTHONPATH="$out/pip-site" "$py" -c '
-import sys, react_c
-assert react_c.library_path.startswith(sys.argv[1]), react_c.library_path
-with react_c.World() as w:
-    w.add_character(); w.step(1 / 60)
-print("  installed react_c", react_c.version_string(), "loads", react_c.library_path)
-' "$out/pip-site" )
+# 2. wheel and pip install ---------------------------------------------------------------------
+echo "== Python wheel (scripts/build_wheel.sh) and pip install"
+mkdir -p "$out/wheel"
+wheel_check() {
+  local whl
+  whl="$(bash "$repo/scripts/build_wheel.sh" --lib "$lib" --out "$out/wheel/dist" 2> "$out/wheel/build.log")" ||
+    { tail -n 20 "$out/wheel/build.log"; return 1; }
+  echo "  $(basename "$whl")"
+  "$py" "$repo/scripts/check_wheel.py" "$whl" --repo "$repo" > "$out/wheel/check.log" 2>&1
+  local rc=$?
+  grep -E 'FAILED' "$out/wheel/check.log"
+  count_line "$out/wheel/check.log"
+  [ $rc -eq 0 ] || return 1
+  # the py3-none tag: pip takes it for another Python 3 (a dry install for 3.8 and for 3.13)
+  local v
+  for v in 3.8 3.13; do
+    "$py" -m pip install -q --disable-pip-version-check --no-deps --only-binary=:all: --python-version "$v" \
+      --target "$out/wheel/py$v" "$whl" > "$out/wheel/py$v.log" 2>&1 || { echo "  not installable for Python $v:"; tail -n 5 "$out/wheel/py$v.log"; return 1; }
+  done
+  "$py" -m pip install -q --disable-pip-version-check --no-deps --target "$out/wheel/site" "$whl" > "$out/wheel/install.log" 2>&1 ||
+    { tail -n 20 "$out/wheel/install.log"; return 1; }
+  # imported from outside the repository, REACT_C_LIBRARY unset: the bundled library is used
+  ( cd "$out/wheel" && env -u REACT_C_LIBRARY PYTHONPATH="$out/wheel/site" "$py" -c '
+import sys, numpy as np, react_c as rc
+assert rc.library_path.startswith(sys.argv[1]), rc.library_path
+assert rc.__file__.startswith(sys.argv[1]), rc.__file__
+with rc.World() as w:
+    ch = w.add_character()
+    ch.apply_force(rc.BODY_ABDOMEN, (0, 0, 600), duration=0.1)
+    for _ in range(120):
+        w.step(1 / 60)
+    st = ch.state
+    assert isinstance(st.com, np.ndarray) and st.phase in tuple(rc.Phase), (type(st.com), st.phase)
+    assert st.step_count >= 1, st.step_count
+print("  installed react_c", rc.version_string(), "loads", rc.library_path, "; after 60 N*s:", st.phase, st.step_count, "step(s)")
+' "$out/wheel/site" )
 }
-check "pip install ./bindings/python" pip_check
+check "wheel: built, tag py3-none-<platform>, contents, installs and imports with its library" wheel_check
+
+nolib_check() {
+  # a copy of the package source away from any build tree, REACT_C_LIBRARY unset: must fail, saying how
+  rm -rf "$out/wheel/nolib-src" "$out/wheel/nolib-site"
+  mkdir -p "$out/wheel/nolib-src"
+  cp -r "$repo/bindings/python/." "$out/wheel/nolib-src/"
+  rm -rf "$out/wheel/nolib-src/build" "$out/wheel/nolib-src"/*.egg-info
+  if ( cd "$out/wheel" && env -u REACT_C_LIBRARY "$py" -m pip install --disable-pip-version-check --no-deps \
+         --target "$out/wheel/nolib-site" "$out/wheel/nolib-src" ) > "$out/wheel/nolib.log" 2>&1; then
+    echo "  pip install succeeded without a library"; return 1
+  fi
+  grep -q "no built native library" "$out/wheel/nolib.log" && grep -q "REACT_C_LIBRARY=" "$out/wheel/nolib.log" &&
+    grep -q "cmake --build" "$out/wheel/nolib.log" || { tail -n 20 "$out/wheel/nolib.log"; return 1; }
+  echo "  fails with: $(grep -m1 'no built native library' "$out/wheel/nolib.log" | sed 's/^ *//')"
+}
+check "pip install ./bindings/python without a built library fails with how to build it" nolib_check
 
 # 3. C# tests -------------------------------------------------------------------------------
 echo "== C# tests (mcs + mono)"
