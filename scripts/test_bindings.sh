@@ -11,6 +11,8 @@
 #  3. the C# tests (tests/csharp/Tests.cs) compiled with mcs and run with mono ("N passed, N failed")
 #  4. the Unity helpers' tests, compiled against the compile-only UnityEngine stand-in
 #     (tests/csharp/UnityStub, not Unity), and the Unity sample compiled against it
+#  4b. the Unity package (scripts/package_unity.py) from this build, checked by
+#     scripts/check_unity_package.py (without a Windows DLL unless build-mingw/react_c.dll exists)
 #  5. the Python and C# samples, run headless; their output files must exist and be non-empty
 #
 # Everything it writes goes to BUILD_DIR/test_bindings/ (sample outputs included, for a look).
@@ -172,6 +174,22 @@ fi
 check "Unity sample compiles (samples/unity/*.cs)" \
   mcs -nologo -warnaserror+ -target:library -define:UNITY_5_3_OR_NEWER -r:"$out/unity/UnityEngine.dll" \
     -out:"$out/unity/ReactiveHumanoidSample.dll" "$repo"/bindings/csharp/*.cs "$repo"/samples/unity/*.cs
+
+# 4b. the Unity package from this build --------------------------------------------------------
+echo "== Unity package (scripts/package_unity.py, checked by scripts/check_unity_package.py)"
+unity_package() {
+  local dll="$repo/build-mingw/react_c.dll" allow=()
+  [ -f "$dll" ] || allow=(--allow-missing-windows)
+  "$py" "$repo/scripts/package_unity.py" --linux-lib "$lib" --windows-lib "$dll" "${allow[@]}" \
+    --out "$out/unity-package" > "$out/unity-package.log" 2>&1 || { cat "$out/unity-package.log"; return 1; }
+  "$py" "$repo/scripts/check_unity_package.py" "$out/unity-package/com.reactc.reactc" "${allow[@]}" \
+    >> "$out/unity-package.log" 2>&1
+  local rc=$?
+  grep -E 'WARNING|FAILED|^package_unity: /' "$out/unity-package.log" | sed 's/^/  /'
+  count_line "$out/unity-package.log"
+  return $rc
+}
+check "Unity package built from this build" unity_package
 
 # 5. samples --------------------------------------------------------------------------------
 echo "== samples"
