@@ -10,7 +10,8 @@
 #     pip install of the source without any built library fails with a message saying how
 #  3. the C# tests (tests/csharp/Tests.cs) compiled with mcs and run with mono ("N passed, N failed")
 #  4. the Unity helpers' tests, compiled against the compile-only UnityEngine stand-in
-#     (tests/csharp/UnityStub, not Unity), and the Unity sample compiled against it
+#     (tests/csharp/UnityStub, not Unity), and the Unity sample compiled against it twice: with
+#     the legacy Input class, and with ENABLE_INPUT_SYSTEM against an Input System stand-in
 #  4b. the Unity package (scripts/package_unity.py) from this build, checked by
 #     scripts/check_unity_package.py (without a Windows DLL unless build-mingw/react_c.dll exists)
 #  5. the Python and C# samples, run headless; their output files must exist and be non-empty
@@ -171,9 +172,18 @@ if mcs -nologo -target:library -out:"$out/unity/UnityEngine.dll" "$repo/tests/cs
 else
   cat "$out/unity/build.log"; echo "test_bindings: FAILED: compiling the Unity helper tests"; failed=$((failed + 1))
 fi
-check "Unity sample compiles (samples/unity/*.cs)" \
+check "Unity sample compiles with the legacy Input class (samples/unity/*.cs)" \
   mcs -nologo -warnaserror+ -target:library -define:UNITY_5_3_OR_NEWER -r:"$out/unity/UnityEngine.dll" \
     -out:"$out/unity/ReactiveHumanoidSample.dll" "$repo"/bindings/csharp/*.cs "$repo"/samples/unity/*.cs
+input_system_sample() {
+  # the ENABLE_INPUT_SYSTEM branch, against a stand-in of the Input System package's assembly
+  mcs -nologo -target:library -r:"$out/unity/UnityEngine.dll" -out:"$out/unity/Unity.InputSystem.dll" \
+    "$repo/tests/csharp/UnityStub/UnityEngine.InputSystem.cs" &&
+  mcs -nologo -warnaserror+ -target:library -define:UNITY_5_3_OR_NEWER -define:ENABLE_INPUT_SYSTEM \
+    -r:"$out/unity/UnityEngine.dll" -r:"$out/unity/Unity.InputSystem.dll" \
+    -out:"$out/unity/ReactiveHumanoidSampleInputSystem.dll" "$repo"/bindings/csharp/*.cs "$repo"/samples/unity/*.cs
+}
+check "Unity sample compiles with the Input System (ENABLE_INPUT_SYSTEM)" input_system_sample
 
 # 4b. the Unity package from this build --------------------------------------------------------
 echo "== Unity package (scripts/package_unity.py, checked by scripts/check_unity_package.py)"

@@ -33,6 +33,27 @@ namespace ReactC.Unity
             Vec3 f = ToReact(forward);
             return (float)Math.Atan2(f.x, f.z);
         }
+
+        /// <summary>Moves a Unity pose (a root transform's position and rotation) by the library's
+        /// re-alignment (rc_character_get_alignment): p -> R p + t, r -> R r, in Unity's frame.
+        /// After a recovery the character stands where the animation, moved by the alignment,
+        /// puts it; move the engine's own root by it, then clear it (Character.ClearAlignment)
+        /// and feed the target pose from the moved root.</summary>
+        public static void ApplyAlignment(rc_transform alignment, ref Vector3 position, ref Quaternion rotation)
+        {
+            Quaternion r = ToUnity(alignment.rotation);
+            position = r * position + ToUnity(alignment.position);
+            rotation = r * rotation;
+        }
+
+        /// <summary>True for the identity transform (within eps in position and rotation).</summary>
+        public static bool IsIdentity(rc_transform t, float eps)
+        {
+            float w = Math.Abs(t.rotation.w);
+            return Math.Abs(t.position.x) <= eps && Math.Abs(t.position.y) <= eps && Math.Abs(t.position.z) <= eps &&
+                   Math.Abs(t.rotation.x) <= eps && Math.Abs(t.rotation.y) <= eps && Math.Abs(t.rotation.z) <= eps &&
+                   Math.Abs(w - 1f) <= eps;
+        }
     }
 
     /// <summary>Unity Humanoid bones for the ragdoll's bodies.</summary>

@@ -340,7 +340,10 @@ namespace ReactC
             ReactCLib.Check(Native.rc_character_get_body_transforms(_id, output, output.Length, out n), "rc_character_get_body_transforms");
         }
 
-        /// <summary>Half extents (m) of each body's box.</summary>
+        /// <summary>Each body's collision shape (m, body frame): half extents of the boxes (pelvis,
+        /// abdomen, chest, head, feet); {radius, half length, radius} of the capsules along y
+        /// (upper arms, forearms, thighs, shins), the half length from the centre to a cap's tip.
+        /// Either way, the half extents of the shape's bounding box.</summary>
         public Vec3[] GetBodySizes()
         {
             var sizes = new Vec3[RC.BODY_COUNT];
@@ -386,6 +389,14 @@ namespace ReactC
         {
             get { rc_transform t; ReactCLib.Check(Native.rc_character_get_alignment(_id, out t), "rc_character_get_alignment"); return t; }
             set { ReactCLib.Check(Native.rc_character_set_alignment(_id, ref value), "rc_character_set_alignment"); }
+        }
+
+        /// <summary>Sets the alignment to identity: call it once the engine has moved its own
+        /// root by Alignment, so that the target poses it sends are where the character is.</summary>
+        public void ClearAlignment()
+        {
+            var identity = new rc_transform { position = new Vec3(0, 0, 0), rotation = new Quat(0, 0, 0, 1) };
+            ReactCLib.Check(Native.rc_character_set_alignment(_id, ref identity), "rc_character_set_alignment");
         }
 
         public void Activate(bool goLimp)

@@ -6,9 +6,17 @@
 //   2. a left click casts a ray from the camera; at the hit point the nearest ragdoll body gets
 //      a short force along the ray (rc_character_apply_force at that world point);
 //   3. the world is stepped by Time.deltaTime (once per frame, shared by every character);
-//   4. while the character is not KINEMATIC, the simulated body transforms are written back to
-//      the bones (in KINEMATIC the Animator's pose is left untouched: it is the output).
+//   4. back in KINEMATIC after a recovery, the library's re-alignment (where the character now
+//      stands: rc_character_get_alignment) is applied to this GameObject's transform and then
+//      cleared (rc_character_set_alignment to identity), and the target pose is read again from
+//      the moved rig, so the character stays where it recovered instead of snapping back;
+//   5. the output body transforms are written back to the bones in every phase (in KINEMATIC
+//      they are the Animator's pose, moved by the alignment until it is cleared).
 // Press R to put a fallen character back under animation control.
+//
+// Input: the Input System package's Mouse and Keyboard when the project uses it
+// (ENABLE_INPUT_SYSTEM; Project Settings > Player > Active Input Handling), else the legacy
+// Input class.
 //
 // Frames: react_c is right-handed, Unity left-handed; ReactC.Unity.UnityFrame converts
 // (z -> -z, quaternion (x, y, z, w) -> (-x, -y, z, w)).
@@ -22,6 +30,9 @@ using System;
 using ReactC;
 using ReactC.Unity;
 using UnityEngine;
+#if ENABLE_INPUT_SYSTEM
+using UnityEngine.InputSystem;
+#endif
 
 [RequireComponent(typeof(Animator))]
 [DisallowMultipleComponent]
@@ -36,8 +47,8 @@ public class ReactiveHumanoid : MonoBehaviour
 
     [Header("Push on click")]
     public Camera pushCamera;
-    [Tooltip("Impulse of one click (N*s), spread over pushDuration.")]
-    public float pushImpulse = 40f;
+    [Tooltip("Impulse of one click (N*s), spread over pushDuration. 60 on the belly takes steps; 200 falls.")]
+    public float pushImpulse = 60f;
     [Range(0.01f, 1f)] public float pushDuration = 0.1f;
     public float maxRayDistance = 100f;
 
@@ -158,13 +169,37 @@ public class ReactiveHumanoid : MonoBehaviour
         _character.SetTargetPose(ref _target);
     }
 
+    // Input: the Input System's devices when the project uses it, else the legacy Input class.
+    static bool ClickedThisFrame(out Vector3 screenPosition)
+    {
+#if ENABLE_INPUT_SYSTEM
+        Mouse mouse = Mouse.current;
+        screenPosition = mouse != null ? (Vector3)mouse.position.ReadValue() : Vector3.zero;
+        return mouse != null && mouse.leftButton.wasPressedThisFrame;
+#else
+        screenPosition = Input.mousePosition;
+        return Input.GetMouseButtonDown(0);
+#endif
+    }
+
+    static bool ResetPressedThisFrame()
+    {
+#if ENABLE_INPUT_SYSTEM
+        Keyboard keyboard = Keyboard.current;
+        return keyboard != null && keyboard.rKey.wasPressedThisFrame;
+#else
+        return Input.GetKeyDown(KeyCode.R);
+#endif
+    }
+
     // 2. Click: push the nearest body at the hit point.
     void HandleClick()
     {
-        if (!Input.GetMouseButtonDown(0)) return;
+        Vector3 screenPosition;
+        if (!ClickedThisFrame(out screenPosition)) return;
         Camera cam = pushCamera != null ? pushCamera : Camera.main;
         if (cam == null) return;
-        Ray ray = cam.ScreenPointToRay(Input.mousePosition);
+        Ray ray = cam.ScreenPointToRay(screenPosition);
         Vector3 hitPoint;
         int body;
         RaycastHit hit;
@@ -194,7 +229,8 @@ public class ReactiveHumanoid : MonoBehaviour
         return best;
     }
 
-    // The ray against the ragdoll's boxes, for models without colliders.
+    // The ray against the ragdoll's shapes' bounding boxes (the capsules' too), for models
+    // without colliders.
     bool RayHitsRagdoll(Ray ray, out Vector3 point, out int body)
     {
         rc_transform[] t = _character.GetBodyTransforms();
@@ -230,7 +266,24 @@ public class ReactiveHumanoid : MonoBehaviour
         return tmin <= tmax;
     }
 
-    // 4. The simulated pose back onto the bones (parents first: bodies are in tree order).
+    // 4. After a recovery: move this GameObject by the re-alignment, then clear it, so that
+    //    the Animator's pose (and with it the next target pose) starts where the character
+    //    stands. Only in KINEMATIC: while BLENDING the output still blends toward the re-aligned
+    //    animation, and clearing the alignment then would pull it back.
+    bool TakeAlignment()
+    {
+        if (_character.Phase != RC.PHASE_KINEMATIC) return false;
+        rc_transform alignment = _character.Alignment;
+        if (UnityFrame.IsIdentity(alignment, 1e-6f)) return false;
+        Vector3 position = transform.position;
+        Quaternion rotation = transform.rotation;
+        UnityFrame.ApplyAlignment(alignment, ref position, ref rotation);
+        transform.SetPositionAndRotation(position, rotation);
+        _character.ClearAlignment();
+        return true;
+    }
+
+    // 5. The output pose back onto the bones (parents first: bodies are in tree order).
     void WriteSimulatedPose()
     {
         rc_transform[] t = _character.GetBodyTransforms();
@@ -250,13 +303,14 @@ public class ReactiveHumanoid : MonoBehaviour
         {
             ReadAnimatorPose();
             HandleClick();
-            if (Input.GetKeyDown(KeyCode.R)) _character.Reset();
+            if (ResetPressedThisFrame()) _character.Reset();
             if (s_lastStepFrame != Time.frameCount)
             {
                 s_lastStepFrame = Time.frameCount;
                 s_world.Step(Mathf.Min(Time.deltaTime, 0.1f));
             }
-            if (_character.Phase != RC.PHASE_KINEMATIC) WriteSimulatedPose();
+            if (TakeAlignment()) ReadAnimatorPose(); // the rig moved with this transform
+            WriteSimulatedPose(); // every phase: the output pose, alignment included
         }
         catch (ReactCException e)
         {

@@ -91,6 +91,71 @@ static class UnityTests
         }
     }
 
+    static Vector3 V(Vec3 v) { return UnityFrame.ToUnity(v); }
+
+    // The sample's step 4: after a recovery the engine moves its root by the alignment, clears
+    // it and sends the target from the moved root; the output must not move (no snap back).
+    static void TestAlignmentMovesTheRootWhereTheCharacterRecovered()
+    {
+        Assert(UnityFrame.IsIdentity(new rc_transform { rotation = new Quat(0, 0, 0, 1) }, 1e-6f), "identity");
+        Assert(!UnityFrame.IsIdentity(new rc_transform { position = new Vec3(0, 0, 0.01f), rotation = new Quat(0, 0, 0, 1) }, 1e-6f), "moved");
+        using (var w = new World())
+        {
+            rc_character_def d = ReactCLib.DefaultCharacterDef();
+            d.heading = 0.5f;
+            d.position = new Vec3(1.5f, 0f, -2f); // away from the origin: the turn moves the root
+            Character c = w.AddCharacter(d);
+            rc_pose target = c.GetPose(); // a standing "animation": the same pose every frame
+            c.ApplyForce(RC.BODY_ABDOMEN, new Vec3(0, 0, 600f), 0.1f); // 60 N*s from behind: steps
+            bool back = false;
+            for (int i = 0; i < 600 && !back; ++i)
+            {
+                c.SetTargetPose(ref target);
+                w.Step(1f / 60f);
+                back = i > 10 && c.Phase == RC.PHASE_KINEMATIC;
+            }
+            Assert(back, "back in KINEMATIC within 10 s");
+            Assert(c.State.step_count >= 1, "the push took steps");
+            rc_transform a = c.Alignment;
+            Assert(!UnityFrame.IsIdentity(a, 1e-4f), "a recovery leaves an alignment");
+            rc_pose output = c.GetPose();
+            var before = (rc_transform[])c.GetBodyTransforms().Clone(); // the wrapper reuses its buffer
+            // the engine's root (here: the hips) moved by the alignment lands on the output's root
+            Vector3 p = V(target.root_position);
+            Quaternion r = UnityFrame.ToUnity(target.root_rotation);
+            UnityFrame.ApplyAlignment(a, ref p, ref r);
+            Near(V(output.root_position), p, "root position realigned");
+            Quaternion o = UnityFrame.ToUnity(output.root_rotation);
+            Near(Math.Abs(o.x * r.x + o.y * r.y + o.z * r.z + o.w * r.w), 1f, "root rotation realigned");
+            // a point carried by the root (a child bone) moves with it: same world transform
+            Vector3 local = new Vector3(0.1f, 0.5f, -0.2f);
+            Vector3 child = V(target.root_position) + UnityFrame.ToUnity(target.root_rotation) * local;
+            Quaternion dummy = Quaternion.identity;
+            UnityFrame.ApplyAlignment(a, ref child, ref dummy);
+            Near(p + r * local, child, "child follows the root");
+            // clear it and send the target from the moved root: the output stays put
+            c.ClearAlignment();
+            Assert(UnityFrame.IsIdentity(c.Alignment, 1e-6f), "cleared");
+            rc_pose moved = target;
+            moved.root_position = UnityFrame.ToReact(p);
+            moved.root_rotation = UnityFrame.ToReact(r);
+            c.SetTargetPose(ref moved);
+            var after = (rc_transform[])c.GetBodyTransforms().Clone();
+            float worst = 0f;
+            for (int b = 0; b < RC.BODY_COUNT; ++b) worst = Math.Max(worst, (V(after[b].position) - V(before[b].position)).magnitude);
+            Assert(worst < 1e-3f, "bodies moved " + worst + " m when the alignment was handed to the engine");
+            // what the old sample did (target from the old root, alignment cleared): a snap back
+            c.SetTargetPose(ref target);
+            var snapped = (rc_transform[])c.GetBodyTransforms().Clone();
+            float snap = (V(snapped[RC.BODY_PELVIS].position) - V(before[RC.BODY_PELVIS].position)).magnitude;
+            Assert(snap > 0.1f, "without the root moved the pelvis would jump " + snap + " m");
+            w.Step(1f / 60f);
+            Eq(RC.PHASE_KINEMATIC, c.Phase, "still kinematic");
+        }
+    }
+
+    static void Eq(int want, int got, string what) { if (want != got) throw new Exception(what + ": expected " + want + ", got " + got); }
+
     static void TestHumanoidMap()
     {
         Assert(HumanoidMap.BodyBones.Length == RC.BODY_COUNT, "14 bones");

@@ -548,7 +548,10 @@ class Character:
         return t
 
     def body_sizes(self) -> Any:
-        """Half extents (m) of each body's collision box in its own frame, (14, 3)."""
+        """Each body's collision shape in its own frame (m), (14, 3): half extents of the boxes
+        (pelvis, abdomen, chest, head, feet); (radius, half length, radius) of the capsules along
+        y (arms and legs), the half length from the centre to a cap's tip. Either way the half
+        extents of the shape's bounding box."""
         buf = ((c_float * 3) * BODY_COUNT)()
         n = c_int32(0)
         N.rc_character_get_body_sizes(self._id, ctypes.cast(buf, ctypes.POINTER(c_float)), BODY_COUNT, byref(n))

@@ -50,6 +50,14 @@ namespace UnityEngine
         public override string ToString() { return string.Format("({0:F3}, {1:F3}, {2:F3})", x, y, z); }
     }
 
+    public struct Vector2
+    {
+        public float x, y;
+        public Vector2(float x, float y) { this.x = x; this.y = y; }
+        public static implicit operator Vector3(Vector2 v) { return new Vector3(v.x, v.y, 0f); }
+        public static implicit operator Vector2(Vector3 v) { return new Vector2(v.x, v.y); }
+    }
+
     public struct Quaternion
     {
         public float x, y, z, w;
@@ -186,6 +194,7 @@ namespace UnityEngine
         public Vector3 forward { get { throw Stub.Fail(); } }
         public Transform parent { get { throw Stub.Fail(); } }
         public bool IsChildOf(Transform parent) { throw Stub.Fail(); }
+        public void SetPositionAndRotation(Vector3 position, Quaternion rotation) { throw Stub.Fail(); }
     }
 
     public class Animator : Behaviour
