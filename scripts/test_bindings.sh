@@ -14,7 +14,8 @@
 #     the legacy Input class, and with ENABLE_INPUT_SYSTEM against an Input System stand-in
 #  4b. the Unity package (scripts/package_unity.py) from this build, checked by
 #     scripts/check_unity_package.py (without a Windows DLL unless build-mingw/react_c.dll exists)
-#  5. the Python and C# samples, run headless; their output files must exist and be non-empty
+#  5. the Python, C# and C samples, run headless; their output files must exist and be non-empty,
+#     and their default push (60 N*s from behind) must take at least one step
 #
 # Everything it writes goes to BUILD_DIR/test_bindings/ (sample outputs included, for a look).
 # The last line totals every test and check: "bindings: N passed, M failed". Exit code 1 if any
@@ -207,6 +208,10 @@ py_sample() {
   ( cd "$out" && MPLBACKEND=Agg "$py" "$repo/samples/python/push_demo.py" "$out/samples/python" ) > "$out/samples/python.log" 2>&1 ||
     { tail -n 20 "$out/samples/python.log"; return 1; }
   sed -n 2p "$out/samples/python.log"
+  # the default push (60 N*s from behind) must make it step
+  local steps
+  steps="$(sed -n 's/.* after \([0-9]*\) step(s).*/\1/p' "$out/samples/python.log" | head -n 1)"
+  [ "${steps:-0}" -ge 1 ] || { echo "  the default push took ${steps:-no} steps"; return 1; }
   nonempty "$out/samples/python/push_demo.gif" "$out/samples/python/push_demo_filmstrip.png" \
            "$out/samples/python/push_demo.bvh" "$out/samples/python/push_demo_timeline.csv"
 }
@@ -217,10 +222,24 @@ cs_sample() {
   cp "$out/cs/"lib* "$out/samples/csharp/"
   ( cd "$out/samples/csharp" && mono PushDemo.exe "$out/samples/csharp" ) > "$out/samples/csharp.log" 2>&1 ||
     { tail -n 20 "$out/samples/csharp.log"; return 1; }
-  grep -E '^events:' "$out/samples/csharp.log" | cut -c1-200
+  grep -E '^(events|result):' "$out/samples/csharp.log" | cut -c1-200
+  local steps
+  steps="$(sed -n 's/^result: .* after \([0-9]*\) step(s)$/\1/p' "$out/samples/csharp.log")"
+  [ "${steps:-0}" -ge 1 ] || { echo "  the default push took ${steps:-no} steps"; return 1; }
   nonempty "$out/samples/csharp/push_demo_cs.bvh" "$out/samples/csharp/push_demo_cs_timeline.csv"
 }
 check "samples/csharp/PushDemo.cs" cs_sample
+c_sample() {
+  local demo="$build/samples/c/rc_demo"
+  [ -x "$demo" ] || { echo "  $demo not built"; return 1; }
+  "$demo" > "$out/samples/c.log" 2>&1 || { tail -n 20 "$out/samples/c.log"; return 1; }
+  grep -E '^result:' "$out/samples/c.log" | sed 's/^/  /'
+  # 10 N*s: no fall; 60 N*s: steps and recovers; 200 N*s: falls
+  grep -qE '^result: 10 N\*s: (KINEMATIC|BLENDING|REACTING) ' "$out/samples/c.log" &&
+    grep -qE '^result: 60 N\*s: (KINEMATIC|BLENDING|REACTING) after [1-9][0-9]* step' "$out/samples/c.log" &&
+    grep -qE '^result: 200 N\*s: FALLEN ' "$out/samples/c.log"
+}
+check "samples/c/demo.c (rc_demo)" c_sample
 
 echo "== outputs in $out"
 echo "bindings: $passed passed, $failed failed"

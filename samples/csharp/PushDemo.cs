@@ -4,7 +4,7 @@
 //
 //   mcs -out:PushDemo.exe samples/csharp/PushDemo.cs bindings/csharp/ReactC.Native.cs bindings/csharp/ReactC.cs
 //   cp build/libreact_c.so .   # or LD_LIBRARY_PATH=build
-//   mono PushDemo.exe [OUT_DIR] [IMPULSE_NS]        (defaults: out, 25)
+//   mono PushDemo.exe [OUT_DIR] [IMPULSE_NS]        (defaults: out, 60: it takes steps)
 //
 // Writes OUT_DIR/push_demo_cs.bvh and OUT_DIR/push_demo_cs_timeline.csv.
 using System;
@@ -18,7 +18,7 @@ static class PushDemo
     static int Main(string[] args)
     {
         string outDir = args.Length > 0 ? args[0] : "out";
-        float impulse = args.Length > 1 ? float.Parse(args[1], CultureInfo.InvariantCulture) : 25f;
+        float impulse = args.Length > 1 ? float.Parse(args[1], CultureInfo.InvariantCulture) : 60f;
         const float dt = 1f / 60f, duration = 0.1f, pushAt = 0.3f, seconds = 5f;
         var inv = CultureInfo.InvariantCulture;
         Directory.CreateDirectory(outDir);
@@ -67,6 +67,8 @@ static class PushDemo
                 foreach (rc_event e in ch.PollEvents())
                     Console.Write(string.Format(inv, " {0}@{1:F3}s", RC.EventName(e.type), e.time));
                 Console.WriteLine();
+                rc_character_state end = ch.State;
+                Console.WriteLine(string.Format(inv, "result: {0} after {1} step(s)", RC.PhaseName(end.phase), end.step_count));
                 string bvh = Path.Combine(outDir, "push_demo_cs.bvh"), timeline = Path.Combine(outDir, "push_demo_cs_timeline.csv");
                 recording.Save(bvh, 1f);
                 File.WriteAllText(timeline, csv.ToString());

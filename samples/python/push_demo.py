@@ -8,7 +8,10 @@ Runs headless (matplotlib's Agg backend) and writes into an output directory (de
   push_demo.bvh            the simulated motion recorded as BVH (opens in Blender)
   push_demo_timeline.csv   per frame: time, phase, step phase, stepping leg, steps, tilt, COM, foot target
 
-    python3 samples/python/push_demo.py [OUT_DIR] [--impulse 25] [--body belly] [--seconds 5]
+    python3 samples/python/push_demo.py [OUT_DIR] [--impulse 60] [--body belly] [--seconds 3]
+
+The default push, 60 N*s from behind at the belly, makes the character take balance-recovery
+steps (two, on the default body) and hand back to its animation; 200 N*s makes it fall.
 
 The library is found as react_c's loader says (REACT_C_LIBRARY, or a build tree of the repo).
 """
@@ -202,9 +205,9 @@ def save_timeline(frames, path: Path):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out", nargs="?", default="out", help="output directory (default: out/)")
-    ap.add_argument("--impulse", type=float, default=25.0, help="push impulse in N*s over 0.1 s (default 25)")
+    ap.add_argument("--impulse", type=float, default=60.0, help="push impulse in N*s over 0.1 s (default 60: steps)")
     ap.add_argument("--body", default="belly", help="body name or alias to push (default: belly)")
-    ap.add_argument("--seconds", type=float, default=5.0, help="simulated time (default 5)")
+    ap.add_argument("--seconds", type=float, default=3.0, help="simulated time (default 3)")
     ap.add_argument("--push-at", type=float, default=0.3, help="when the push starts (s, default 0.3)")
     ap.add_argument("--gif-fps", type=int, default=20, help="frames per second of the GIF (default 20)")
     ap.add_argument("--strip", type=int, default=8, help="frames in the filmstrip (default 8)")
