@@ -16,6 +16,8 @@
 #     scripts/check_unity_package.py (without a Windows DLL unless build-mingw/react_c.dll exists)
 #  5. the Python, C# and C samples, run headless; their output files must exist and be non-empty,
 #     and their default push (60 N*s from behind) must take at least one step
+#  6. every ```c, ```python and ```csharp example of README.md, bindings/python/README.md and
+#     bindings/csharp/README.md compiled and run (scripts/check_readme_examples.py)
 #
 # Everything it writes goes to BUILD_DIR/test_bindings/ (sample outputs included, for a look).
 # The last line totals every test and check: "bindings: N passed, M failed". Exit code 1 if any
@@ -240,6 +242,17 @@ c_sample() {
     grep -qE '^result: 200 N\*s: FALLEN ' "$out/samples/c.log"
 }
 check "samples/c/demo.c (rc_demo)" c_sample
+
+# 6. the READMEs' examples -----------------------------------------------------------------------
+echo "== README examples (scripts/check_readme_examples.py: every c, python, csharp block runs)"
+"$py" "$repo/scripts/check_readme_examples.py" --build "$build" > "$out/readme_examples.log" 2>&1
+rc=$?
+grep -E '^check_readme_examples: (FAILED|skipped)' -A 12 "$out/readme_examples.log" | cut -c1-300
+tail -n 1 "$out/readme_examples.log"
+count_line "$out/readme_examples.log"
+if [ $rc -ne 0 ] && ! tail -n 1 "$out/readme_examples.log" | grep -qE '[1-9][0-9]* failed'; then
+  echo "test_bindings: check_readme_examples.py exited $rc (see $out/readme_examples.log)"; failed=$((failed + 1))
+fi
 
 echo "== outputs in $out"
 echo "bindings: $passed passed, $failed failed"
