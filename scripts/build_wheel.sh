@@ -10,7 +10,8 @@
 # so any Python 3.8+ on that platform) and prints its path on the last line. The package source
 # (bindings/python), the library, and LICENSE / THIRD_PARTY_NOTICES when the repository has them
 # are staged in a scratch folder first, so the source tree gets no build/ or .egg-info.
-# Needs python3 with pip; pip fetches the build backend (setuptools) into an isolated build env.
+# Needs python3 with pip, and setuptools >= 77: the installed one if it is that new, else pip
+# fetches it into an isolated build env.
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 py="${PYTHON:-python3}"
@@ -49,6 +50,11 @@ for f in "$repo"/LICENSE* "$repo"/THIRD_PARTY_NOTICES*; do
 done
 
 rm -f "$out"/react_c-*.whl
-REACT_C_LIBRARY="$lib" "$py" -m pip wheel -q --disable-pip-version-check --no-deps -w "$out" "$stage" >&2
+# With a new enough setuptools here, build with it (offline, faster); else pip's isolated build env.
+isolation=()
+if "$py" -c 'import setuptools, sys; sys.exit(int(setuptools.__version__.split(".")[0]) < 77)' 2>/dev/null; then
+  isolation=(--no-build-isolation)
+fi
+REACT_C_LIBRARY="$lib" "$py" -m pip wheel -q --disable-pip-version-check --no-deps "${isolation[@]}" -w "$out" "$stage" >&2
 wheel="$(ls "$out"/react_c-*.whl)"
 echo "$wheel"
