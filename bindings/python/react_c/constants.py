@@ -3,7 +3,7 @@
 body/joint ones with the library's name functions."""
 from __future__ import annotations
 
-import enum
+import enum as _enum
 from typing import Dict
 
 # version the binding was written against (the library reports its own through version())
@@ -165,7 +165,7 @@ JOINT_NAMES = (
     "right_ankle",
 )
 
-class _NamedIntEnum(enum.IntEnum):
+class _NamedIntEnum(_enum.IntEnum):
     """An IntEnum that prints as its name ("KINEMATIC") on every Python 3 version, and still
     equals, hashes and formats with a numeric spec (``f"{x:d}"``) like its int."""
 
