@@ -21,8 +21,9 @@
 #
 # Everything it writes goes to BUILD_DIR/test_bindings/ (sample outputs included, for a look).
 # The last line totals every test and check: "bindings: N passed, M failed". Exit code 1 if any
-# failed. Needs python3 with pytest, numpy, matplotlib; mono-mcs and mono-runtime; nm; a C
-# compiler (scripts/setup.sh installs them).
+# failed. Needs python3 with pytest, numpy, matplotlib; mono-mcs and mono-runtime; nm, readelf;
+# a C compiler (scripts/setup.sh installs them); and for step 2 setuptools >= 77, which pip
+# fetches from the package registry into its isolated build env unless it is installed.
 set -uo pipefail
 
 if [ $# -lt 1 ]; then
