@@ -73,11 +73,12 @@ namespace ReactC
         public const float MOTION_MAX_LENGTH = 1.0e6f, MOTION_MAX_ANGLE = 1.0e6f, MOTION_MIN_FRAME_TIME = 1.0e-5f;
         public const double MOTION_MAX_TIME = 1.0e9;
 
-        static readonly string[] PhaseNames = { "KINEMATIC", "REACTING", "BLENDING", "FALLEN" };
-        static readonly string[] EventNames = { "?", "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL", "RESET" };
-
-        public static string PhaseName(int phase) { return phase >= 0 && phase < PhaseNames.Length ? PhaseNames[phase] : "?"; }
-        public static string EventName(int type) { return type > 0 && type < EventNames.Length ? EventNames[type] : "?"; }
+        /// <summary>The library's name of a phase (rc_phase_name), e.g. "KINEMATIC"; "?" for a
+        /// value that is not a phase (ReactCLib.PhaseName gives the library's "" then).</summary>
+        public static string PhaseName(int phase) { string n = ReactCLib.PhaseName(phase); return n.Length > 0 ? n : "?"; }
+        /// <summary>The library's name of an event type (rc_event_name), e.g. "RECOVERED"; "?"
+        /// for any other value.</summary>
+        public static string EventName(int type) { string n = ReactCLib.EventName(type); return n.Length > 0 ? n : "?"; }
     }
 
     /// <summary>A react_c call returned a negative result code.</summary>
@@ -122,6 +123,11 @@ namespace ReactC
         public static string BodyName(int body) { return Str(Native.rc_body_name(body)); }
         public static string JointName(int joint) { return Str(Native.rc_joint_name(joint)); }
         public static int JointDof(int joint) { return Native.rc_joint_dof(joint); }
+        /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", or "".</summary>
+        public static string PhaseName(int phase) { return Str(Native.rc_phase_name(phase)); }
+        /// <summary>rc_event_name: "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL",
+        /// "RESET", or "".</summary>
+        public static string EventName(int type) { return Str(Native.rc_event_name(type)); }
         public static int BodyFromName(string name)
         {
             int body;
@@ -338,7 +344,10 @@ namespace ReactC
             ReactCLib.Check(Native.rc_character_get_body_transforms(_id, output, output.Length, out n), "rc_character_get_body_transforms");
         }
 
-        /// <summary>Half extents (m) of each body's box.</summary>
+        /// <summary>Each body's collision shape (m, body frame): half extents of the boxes (pelvis,
+        /// abdomen, chest, head, feet); {radius, half length, radius} of the capsules along y
+        /// (upper arms, forearms, thighs, shins), the half length from the centre to a cap's tip.
+        /// Either way, the half extents of the shape's bounding box.</summary>
         public Vec3[] GetBodySizes()
         {
             var sizes = new Vec3[RC.BODY_COUNT];
@@ -384,6 +393,14 @@ namespace ReactC
         {
             get { rc_transform t; ReactCLib.Check(Native.rc_character_get_alignment(_id, out t), "rc_character_get_alignment"); return t; }
             set { ReactCLib.Check(Native.rc_character_set_alignment(_id, ref value), "rc_character_set_alignment"); }
+        }
+
+        /// <summary>Sets the alignment to identity: call it once the engine has moved its own
+        /// root by Alignment, so that the target poses it sends are where the character is.</summary>
+        public void ClearAlignment()
+        {
+            var identity = new rc_transform { position = new Vec3(0, 0, 0), rotation = new Quat(0, 0, 0, 1) };
+            ReactCLib.Check(Native.rc_character_set_alignment(_id, ref identity), "rc_character_set_alignment");
         }
 
         public void Activate(bool goLimp)
