@@ -188,7 +188,7 @@ RC_API int32_t rc_joint_limits(int32_t joint, float out_limits[4]);
 /// or "" for any other value. Static storage; never NULL.
 RC_API const char* rc_phase_name(int32_t phase);
 /// The name of an event type: its RC_EVENT_* suffix ("REACT", "LIFT", "PLANT", "RECOVERED",
-/// "KINEMATIC", "FELL", "RESET"), or "" for any other value. Static storage; never NULL.
+/// "KINEMATIC", "FELL", "RESET", "ABSORBED"), or "" for any other value. Static storage; never NULL.
 RC_API const char* rc_event_name(int32_t type);
 
 /* ---------------------------------------------------------------------------------------------

@@ -142,6 +142,7 @@ RC_API const char* rc_event_name(int32_t type)
     case RC_EVENT_KINEMATIC: return "KINEMATIC";
     case RC_EVENT_FELL: return "FELL";
     case RC_EVENT_RESET: return "RESET";
+    case RC_EVENT_ABSORBED: return "ABSORBED";
     default: return "";
     }
 }

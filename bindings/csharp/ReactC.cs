@@ -126,7 +126,7 @@ namespace ReactC
         /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", or "".</summary>
         public static string PhaseName(int phase) { return Str(Native.rc_phase_name(phase)); }
         /// <summary>rc_event_name: "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL",
-        /// "RESET", or "".</summary>
+        /// "RESET", "ABSORBED", or "".</summary>
         public static string EventName(int type) { return Str(Native.rc_event_name(type)); }
         public static int BodyFromName(string name)
         {

@@ -377,13 +377,13 @@ static class Tests
             }
         }
         Eq(4, phases, "phase constants");
-        Eq(7, events, "event constants");
+        Eq(8, events, "event constants");
         foreach (int bad in new[] { -1, 4, 99, int.MinValue, int.MaxValue })
         {
             Eq("", ReactCLib.PhaseName(bad), "rc_phase_name out of range " + bad);
             Eq("?", RC.PhaseName(bad), "RC.PhaseName out of range " + bad);
         }
-        foreach (int bad in new[] { 0, -1, 8, int.MaxValue })
+        foreach (int bad in new[] { 0, -1, 9, int.MaxValue })
         {
             Eq("", ReactCLib.EventName(bad), "rc_event_name out of range " + bad);
             Eq("?", RC.EventName(bad), "RC.EventName out of range " + bad);

@@ -215,6 +215,7 @@ class Event(_NamedIntEnum):
     KINEMATIC = EVENT_KINEMATIC
     FELL = EVENT_FELL
     RESET = EVENT_RESET
+    ABSORBED = EVENT_ABSORBED
 
 
 def _names(prefix: str) -> Dict[int, str]:
@@ -239,6 +240,6 @@ def step_name(step_phase: int) -> str:
 
 
 def event_name(event_type: int) -> str:
-    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', or '?' (a
+    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', 'ABSORBED', or '?' (a
     pure-Python mirror of rc_event_name; ``react_c.event_name`` asks the library)."""
     return EVENT_NAMES.get(event_type, "?")
