@@ -107,9 +107,13 @@ static inline int test_thread_join_within(test_thread t, int ms)
 #endif
 
 /* Runs fn(arg) on a thread and waits up to ms; on a hang prints what and exits the test with a
- * failure (a hung thread cannot be joined or cancelled safely). */
+ * failure (a hung thread cannot be joined or cancelled safely). RC_TEST_WATCHDOG_SCALE
+ * (environment, > 1) stretches every limit, for instrumented builds (scripts/check_sanitizers.sh
+ * sets 4: ASan and TSan run these calls 5 to 15 times slower). */
 static inline void run_with_watchdog(const char* what, void (*fn)(void*), void* arg, int ms)
 {
+    const char* scale = getenv("RC_TEST_WATCHDOG_SCALE");
+    if (scale && atof(scale) > 1.0 && atof(scale) <= 100.0) ms = (int)(ms * atof(scale));
     test_thread t;
     if (!test_thread_create(&t, fn, arg)) {
         fprintf(stderr, "watchdog: cannot start a thread for %s\n", what);
