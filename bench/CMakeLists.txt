@@ -5,3 +5,15 @@ foreach(src ${RC_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE react_c m)
   target_compile_options(${name} PRIVATE ${RC_WARNINGS})
 endforeach()
+
+# The soak (bench/soak.c): 20 characters pushed at random for minutes, every frame checked, memory
+# sampled. It counts the heap by interposing malloc in its own binary (glibc, not under the
+# sanitizers, which interpose malloc themselves); -rdynamic lets the library's calls reach it.
+add_executable(bench_soak ${CMAKE_CURRENT_SOURCE_DIR}/soak.c)
+target_link_libraries(bench_soak PRIVATE react_c m)
+target_compile_options(bench_soak PRIVATE ${RC_WARNINGS})
+target_compile_definitions(bench_soak PRIVATE RC_SOAK_CLIP="${PROJECT_SOURCE_DIR}/data/mocap/cmu/35_01.bvh")
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT RC_SANITIZE_FLAGS)
+  target_compile_definitions(bench_soak PRIVATE RC_SOAK_COUNT_HEAP)
+  target_link_options(bench_soak PRIVATE -rdynamic)
+endif()
