@@ -188,7 +188,7 @@ static int32_t parse_hierarchy(lexer* lx, float scale, rc_clip* out)
                 const char* save = lx->p;
                 int32_t save_line = lx->line;
                 token more = next_token(lx);
-                if (more.line != t.line || tok_is(more, "{")) {
+                if (more.line != t.line || tok_is(more, "{") || tok_is(more, "}")) { /* a brace is structure, never part of a name */
                     lx->p = save, lx->line = save_line;
                     break;
                 }
