@@ -2,6 +2,7 @@
  * every frame, with the memory sampled so that a leak or an unbounded cache shows.
  *
  *   bench_soak [--minutes M] [--characters N] [--seed S] [--clip FILE.bvh] [--warmup S]
+ *              [--inject-leak BYTES]   (self-check: leak BYTES every frame; the verdict must fail)
  *
  * Half the characters walk a CMU clip (looped with the root's travel accumulating), the others
  * stand on their bind pose. Each character is pushed at random times (on average every
@@ -19,10 +20,14 @@
  * allocations are counted; the loop itself allocates nothing), blocks live, and allocations per
  * simulated second.
  *
- * Memory must stay flat after the warm-up (default: the first minute, or a quarter of a shorter
- * run): every later sample of the live heap must be within 5% + 1 MiB of the largest warm-up
- * sample, and the resident set within 10% + 8 MiB. Exit 1 on a non-finite value, a failed call
- * or memory growth beyond that; the last line says which. */
+ * Memory must stay flat: ODE keeps its step arenas and contact buffers at their high-water mark
+ * (a moment with many bodies in contact steps the heap up once, by a megabyte or two, and it
+ * stays there), so the verdict compares halves instead of the start: the largest live heap of the
+ * second half of the run must be within 5% + 1 MiB of the first half's, the resident set within
+ * 10% + 8 MiB, and the live block count after the warm-up (default: the first minute, or a quarter
+ * of a shorter run) within 5% + 64 blocks of the warm-up's. A leak of one 40-byte block a frame
+ * fails a one-minute run by its blocks (--inject-leak 40 shows it). Exit 1 on a non-finite value, a failed call or memory growth beyond that; the
+ * last line says which. */
 #if !defined(_WIN32)
 #define _GNU_SOURCE /* malloc_usable_size */
 #endif
@@ -202,7 +207,7 @@ static void check_character(rc_character_id c, int who, double t, rc_character_s
 int main(int argc, char** argv)
 {
     double minutes = 3.0, warmup = -1.0;
-    int count = 20;
+    int count = 20, inject_leak = 0;
     uint64_t seed = 1;
     const char* clip_path = RC_SOAK_CLIP;
     for (int i = 1; i < argc; ++i) {
@@ -211,8 +216,10 @@ int main(int argc, char** argv)
         else if (!strcmp(argv[i], "--seed") && i + 1 < argc) seed = (uint64_t)strtoull(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--clip") && i + 1 < argc) clip_path = argv[++i];
         else if (!strcmp(argv[i], "--warmup") && i + 1 < argc) warmup = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--inject-leak") && i + 1 < argc) inject_leak = atoi(argv[++i]);
         else {
-            fprintf(stderr, "usage: bench_soak [--minutes M] [--characters N] [--seed S] [--clip FILE.bvh] [--warmup S]\n");
+            fprintf(stderr, "usage: bench_soak [--minutes M] [--characters N] [--seed S] [--clip FILE.bvh] [--warmup S] "
+                            "[--inject-leak BYTES]\n");
             return 2;
         }
     }
@@ -222,6 +229,7 @@ int main(int argc, char** argv)
     }
     const double total = minutes * 60.0;
     if (warmup < 0) warmup = total >= 240.0 ? 60.0 : total / 4.0;
+    if (warmup < 5.0) warmup = 5.0; /* memory is sampled every 5 s */
     g_rng = seed * 0x9E3779B97F4A7C15ull + 1;
 
     rc_world_def wd = rc_default_world_def();
@@ -266,7 +274,8 @@ int main(int argc, char** argv)
     const float dt = 1.0f / 60.0f;
     const int64_t frames = (int64_t)(total * 60.0 + 0.5);
     int64_t pushes = 0, falls = 0, recovers = 0, resets = 0, steps_planted = 0, step_errors = 0;
-    double warm_heap = 0, warm_rss = 0, worst_heap = 0, worst_rss = 0, last_allocs = 0;
+    double first_heap = 0, first_rss = 0, second_heap = 0, second_rss = 0, last_allocs = 0;
+    int64_t warm_blocks = 0, late_blocks = 0;
     double t0 = now(), last_row_t = 0;
     int rows = 0;
     for (int64_t f = 0; f < frames; ++f) {
@@ -292,6 +301,10 @@ int main(int argc, char** argv)
                 pushes++;
                 next_push[i] = t + 0.5 + 5.0 * rnd();
             }
+        }
+        if (inject_leak > 0) {
+            volatile char* lost = (volatile char*)malloc((size_t)inject_leak);
+            if (lost) lost[0] = 1;
         }
         int32_t r = rc_world_step(w, dt, NULL);
         if (r != RC_OK) {
@@ -325,12 +338,17 @@ int main(int argc, char** argv)
         double ts = t + dt;
         if ((f + 1) % 300 == 0 || f == frames - 1) { /* memory every 5 simulated seconds */
             double rss = rss_mib(), heap = (double)g_live_bytes / (1024.0 * 1024.0);
-            if (ts <= warmup + 1e-6) {
-                if (heap > warm_heap) warm_heap = heap;
-                if (rss > warm_rss) warm_rss = rss;
+            if (ts <= total / 2 + 1e-6) {
+                if (heap > first_heap) first_heap = heap;
+                if (rss > first_rss) first_rss = rss;
             } else {
-                if (heap > worst_heap) worst_heap = heap;
-                if (rss > worst_rss) worst_rss = rss;
+                if (heap > second_heap) second_heap = heap;
+                if (rss > second_rss) second_rss = rss;
+            }
+            if (ts <= warmup + 1e-6) {
+                if (g_live_blocks > warm_blocks) warm_blocks = g_live_blocks;
+            } else if (g_live_blocks > late_blocks) {
+                late_blocks = g_live_blocks;
             }
         }
         if (ts - last_row_t >= 30.0 - 1e-6 || f == frames - 1) {
@@ -353,20 +371,27 @@ int main(int argc, char** argv)
     free(fallen_since);
 
     int fail = 0;
-    double heap_limit = warm_heap * 1.05 + 1.0, rss_limit = warm_rss * 1.10 + 8.0;
-    printf("# warm-up peak: heap %.2f MiB, rss %.1f MiB; after it: heap %.2f MiB (limit %.2f), rss %.1f MiB (limit %.1f)\n",
-           warm_heap, warm_rss, worst_heap, heap_limit, worst_rss, rss_limit);
+    double heap_limit = first_heap * 1.05 + 1.0, rss_limit = first_rss * 1.10 + 8.0;
+    double block_limit = (double)warm_blocks * 1.05 + 64.0;
+    printf("# first half: heap %.2f MiB, rss %.1f MiB; second half: heap %.2f MiB (limit %.2f), rss %.1f MiB (limit %.1f); "
+           "live blocks: warm-up %lld, after it %lld (limit %.0f)\n",
+           first_heap, first_rss, second_heap, heap_limit, second_rss, rss_limit, (long long)warm_blocks,
+           (long long)late_blocks, block_limit);
     if (g_bad) {
         printf("bench_soak: FAILED: %lld bad values or calls (%lld failed steps); first: %s\n", (long long)g_bad,
                (long long)step_errors, g_first_bad);
         fail = 1;
     }
-    if (HEAP_COUNTED && worst_heap > heap_limit) {
-        printf("bench_soak: FAILED: the heap grew after the warm-up: %.2f MiB > %.2f MiB\n", worst_heap, heap_limit);
+    if (HEAP_COUNTED && second_heap > heap_limit) {
+        printf("bench_soak: FAILED: the heap grew: %.2f MiB in the second half > %.2f MiB\n", second_heap, heap_limit);
         fail = 1;
     }
-    if (worst_rss > 0 && worst_rss > rss_limit) {
-        printf("bench_soak: FAILED: the resident set grew after the warm-up: %.1f MiB > %.1f MiB\n", worst_rss, rss_limit);
+    if (HEAP_COUNTED && (double)late_blocks > block_limit) {
+        printf("bench_soak: FAILED: live blocks grew after the warm-up: %lld > %.0f\n", (long long)late_blocks, block_limit);
+        fail = 1;
+    }
+    if (second_rss > 0 && second_rss > rss_limit) {
+        printf("bench_soak: FAILED: the resident set grew: %.1f MiB in the second half > %.1f MiB\n", second_rss, rss_limit);
         fail = 1;
     }
     if (!fail)
