@@ -55,7 +55,7 @@ tsan_opts="halt_on_error=1:exitcode=66:second_deadlock_stack=1"
 configure_build() { # dir sanitizer targets... -> 0 if built
   local dir="$1" san="$2"; shift 2
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRC_SANITIZE="$san" -DRC_WERROR=ON \
-    -DRC_BUILD_SAMPLES=OFF -DRC_BUILD_BENCH=OFF > "$dir.configure.log" 2>&1 || { tail -n 20 "$dir.configure.log"; return 1; }
+    -DRC_BUILD_SAMPLES=OFF -DRC_BUILD_BENCH=OFF > "$dir/configure.log" 2>&1 || { tail -n 20 "$dir/configure.log"; return 1; }
   local tgt=()
   for t in "$@"; do tgt+=(--target "$t"); done
   cmake --build "$dir" -j"$jobs" "${tgt[@]}" > "$dir/build.log" 2>&1 || { grep -E "error|Error" "$dir/build.log" | head -n 20; return 1; }

@@ -13,8 +13,9 @@
 #   --build DIR         build directory (default build-fuzz; build-*/ is git-ignored)
 #
 # A finding (crash, sanitizer report, broken promise, leak, timeout, out-of-memory) is saved in
-# BUILD/findings/TARGET/; a long run records it and goes on fuzzing (restarting the fuzzer) until
-# its time is up. The corpus that grows is BUILD/corpus/TARGET (kept between runs); the committed
+# BUILD/findings/TARGET/; the smoke run stops at the first, a long run (libFuzzer's fork mode)
+# records it and goes on fuzzing until its time is up, then runs each saved input again and
+# prints the distinct causes. The corpus that grows is BUILD/corpus/TARGET (kept between runs); the committed
 # seeds (fuzz/corpus/TARGET), the regression inputs (fuzz/regressions/TARGET) and, for bvh, the
 # full CMU clips of data/mocap/cmu (behind a control prefix) are read, never written.
 # Each target prints "fuzz TARGET: N executions in S s, F findings"; the last line is
@@ -96,7 +97,7 @@ run_target() { # target -> prints the summary line, returns 1 on a finding
     for f in "$repo/fuzz/regressions/$t"/*; do [ -f "$f" ] && regress+=("$f"); done
     seeds+=("$repo/fuzz/regressions/$t")
   fi
-  local bad=0 execs=0 start now left round=0
+  local bad=0 execs=0 start now elapsed
   # 1. every regression input once
   if [ ${#regress[@]} -gt 0 ]; then
     if "$bin" $(opts_for "$t") -artifact_prefix="$findings/" "${regress[@]}" > "$logs/regressions.log" 2>&1; then
@@ -107,30 +108,50 @@ run_target() { # target -> prints the summary line, returns 1 on a finding
       bad=$((bad + 1))
     fi
   fi
-  # 2. fuzzing for the time given; a long run restarts after a finding
+  # 2. fuzzing for the time given. The smoke run stops at the first finding; a long run uses
+  # libFuzzer's fork mode, which records a finding and goes on fuzzing
   start=$(date +%s)
-  while :; do
-    now=$(date +%s); left=$(( seconds - (now - start) ))
-    [ $left -gt 0 ] || break
-    round=$((round + 1))
-    local log="$logs/run$round.log"
-    "$bin" $(opts_for "$t") -max_total_time=$left -print_final_stats=1 -artifact_prefix="$findings/" \
+  touch "$logs/.start"
+  local log="$logs/run.log" rc
+  if [ $smoke = 1 ]; then
+    "$bin" $(opts_for "$t") -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$findings/" \
       "$corpus" "${seeds[@]}" > "$log" 2>&1
-    local rc=$?
-    local n
-    n=$(grep -oE 'stat::number_of_executed_units: [0-9]+' "$log" | grep -oE '[0-9]+$' | tail -n 1)
-    [ -n "$n" ] || n=$(grep -oE '^#[0-9]+' "$log" | tail -n 1 | tr -d '#')
-    execs=$(( execs + ${n:-0} ))
+    rc=$?
+    execs=$(grep -oE 'stat::number_of_executed_units: [0-9]+' "$log" | grep -oE '[0-9]+$' | tail -n 1)
+    [ -n "$execs" ] || execs=$(grep -oE '^#[0-9]+' "$log" | tail -n 1 | tr -d '#')
     if [ $rc -ne 0 ]; then
       bad=$((bad + 1))
-      echo "fuzz $t: finding $bad (log: $log):"
+      echo "fuzz $t: a finding (log: $log):"
       grep -E "ERROR: |SUMMARY: |promise broken|Test unit written|runtime error" "$log" | head -n 6 | sed 's/^/  /'
-      [ $smoke = 1 ] && break
-      [ $bad -ge 25 ] && { echo "fuzz $t: 25 findings, stopping"; break; }
     fi
-  done
-  now=$(date +%s)
-  echo "fuzz $t: $execs executions in $(( now - start )) s, $bad findings (corpus $(ls "$corpus" | wc -l) inputs)"
+  else
+    "$bin" $(opts_for "$t") -max_total_time="$seconds" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+      -artifact_prefix="$findings/" "$corpus" "${seeds[@]}" > "$log" 2>&1
+    execs=$(grep -oE '^#[0-9]+:' "$log" | tail -n 1 | tr -d '#:')
+    now=$(date +%s)
+    elapsed=$(( now - start ))
+    # every input saved in this run, run again to say what it found (one line per distinct cause:
+    # the broken promise, the sanitizer's error, or for a signal (an abort, a SEGV) the first
+    # frame of the library or ODE under it)
+    local f out key
+    : > "$logs/findings.txt"
+    for f in $(find "$findings" -type f -newer "$logs/.start" \( -name "crash-*" -o -name "leak-*" -o -name "timeout-*" -o -name "oom-*" \) 2>/dev/null); do
+      bad=$((bad + 1))
+      out="$(timeout 120 "$bin" $(opts_for "$t") "$f" 2>&1)"
+      key="$(grep -m1 -oE "promise broken at [^ ]+ .*|ERROR: (AddressSanitizer|LeakSanitizer): [a-z-]+|runtime error: .*" <<< "$out" | cut -c1-200)"
+      if [ -z "$key" ] && grep -qE "ERROR: libFuzzer: [a-z-]+" <<< "$out"; then
+        key="$(grep -m1 -oE "ERROR: libFuzzer: [a-z-]+ [a-z]+" <<< "$out") in $(grep -oE " in (d[A-Z]|rc_|dx)[A-Za-z0-9_]*" <<< "$out" | head -n 4 | sed 's/^ in //' | paste -sd '<' -)"
+      fi
+      echo "${key:-no longer reproduces (timeout or flaky)} | $(basename "$f")" >> "$logs/findings.txt"
+    done
+    if [ $bad -gt 0 ]; then
+      echo "fuzz $t: $bad inputs saved in $findings, by cause (count | cause | one input):"
+      sed 's/ [|] /\t/' "$logs/findings.txt" | sort | awk -F'\t' '{ n[$1]++; ex[$1] = $2 } END { for (k in n) printf "  %5d | %s | %s\n", n[k], k, ex[k] }' | sort -rn
+    fi
+  fi
+  execs=${execs:-0}
+  [ $smoke = 1 ] && elapsed=$(( $(date +%s) - start ))
+  echo "fuzz $t: $execs executions in $elapsed s, $bad findings (corpus $(ls "$corpus" | wc -l) inputs)"
   [ $bad -eq 0 ]
 }
 

@@ -17,7 +17,8 @@ SUDO=""
 if [ "$(id -u)" != 0 ] && command -v sudo >/dev/null 2>&1; then SUDO="sudo"; fi
 
 packages=(build-essential cmake pkg-config dpkg-dev libcglm-dev mono-mcs mono-runtime
-          libmono-system-core4.0-cil python3 python3-pip)
+          libmono-system-core4.0-cil python3 python3-pip
+          clang-14 libclang-rt-14-dev)   # the fuzz targets (libFuzzer; scripts/fuzz.sh)
 
 missing=()
 for p in "${packages[@]}"; do
