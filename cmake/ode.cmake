@@ -54,7 +54,6 @@ endif()
 
 include(ExternalProject)
 set(_rc_ode_prefix ${PROJECT_BINARY_DIR}/ode)
-set(_rc_ode_lib ${_rc_ode_prefix}/lib/${CMAKE_STATIC_LIBRARY_PREFIX}ode${CMAKE_STATIC_LIBRARY_SUFFIX})
 if(RC_ODE_DOUBLE)
   set(_rc_ode_double ON)
 else()
@@ -68,6 +67,62 @@ if(RC_SANITIZE_FLAGS)
   set(_rc_ode_build_type Debug)
   string(REPLACE ";" " " _rc_ode_flags "${RC_SANITIZE_FLAGS}")
 endif()
+# The archive ODE's CMakeLists.txt writes: libode.a elsewhere; on Windows (MSVC and MinGW) its
+# OUTPUT_NAME is ode_double/ode_single, and a static build adds the postfix s (Release) or sd
+# (Debug): ode_doubles.lib, libode_doubles.a.
+set(_rc_ode_name ode)
+if(WIN32)
+  set(_rc_ode_name ode_${RC_ODE_PRECISION})
+  if(_rc_ode_build_type STREQUAL Debug)
+    string(APPEND _rc_ode_name sd)
+  else()
+    string(APPEND _rc_ode_name s)
+  endif()
+endif()
+set(_rc_ode_lib ${_rc_ode_prefix}/lib/${CMAKE_STATIC_LIBRARY_PREFIX}${_rc_ode_name}${CMAKE_STATIC_LIBRARY_SUFFIX})
+
+# The ODE build gets the same target as ours: the toolchain file (cross builds: MinGW, zig),
+# the architectures and SDK on Apple platforms, a cross target named on the command line, the
+# MSVC runtime choice, and the user's compiler flags; not only the compilers.
+set(_rc_ode_forward "")
+if(CMAKE_TOOLCHAIN_FILE AND NOT IS_ABSOLUTE "${CMAKE_TOOLCHAIN_FILE}")
+  # a relative path means the build tree's, else the source tree's: ODE's build is elsewhere
+  if(EXISTS "${CMAKE_BINARY_DIR}/${CMAKE_TOOLCHAIN_FILE}")
+    get_filename_component(CMAKE_TOOLCHAIN_FILE "${CMAKE_BINARY_DIR}/${CMAKE_TOOLCHAIN_FILE}" ABSOLUTE)
+  else()
+    get_filename_component(CMAKE_TOOLCHAIN_FILE "${CMAKE_SOURCE_DIR}/${CMAKE_TOOLCHAIN_FILE}" ABSOLUTE)
+  endif()
+endif()
+foreach(var CMAKE_TOOLCHAIN_FILE CMAKE_OSX_ARCHITECTURES CMAKE_OSX_DEPLOYMENT_TARGET
+    CMAKE_OSX_SYSROOT CMAKE_SYSROOT CMAKE_FIND_ROOT_PATH CMAKE_C_COMPILER_TARGET
+    CMAKE_CXX_COMPILER_TARGET CMAKE_C_COMPILER_LAUNCHER CMAKE_CXX_COMPILER_LAUNCHER
+    CMAKE_MSVC_RUNTIME_LIBRARY CMAKE_AR CMAKE_RANLIB
+    ANDROID_ABI ANDROID_PLATFORM ANDROID_STL CMAKE_ANDROID_ARCH_ABI CMAKE_ANDROID_NDK)
+  if(DEFINED ${var} AND NOT "${${var}}" STREQUAL "")
+    # a list (two architectures) goes through as one argument: LIST_SEPARATOR below
+    string(REPLACE ";" "|" _v "${${var}}")
+    list(APPEND _rc_ode_forward "-D${var}=${_v}")
+  endif()
+endforeach()
+if(DEFINED CMAKE_MSVC_RUNTIME_LIBRARY)
+  list(APPEND _rc_ode_forward -DCMAKE_POLICY_DEFAULT_CMP0091=NEW)
+endif()
+if(CMAKE_CROSSCOMPILING AND NOT CMAKE_TOOLCHAIN_FILE)
+  # a cross build named on the command line (e.g. -DCMAKE_SYSTEM_NAME=iOS)
+  foreach(var CMAKE_SYSTEM_NAME CMAKE_SYSTEM_PROCESSOR CMAKE_SYSTEM_VERSION)
+    if(${var})
+      list(APPEND _rc_ode_forward "-D${var}=${${var}}")
+    endif()
+  endforeach()
+endif()
+# A multi-config generator (Visual Studio, Xcode) builds and installs ODE in the configuration
+# chosen above whatever configuration ours is built in, so the archive has the name expected.
+set(_rc_ode_steps "")
+if(CMAKE_CONFIGURATION_TYPES)
+  set(_rc_ode_steps
+    BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --config ${_rc_ode_build_type}
+    INSTALL_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --config ${_rc_ode_build_type} --target install)
+endif()
 ExternalProject_Add(rc_ode_build
   SOURCE_DIR ${_rc_ode_src}
   BINARY_DIR ${_rc_ode_work}/build
@@ -77,8 +132,8 @@ ExternalProject_Add(rc_ode_build
     -DCMAKE_INSTALL_PREFIX=<INSTALL_DIR>
     -DCMAKE_INSTALL_LIBDIR=lib
     -DCMAKE_BUILD_TYPE=${_rc_ode_build_type}
-    "-DCMAKE_C_FLAGS=${_rc_ode_flags}"
-    "-DCMAKE_CXX_FLAGS=${_rc_ode_flags}"
+    "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS} ${_rc_ode_flags}"
+    "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS} ${_rc_ode_flags}"
     "-DCMAKE_C_FLAGS_DEBUG=-O1 -g"
     "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g"
     -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
@@ -96,6 +151,9 @@ ExternalProject_Add(rc_ode_build
     -DODE_WITH_OU=ON
     -DODE_NO_BUILTIN_THREADING_IMPL=ON
     -DODE_DOUBLE_PRECISION=${_rc_ode_double}
+    ${_rc_ode_forward}
+  LIST_SEPARATOR |
+  ${_rc_ode_steps}
   BUILD_BYPRODUCTS ${_rc_ode_lib}
   UPDATE_COMMAND ""
   STEP_TARGETS install)
