@@ -364,6 +364,15 @@ static void hostile_files(void)
         run_with_watchdog(devs[i], load_job_run, &jd, 10000);
         CHECK_MSG(jd.result == RC_ERR_IO, "%s: %s", devs[i], rc_result_string(jd.result));
     }
+#else
+    /* Windows has no FIFOs to mkfifo and no /dev: its null device and folders must be refused */
+    printf("test_hostile: FIFO and /dev checks are POSIX-only; on Windows NUL and folders instead\n");
+    const char* devs[] = {"NUL", ".", "C:\\"};
+    for (size_t i = 0; i < sizeof devs / sizeof devs[0]; ++i) {
+        load_job jd = {devs[i], -999};
+        run_with_watchdog(devs[i], load_job_run, &jd, 10000);
+        CHECK_MSG(jd.result == RC_ERR_IO, "%s: %s", devs[i], rc_result_string(jd.result));
+    }
 #endif
     /* a lying frame count in a tiny text allocates nothing large and fails as truncated */
     const char* liar = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n}\nMOTION\nFrames: 10000000\nFrame Time: 0.01\n0 0 0 0 0 0\n";
