@@ -13,6 +13,7 @@ option(RC_BUILD_SAMPLES "Build the samples" ${RC_TOP_LEVEL})
 option(RC_BUILD_BENCH "Build the benchmarks" ${RC_TOP_LEVEL})
 set(RC_SANITIZE "" CACHE STRING "Sanitizers for the library, ODE and the tests: address (ASan + UBSan), thread (TSan), or empty")
 option(RC_WERROR "Treat warnings as errors" ON)
+option(RC_STATIC "Build a static libreact_c.a with ODE's objects inside, instead of the shared library (iOS/WebGL-style __Internal linking; the user links the C++ runtime)" OFF)
 set(RC_ODE_SOURCE_DIR "" CACHE PATH "ODE 0.16.x source tree (default: .deps/ode-0.16*)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -38,7 +39,16 @@ endif()
 
 include(cmake/ode.cmake)
 
-find_path(CGLM_INCLUDE_DIR cglm/cglm.h REQUIRED)
+include(cmake/cglm.cmake)
+
+if(MINGW)
+  # libgcc, libstdc++ and winpthreads linked in: react_c.dll and the programs need no MinGW DLL
+  add_link_options(-static)
+endif()
+if(WIN32 AND RC_TOP_LEVEL AND NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  # the DLL and every program in one folder (bin/), where Windows looks for a program's DLLs
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
 
 file(GLOB_RECURSE RC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
 # The library's objects, compiled once: the shared library is made of them, and the internal
@@ -53,13 +63,22 @@ target_compile_definitions(react_c_obj PRIVATE RC_BUILDING_LIBRARY ${RC_ODE_DEFI
 target_link_libraries(react_c_obj PRIVATE rc_ode)
 add_dependencies(react_c_obj rc_ode_build)
 
-add_library(react_c SHARED $<TARGET_OBJECTS:react_c_obj>)
+if(RC_STATIC)
+  include(cmake/static_library.cmake)
+else()
+  add_library(react_c SHARED $<TARGET_OBJECTS:react_c_obj>)
+  target_link_libraries(react_c PRIVATE rc_ode m)
+  set_target_properties(react_c PROPERTIES
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    LINKER_LANGUAGE CXX)
+  if(WIN32)
+    # react_c.dll (not libreact_c.dll with MinGW): the name [DllImport("react_c")] and the
+    # Python binding look for
+    set_target_properties(react_c PROPERTIES PREFIX "")
+  endif()
+endif()
 target_include_directories(react_c
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(react_c PRIVATE rc_ode m)
-set_target_properties(react_c PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  LINKER_LANGUAGE CXX)
 
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   set(RC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wno-unused-parameter)
@@ -67,11 +86,20 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
     list(APPEND RC_WARNINGS -Werror)
   endif()
   target_compile_options(react_c_obj PRIVATE ${RC_WARNINGS})
-  if(NOT APPLE)
-    # Only rc_* leaves the library; ODE and the C++ runtime stay inside.
+  if(RC_STATIC)
+    # nothing is linked: the user's program links the archive
+  elseif(WIN32)
+    # Only rc_* leaves the DLL (the __declspec(dllexport) functions; nothing from the static
+    # runtime libraries), and -static (above) links that runtime in.
+    target_link_options(react_c PRIVATE -Wl,--exclude-libs,ALL)
+  elseif(NOT APPLE)
+    # Only rc_* leaves the library; ODE and the C++ runtime stay inside. (zig's toolchain links
+    # its own C++ runtime and unwinder statically and knows no -static-libstdc++.)
     target_link_options(react_c PRIVATE
-      -Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/react_c.map
-      -Wl,--no-undefined -static-libstdc++ -static-libgcc)
+      -Wl,--version-script=${PROJECT_SOURCE_DIR}/cmake/react_c.map -Wl,--no-undefined)
+    if(NOT RC_TOOLCHAIN_ZIG)
+      target_link_options(react_c PRIVATE -static-libstdc++ -static-libgcc)
+    endif()
     set_property(TARGET react_c APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/react_c.map)
   endif()
 endif()
@@ -83,7 +111,9 @@ endif()
 
 if(RC_BUILD_TESTS OR RC_BUILD_SAMPLES OR RC_BUILD_BENCH)
   add_subdirectory(scenarios)
-  add_subdirectory(tools)
+  if(NOT WIN32) # rc_eval runs cases in fork()ed processes
+    add_subdirectory(tools)
+  endif()
 endif()
 if(RC_BUILD_TESTS)
   enable_testing()
@@ -110,5 +140,15 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/react_c-config-version.cm
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/react_c-config.cmake ${PROJECT_BINARY_DIR}/react_c-config-version.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/react_c)
+# The .pc file finds its prefix from where it lies (${pcfiledir}), so `cmake --install --prefix P`
+# anywhere gives a working file; a static build lists what the archive needs besides itself.
+file(RELATIVE_PATH RC_PC_TO_PREFIX ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" RC_PC_TO_PREFIX "${RC_PC_TO_PREFIX}")
+set(RC_PC_LIBS_EXTRA "")
+if(RC_STATIC)
+  set(RC_PC_LIBS_EXTRA " ${RC_STATIC_LINK_FLAGS_TEXT}")
+endif()
 configure_file(cmake/react_c.pc.in ${PROJECT_BINARY_DIR}/react_c.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/react_c.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# The licence and the notices for what is built into the binary, beside it.
+install(FILES LICENSE THIRD_PARTY_NOTICES DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -3,11 +3,30 @@
 # 0.16.x source from Debian's source archive into a cache outside git.
 # Idempotent: a second run installs nothing and downloads nothing.
 #
+#   bash scripts/setup.sh [--windows] [--zig]
+#
+#   --windows     also the MinGW-w64 cross compilers (posix threads) and wine, for the Windows DLL
+#                 and its tests (scripts/test_windows.sh)
+#   --zig         also zig, from the Python package ziglang (the version pinned below), for the
+#                 Linux release build against glibc 2.17 (scripts/build_release.sh)
+#
 # Environment:
 #   RC_DEPS_DIR   where the ODE source is cached (default: <repo>/.deps, ignored by git)
 #   RC_NO_APT=1   skip apt-get (packages are already there)
 #   RC_NO_PIP=1   skip pip
 set -euo pipefail
+
+want_windows=0
+want_zig=0
+for arg in "$@"; do
+  case "$arg" in
+    --windows) want_windows=1 ;;
+    --zig) want_zig=1 ;;
+    *) echo "usage: bash scripts/setup.sh [--windows] [--zig]" >&2; exit 2 ;;
+  esac
+done
+# zig for the release build: one version, so every machine builds the same library
+ZIGLANG_VERSION=0.15.2
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 deps="${RC_DEPS_DIR:-$repo/.deps}"
@@ -18,6 +37,10 @@ if [ "$(id -u)" != 0 ] && command -v sudo >/dev/null 2>&1; then SUDO="sudo"; fi
 
 packages=(build-essential cmake pkg-config dpkg-dev libcglm-dev mono-mcs mono-runtime
           libmono-system-core4.0-cil python3 python3-pip)
+if [ $want_windows = 1 ]; then
+  packages+=(gcc-mingw-w64-x86-64-posix g++-mingw-w64-x86-64-posix binutils-mingw-w64-x86-64
+             mingw-w64-x86-64-dev wine wine64)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -73,5 +96,22 @@ if [ "${RC_NO_PIP:-0}" != 1 ]; then
     "$py" -m pip install -q pytest numpy matplotlib 2>/dev/null ||
       "$py" -m pip install -q --break-system-packages pytest numpy matplotlib
   fi
+fi
+if [ $want_zig = 1 ]; then
+  py="${PYTHON:-python3}"
+  have_zig() {
+    "$py" -c 'import sys, importlib.metadata as m; sys.exit(m.version("ziglang") != sys.argv[1])' \
+      "$ZIGLANG_VERSION" >/dev/null 2>&1
+  }
+  if ! have_zig && [ "${RC_NO_PIP:-0}" = 1 ]; then
+    echo "setup: ziglang $ZIGLANG_VERSION is not installed (RC_NO_PIP=1)" >&2; exit 1
+  fi
+  if ! have_zig; then
+    echo "setup: pip install ziglang==$ZIGLANG_VERSION"
+    "$py" -m pip install -q "ziglang==$ZIGLANG_VERSION" 2>/dev/null ||
+      "$py" -m pip install -q --break-system-packages "ziglang==$ZIGLANG_VERSION"
+    have_zig || { echo "setup: ziglang $ZIGLANG_VERSION not importable after pip install" >&2; exit 1; }
+  fi
+  echo "setup: zig $("$py" -m ziglang version)"
 fi
 echo "setup: done"

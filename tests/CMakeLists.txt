@@ -29,7 +29,9 @@ foreach(name test_ode_handlers)
   target_link_libraries(${name} PRIVATE rc_ode m Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/tests
     ${PROJECT_SOURCE_DIR}/src ${CGLM_INCLUDE_DIR})
-  target_compile_definitions(${name} PRIVATE ${RC_ODE_DEFINES})
+  # (RC_BUILDING_LIBRARY: the library's functions are in the program itself, not imported from
+  # a DLL)
+  target_compile_definitions(${name} PRIVATE ${RC_ODE_DEFINES} RC_BUILDING_LIBRARY)
   target_compile_options(${name} PRIVATE ${RC_WARNINGS} ${RC_SANITIZE_FLAGS})
   target_link_options(${name} PRIVATE ${RC_SANITIZE_FLAGS})
   set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
@@ -37,9 +39,21 @@ foreach(name test_ode_handlers)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The symbol check: only rc_* is exported and ODE is linked in, not loaded.
-add_test(NAME exported_symbols
-  COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:react_c> -P ${PROJECT_SOURCE_DIR}/cmake/check_symbols.cmake)
+# The symbol check: only rc_* is exported and ODE is linked in, not loaded (a Windows DLL: and
+# it needs no runtime DLL but Windows' own). A static archive exports nothing; MSVC builds have
+# no objdump (not checked there).
+if(NOT RC_STATIC AND NOT MSVC)
+  add_test(NAME exported_symbols
+    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:react_c> -DOBJDUMP=${CMAKE_OBJDUMP}
+      -P ${PROJECT_SOURCE_DIR}/cmake/check_symbols.cmake)
+endif()
+# A release build for an older glibc (cmake/toolchains/zig-*.cmake sets RC_GLIBC_BASELINE):
+# the library asks for no newer symbol version and no libstdc++/libgcc_s.
+if(RC_GLIBC_BASELINE AND NOT RC_STATIC)
+  add_test(NAME glibc_baseline
+    COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:react_c> -DBASELINE=${RC_GLIBC_BASELINE}
+      -P ${PROJECT_SOURCE_DIR}/cmake/check_glibc.cmake)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/motion/CMakeLists.txt)
   add_subdirectory(motion)
