@@ -1,0 +1,26 @@
+# Adds the members of other static archives to one, in place, with ar's MRI script mode (GNU ar,
+# llvm-ar, MinGW's ar): members keep their own names, even where two archives share a name.
+#
+#   cmake -DAR=ar -DARCHIVE=libout.a -DADD="liba.a;libb.a" -P merge_archives.cmake
+foreach(v AR ARCHIVE ADD)
+  if(NOT ${v})
+    message(FATAL_ERROR "merge_archives: ${v} not given")
+  endif()
+endforeach()
+set(tmp "${ARCHIVE}.merging")
+file(REMOVE "${tmp}")
+set(mri "CREATE ${tmp}\nADDLIB ${ARCHIVE}\n")
+foreach(a ${ADD})
+  if(NOT EXISTS "${a}")
+    message(FATAL_ERROR "merge_archives: ${a} not found")
+  endif()
+  string(APPEND mri "ADDLIB ${a}\n")
+endforeach()
+string(APPEND mri "SAVE\nEND\n")
+file(WRITE "${ARCHIVE}.mri" "${mri}")
+execute_process(COMMAND ${AR} -M INPUT_FILE "${ARCHIVE}.mri" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${tmp}")
+  message(FATAL_ERROR "merge_archives: ${AR} -M failed (${rc}): ${err}")
+endif()
+file(RENAME "${tmp}" "${ARCHIVE}")
+file(REMOVE "${ARCHIVE}.mri")
