@@ -5,6 +5,11 @@
 # program links with the C compiler: cc app.c $(pkg-config --cflags --libs react_c).
 add_library(react_c STATIC $<TARGET_OBJECTS:react_c_obj>)
 add_dependencies(react_c rc_ode_build)
+# No __declspec(dllimport/dllexport) on Windows: the functions are linked, not imported
+# (include/react_c.h); the users of the target get the definition too.
+target_compile_definitions(react_c_obj PRIVATE RC_STATIC_LIBRARY)
+target_compile_definitions(react_c INTERFACE RC_STATIC_LIBRARY)
+set(RC_PC_CFLAGS_EXTRA " -DRC_STATIC_LIBRARY")
 get_target_property(_rc_ode_archive rc_ode_static IMPORTED_LOCATION)
 
 if(APPLE)

@@ -23,7 +23,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#if defined(_WIN32)
+#if defined(_WIN32) && defined(RC_STATIC_LIBRARY)
+#define RC_API /* the static library (RC_STATIC=ON; its CMake target and pkg-config define this) */
+#elif defined(_WIN32)
 #if defined(RC_BUILDING_LIBRARY)
 #define RC_API __declspec(dllexport)
 #else

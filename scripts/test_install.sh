@@ -82,7 +82,7 @@ flags_name_prefix() { # prefix
         if [ "${f:0:2}" = -L ] && [ "$real" != "$want_lib" ]; then echo "  $f is not $want_lib"; ok=1; fi ;;
     esac
   done
-  echo "$flags" | grep -q -- '-I' && echo "$flags" | grep -q -- '-L' && echo "$flags" | grep -q -- '-lreact_c' ||
+  grep -q -- '-I' <<< "$flags" && grep -q -- '-L' <<< "$flags" && grep -q -- '-lreact_c' <<< "$flags" ||
     { echo "  -I, -L or -lreact_c missing"; ok=1; }
   return $ok
 }
@@ -92,7 +92,7 @@ build_and_run_with_pkg_config() { # prefix, output name
   "$cc" -std=c11 -o "$exe" "$repo/tests/install/consumer.c" $(pkg_flags "$prefix") -lm || return 1
   libdir="$(dirname "$(find "$prefix" -name 'libreact_c.*' | head -n 1)")"
   if [ $static = 1 ]; then
-    if objdump -p "$exe" | grep -q 'NEEDED.*libreact_c'; then echo "  linked to a shared react_c"; return 1; fi
+    if grep -q 'NEEDED.*libreact_c' <<< "$(objdump -p "$exe")"; then echo "  linked to a shared react_c"; return 1; fi
     "$exe"
   else
     LD_LIBRARY_PATH="$libdir" "$exe"

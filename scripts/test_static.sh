@@ -8,7 +8,8 @@
 #  2. the one archive holds the library's objects and ODE's (nm: rc_world_step and dWorldCreate
 #     defined), and nothing of it is a shared library
 #  3. tests/install/consumer.c linked with the archive alone plus the documented runtime
-#     libraries (the C++ runtime, libm, threads) runs: it pushes the character and steps 1 s
+#     libraries (the C++ runtime, libm, threads) runs: it pushes the character and steps 1 s;
+#     the pkg-config file names those libraries and defines RC_STATIC_LIBRARY
 #  4. scripts/test_install.sh build-static: installed, through pkg-config and find_package
 #
 # The last line is "static: N passed, M failed".
@@ -40,9 +41,9 @@ archive_contents() {
   local syms
   syms="$(nm -g --defined-only "$lib" 2>/dev/null)"
   echo "  $(ar t "$lib" | wc -l) members, $(wc -c < "$lib") bytes"
-  echo "$syms" | grep -qE ' T rc_world_step$' || { echo "  rc_world_step not defined"; return 1; }
-  echo "$syms" | grep -qE ' T dWorldCreate$' || { echo "  ODE's dWorldCreate not defined: ODE not merged"; return 1; }
-  echo "$syms" | grep -qE ' T dWorldQuickStep$' || { echo "  ODE's dWorldQuickStep not defined"; return 1; }
+  grep -qE ' T rc_world_step$' <<< "$syms" || { echo "  rc_world_step not defined"; return 1; }
+  grep -qE ' T dWorldCreate$' <<< "$syms" || { echo "  ODE's dWorldCreate not defined: ODE not merged"; return 1; }
+  grep -qE ' T dWorldQuickStep$' <<< "$syms" || { echo "  ODE's dWorldQuickStep not defined"; return 1; }
 }
 check "libreact_c.a holds the library's and ODE's objects" archive_contents
 
@@ -50,10 +51,18 @@ link_alone() {
   local exe="$build/consumer_static"
   "$cc" -std=c11 -I"$repo/include" -o "$exe" "$repo/tests/install/consumer.c" "$lib" \
     -lstdc++ -lm -lpthread || return 1
-  if objdump -p "$exe" | grep -qE 'NEEDED.*(react_c|ode)'; then echo "  needs a shared react_c or ODE"; return 1; fi
+  # (the output is read whole: grep -q in a pipe under pipefail could end objdump early)
+  if grep -qE 'NEEDED.*(react_c|ode)' <<< "$(objdump -p "$exe")"; then echo "  needs a shared react_c or ODE"; return 1; fi
   "$exe"
 }
 check "a C program linked with the archive (+ -lstdc++ -lm -lpthread) runs a step" link_alone
+
+pc_for_static() { # the pkg-config file names the runtime libraries and RC_STATIC_LIBRARY
+  local pc="$build/react_c.pc"
+  grep -qE '^Libs: .*-lreact_c .*-lstdc\+\+.* -lm' "$pc" || { echo "  Libs: lacks the runtime libraries"; grep '^Libs' "$pc"; return 1; }
+  grep -qE '^Cflags: .*-DRC_STATIC_LIBRARY' "$pc" || { echo "  Cflags: lacks -DRC_STATIC_LIBRARY"; return 1; }
+}
+check "react_c.pc: Libs name the C++ runtime and libm, Cflags define RC_STATIC_LIBRARY" pc_for_static
 
 if bash "$repo/scripts/test_install.sh" "$build" > "$build/test_install.log" 2>&1; then
   r=0; else r=1; fi
