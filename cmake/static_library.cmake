@@ -47,7 +47,10 @@ if(MSVC)
   # lib.exe takes other libraries as inputs and copies their members in
   set_property(TARGET react_c APPEND PROPERTY STATIC_LIBRARY_OPTIONS ${_rc_ode_archive})
 elseif(APPLE)
-  find_program(RC_LIBTOOL libtool REQUIRED)
+  find_program(RC_LIBTOOL libtool)
+  if(NOT RC_LIBTOOL)
+    message(FATAL_ERROR "libtool (Xcode's) not found: it merges ODE into libreact_c.a")
+  endif()
   add_custom_command(TARGET react_c POST_BUILD
     COMMAND ${RC_LIBTOOL} -static -no_warning_for_no_symbols -o $<TARGET_FILE:react_c>.merged
       $<TARGET_FILE:react_c> ${_rc_ode_archive}

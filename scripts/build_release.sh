@@ -11,6 +11,7 @@
 #     CXXABI_ or GCC_ version, nothing needed but glibc's own libraries (cmake/check_glibc.cmake)
 #  4. CTest on this build: every C test against the release library itself (glibc_baseline and
 #     exported_symbols among them)
+#  5. scripts/test_bindings.sh build-release: the Python and C# tests and samples against it
 #
 # The packaged Linux binary is build-release/libreact_c.so. The last line is
 # "release: N passed, M failed".
@@ -20,6 +21,8 @@ cd "$repo"
 build="$repo/build-release"
 baseline=2.17
 bash scripts/setup.sh --zig || exit 1
+# zig keeps the C++ runtime it builds for the target in its cache (the first build takes longest)
+export ZIG_GLOBAL_CACHE_DIR="${ZIG_GLOBAL_CACHE_DIR:-${XDG_CACHE_HOME:-${HOME:-$build}/.cache}/zig}"
 passed=0
 failed=0
 check() { # name, then a command
@@ -60,6 +63,18 @@ if [ -f "$lib" ]; then
   else
     echo "build_release: FAILED: CTest ran no test (see $build/ctest.log)"; failed=$((failed + 1))
   fi
+fi
+
+echo "== the bindings against the release library"
+if [ -f "$lib" ]; then
+  bash scripts/test_bindings.sh "$build" > "$build/test_bindings.log" 2>&1
+  grep -E 'FAILED|^FAIL' "$build/test_bindings.log" | cut -c1-300
+  line="$(tail -n 1 "$build/test_bindings.log")"
+  echo "  $line"
+  p="$(echo "$line" | sed -nE 's/^bindings: ([0-9]+) passed, ([0-9]+) failed$/\1/p')"
+  f="$(echo "$line" | sed -nE 's/^bindings: ([0-9]+) passed, ([0-9]+) failed$/\2/p')"
+  if [ -n "$p" ] && [ "$p" -gt 0 ]; then passed=$((passed + p)); failed=$((failed + f))
+  else echo "build_release: FAILED: the bindings' tests (see $build/test_bindings.log)"; failed=$((failed + 1)); fi
 fi
 
 echo "release: $passed passed, $failed failed"

@@ -10,8 +10,11 @@ set(CMAKE_SYSTEM_NAME Windows)
 set(CMAKE_SYSTEM_PROCESSOR x86_64)
 set(RC_MINGW_TRIPLE x86_64-w64-mingw32)
 
-find_program(CMAKE_C_COMPILER NAMES ${RC_MINGW_TRIPLE}-gcc-posix ${RC_MINGW_TRIPLE}-gcc REQUIRED)
-find_program(CMAKE_CXX_COMPILER NAMES ${RC_MINGW_TRIPLE}-g++-posix ${RC_MINGW_TRIPLE}-g++ REQUIRED)
+find_program(CMAKE_C_COMPILER NAMES ${RC_MINGW_TRIPLE}-gcc-posix ${RC_MINGW_TRIPLE}-gcc)
+find_program(CMAKE_CXX_COMPILER NAMES ${RC_MINGW_TRIPLE}-g++-posix ${RC_MINGW_TRIPLE}-g++)
+if(NOT CMAKE_C_COMPILER OR NOT CMAKE_CXX_COMPILER)
+  message(FATAL_ERROR "${RC_MINGW_TRIPLE}-gcc/g++ not found: bash scripts/setup.sh --windows")
+endif()
 find_program(CMAKE_RC_COMPILER NAMES ${RC_MINGW_TRIPLE}-windres)
 
 # Headers and libraries come from the MinGW tree only, never from the build machine's /usr.
