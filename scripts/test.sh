@@ -4,39 +4,39 @@
 # platform builds: the installed package (pkg-config, find_package), the static library, the
 # Linux release library for the glibc baseline (zig) and the Windows DLL with its C tests under
 # wine. RC_NO_PLATFORMS=1 skips the static, release and Windows builds (the slow part).
+# Each part's wall and CPU time is printed ("== time PART: ...").
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
-times=()
-part_start=$SECONDS
-part_done() { times+=("$1 $((SECONDS - part_start)) s"); part_start=$SECONDS; }
-bash scripts/setup.sh
-part_done setup
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRC_WERROR=ON >/dev/null
-cmake --build build -j"$(nproc)"
-part_done build
 status=0
+part() { # name, then a command; a failing command fails the run at the end
+  local name="$1"; shift
+  local TIMEFORMAT="== time $name: %0R s wall, %0U s user, %0S s sys"
+  time { "$@" || status=1; }
+}
+ctest_build() { (cd build && ctest --output-on-failure -j"$(nproc)"); }
+build_everyday() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DRC_WERROR=ON >/dev/null &&
+    cmake --build build -j"$(nproc)"
+}
+part setup bash scripts/setup.sh
+[ $status = 0 ] || exit 1
+part build build_everyday
+[ $status = 0 ] || exit 1
 echo "== CTest"
-(cd build && ctest --output-on-failure -j"$(nproc)") || status=1
-part_done ctest
+part ctest ctest_build
 if [ -f scripts/test_bindings.sh ]; then
   echo "== bindings and samples"
-  bash scripts/test_bindings.sh build || status=1
-  part_done bindings
+  part bindings bash scripts/test_bindings.sh build
 fi
 echo "== installed package (pkg-config, find_package)"
-bash scripts/test_install.sh build || status=1
-part_done install
+part install bash scripts/test_install.sh build
 if [ "${RC_NO_PLATFORMS:-0}" != 1 ]; then
   echo "== static library (RC_STATIC=ON)"
-  bash scripts/test_static.sh || status=1
-  part_done static
+  part static bash scripts/test_static.sh
   echo "== Linux release library (glibc baseline, zig)"
-  bash scripts/build_release.sh || status=1
-  part_done release
+  part release bash scripts/build_release.sh
   echo "== Windows DLL (MinGW-w64; C tests under wine)"
-  bash scripts/test_windows.sh || status=1
-  part_done windows
+  part windows bash scripts/test_windows.sh
 fi
-echo "== times: ${times[*]/%/,}" | sed 's/,$//'
 exit $status

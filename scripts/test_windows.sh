@@ -27,7 +27,8 @@ export WINEARCH=win64
 
 echo "== configure and build (MinGW-w64)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DRC_WERROR=ON \
-  -DCMAKE_TOOLCHAIN_FILE="$repo/cmake/toolchains/mingw-w64-x86_64.cmake" > "$build/configure.log" 2>&1 ||
+  -DCMAKE_TOOLCHAIN_FILE="$repo/cmake/toolchains/mingw-w64-x86_64.cmake" -DRC_BUILD_BENCH=OFF \
+  > "$build/configure.log" 2>&1 ||
   { tail -n 30 "$build/configure.log"; echo "windows: 0 passed, 1 failed"; exit 1; }
 if ! cmake --build "$build" -j2 > "$build/build.log" 2>&1; then
   grep -E 'error|Error' "$build/build.log" | head -n 20
