@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
-"""Checks an rc_eval report against the reaction-controller targets (issue: the paper's stepping
-method) and prints one line per target: met or not, with the measured numbers.
+"""Checks an rc_eval report against the targets and prints one line per target: met or not, with
+the measured numbers. First the reaction controller's 13 (the paper's stepping method), on the
+core matrix and its sequences; then those of the reactions in the wild (gait-phase sweeps, random
+push sequences, bare activations, slide and leg contact over whole episodes), when the report has
+those families.
 
     check_targets.py docs/eval/report.json [placement]      (placement: paper | capture_point)
 """
@@ -11,7 +14,8 @@ import sys
 def main():
     rep = json.load(open(sys.argv[1]))
     pl = sys.argv[2] if len(sys.argv) > 2 else "paper"
-    cs = [c for c in rep["cases"] if c["placement"] == pl]
+    every = [c for c in rep["cases"] if c["placement"] == pl]
+    cs = [c for c in every if c.get("family", "matrix") == "matrix"]  # the core matrix and its sequences
     stand = [c for c in cs if c["motion"] == "stand" and not c["name"]]
     out = []
 
@@ -84,8 +88,60 @@ def main():
     hp_all = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in allc if c["assist"]["head_upright"]["peak_fraction_of_weight"] is not None] or [0])
     out.append("info head-upright force peak: %.1f%% of body weight in recovered cases (%.1f%% over all cases)" % (
         100 * hp, 100 * hp_all))
+    wild_targets(every, line, out)
     print("targets, placement %s" % pl)
     print("\n".join(out))
+
+
+def wild_targets(every, line, out):
+    fam = lambda f, m=None: [c for c in every if c.get("family") == f and (m is None or c["motion"] == m)]
+    if not any(c.get("family", "matrix") != "matrix" for c in every):
+        return
+    act = fam("activation")
+    if act:
+        fell = [round(c.get("onset_clip_s", -1), 3) for c in act if c["fell"]]
+        fast = [c for c in act if c.get("start_speed_excess", 0) > 0.5]
+        per = ", ".join("%s %d of %d" % (m, sum(not c["fell"] for c in fam("activation", m)), len(fam("activation", m)))
+                        for m in ("walk", "run") if fam("activation", m))
+        line("bare activations: no fall, no body faster than the animation + 0.5 m/s", not fell and not fast,
+             "standing on: %s; falls at clip times %s; %d over the speed (max %.2f m/s)" % (
+                 per, fell[:6] or "-", len(fast), max([c.get("start_speed_excess", 0) for c in act] or [0])))
+    for m in ("stand", "walk", "run"):
+        sm = fam("random_small", m)
+        if sm:
+            f = sum(c["fell"] for c in sm)
+            line("random small pushes (< 20 N*s), %s: 0 falls" % m, f == 0, "%d of %d fell (%d with a push absorbed)" % (
+                f, len(sm), sum(c.get("absorbed", 0) > 0 for c in sm)))
+    for m in ("stand", "walk", "run"):
+        rr = fam("random", m)
+        if rr:
+            r = sum(c["recovered"] for c in rr)
+            if m == "run":
+                out.append("info random 10-60 N*s sequences, run: %d of %d recovered (%.0f%%)" % (r, len(rr), 100.0 * r / len(rr)))
+            else:
+                line("random 10-60 N*s sequences, %s: >= 85%% recovered" % m, r >= 0.85 * len(rr),
+                     "%d of %d (%.0f%%)" % (r, len(rr), 100.0 * r / len(rr)))
+    for m, need in (("walk", 0.97), ("run", 0.90)):
+        sw = fam("sweep", m)
+        if sw:
+            r = sum(c["recovered"] for c in sw)
+            line("%s gait-phase sweep, chest, 8 directions x %d onsets: >= %d%% recovered" % (
+                m, len(sw) // 8, round(100 * need)), r >= need * len(sw), "%d of %d (%d with the push absorbed)" % (
+                r, len(sw), sum(c.get("absorbed", 0) > 0 for c in sw)))
+    walks = [c for c in every if c["motion"] == "walk" and c["recovered"] and c.get("walk_on_ratio") is not None]
+    if walks:
+        bad = [c for c in walks if abs(c["walk_on_ratio"] - 1.0) > 0.1]
+        line("every recovered walk walks on at the clip's speed (within 10%)", not bad, "%d of %d off; range %.2f..%.2f" % (
+            len(bad), len(walks), min(c["walk_on_ratio"] for c in walks), max(c["walk_on_ratio"] for c in walks)))
+    rec = [c for c in every if c["recovered"]]
+    sl = [c for c in rec if c["foot_slide_m"] > 0.02]
+    line("planted-foot slide <= 2 cm over the whole episode in >= 99% of recovered cases (whole suite)",
+         len(sl) <= 0.01 * len(rec), "%d of %d over (%.1f%%); reacting %d, blending or swaying %d" % (
+             len(sl), len(rec), 100.0 * len(sl) / max(1, len(rec)), sum(c.get("foot_slide_react_m", 0) > 0.02 for c in rec),
+             sum(c.get("foot_slide_blend_m", 0) > 0.02 for c in rec)))
+    lc = [c for c in rec if c["leg_contact_frames"] > 0]
+    line("leg contact in <= 1% of recovered cases (whole suite)", len(lc) <= 0.01 * len(rec),
+         "%d of %d (%.1f%%)" % (len(lc), len(rec), 100.0 * len(lc) / max(1, len(rec))))
 
 
 if __name__ == "__main__":

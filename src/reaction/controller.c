@@ -12,9 +12,12 @@
 #include "world/world.h"
 
 /* A body whose animated velocity changes faster than this from one target to the next has jumped
- * (a clip's loop seam, a teleport): the velocity it had before is kept (m/s^2, rad/s^2). */
+ * (a clip's loop seam, a teleport): that frame's velocities are not the motion's (m/s^2, rad/s^2). */
 #define RC_KIN_JUMP_ACCEL 300.0f
 #define RC_KIN_JUMP_ANG_ACCEL 1800.0f
+/* the pelvis does not spin like a foot: a turn of its rate faster than this is a jump (rad/s^2;
+ * 5 rad/s from one 60 Hz frame to the next) */
+#define RC_KIN_JUMP_ROOT_ANG_ACCEL 300.0f
 /* The ground correction of the animation (ground_offset) moves at most this fast (m/s), ignores
  * errors below RC_GROUND_DEADBAND (m) and reaches RC_GROUND_REACH of the height at most. */
 #define RC_GROUND_RATE 0.5f
@@ -266,30 +269,50 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     if (c->target_changed) kinematic_goal(c, c->target_bodies);
     c->target_changed = 0;
     /* The bodies take the velocities this motion implies. A body whose implied velocity changes by
-     * more than RC_KIN_JUMP_ACCEL allows in one frame has jumped (a clip that does not loop
-     * seamlessly, a teleport, a foot snapped by a lock): it keeps the velocity of the frame
-     * before, which would otherwise launch it when the physics takes over; a steady new velocity
+     * more than RC_KIN_JUMP_ACCEL (RC_KIN_JUMP_*_ANG_ACCEL) allows in one frame has jumped (a clip
+     * that does not loop seamlessly, a teleport, a foot snapped by a lock); a steady new velocity
      * is taken a frame later. */
     int jumps = 0;
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
-        float v[3], w[3], dv = 0.0f, dw = 0.0f;
+        float v[3], w[3], dv = 0.0f, dw = 0.0f, dv_kept = 0.0f, dw_kept = 0.0f;
         for (int k = 0; k < 3; ++k) v[k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
         angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, w);
         for (int k = 0; k < 3; ++k) {
             dv += (v[k] - c->kin_implied_lin[i][k]) * (v[k] - c->kin_implied_lin[i][k]);
             dw += (w[k] - c->kin_implied_ang[i][k]) * (w[k] - c->kin_implied_ang[i][k]);
+            dv_kept += (v[k] - c->kin_lin[i][k]) * (v[k] - c->kin_lin[i][k]);
+            dw_kept += (w[k] - c->kin_ang[i][k]) * (w[k] - c->kin_ang[i][k]);
         }
         memcpy(c->kin_implied_lin[i], v, sizeof v);
         memcpy(c->kin_implied_ang[i], w, sizeof w);
-        if (sqrtf(dv) > RC_KIN_JUMP_ACCEL * dt || sqrtf(dw) > RC_KIN_JUMP_ANG_ACCEL * dt) {
+        /* a jump: far from what the last frame implied and from the velocity the body has (the
+         * frame after a jump is judged against the velocity before it, not the jump's) */
+        float ang_limit = (i == RC_BODY_PELVIS ? RC_KIN_JUMP_ROOT_ANG_ACCEL : RC_KIN_JUMP_ANG_ACCEL) * dt;
+        float lin_limit = RC_KIN_JUMP_ACCEL * dt;
+        if ((sqrtf(dv) > lin_limit || sqrtf(dw) > ang_limit) && (sqrtf(dv_kept) > lin_limit || sqrtf(dw_kept) > ang_limit)) {
             jumps++;
+            /* it keeps the velocity it had (the pelvis; the limbs follow it, below) */
             continue;
         }
         memcpy(c->kin_lin[i], v, sizeof v);
         memcpy(c->kin_ang[i], w, sizeof w);
     }
+    /* In a frame that jumped every limb moves with the pelvis: a jumped limb's own velocity from
+     * before belonged to another phase of the gait (a loop seam swaps the legs: a foot that was
+     * swinging is now planted) and would launch it, and the limbs that did not jump by the
+     * threshold still carry the jump's turn of the whole body. */
+    for (int i = 0; jumps && i < RC_BODY_COUNT; ++i) {
+        if (i == RC_BODY_PELVIS) continue;
+        float r[3], wxr[3];
+        for (int k = 0; k < 3; ++k) r[k] = c->target_bodies[i].position[k] - c->target_bodies[RC_BODY_PELVIS].position[k];
+        glm_vec3_cross(c->kin_ang[RC_BODY_PELVIS], r, wxr);
+        for (int k = 0; k < 3; ++k) {
+            c->kin_lin[i][k] = c->kin_lin[RC_BODY_PELVIS][k] + wxr[k];
+            c->kin_ang[i][k] = c->kin_ang[RC_BODY_PELVIS][k];
+        }
+    }
     if (jumps)
-        rc_log(RC_LOG_DEBUG, "character %d: %d bodies of the animation jumped this frame; their velocities kept", (int)c->index1,
+        rc_log(RC_LOG_DEBUG, "character %d: %d bodies of the animation jumped this frame (limbs move with the pelvis)", (int)c->index1,
                jumps);
 }
 
