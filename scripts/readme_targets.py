@@ -36,8 +36,11 @@ s = open(readme).read()
 a = s.index("<!-- targets -->") + len("<!-- targets -->\n")
 b = s.index("<!-- /targets -->")
 s = s[:a] + "\n".join(lines) + "\n" + s[b:]
-summ = json.load(open(report))["summary"]
-s = re.sub(r"Standing, \d+ of 433 cases recover with\nthe paper's placement \(\d+ with the capture point\)",
-           "Standing, %d of 433 cases recover with\nthe paper's placement (%d with the capture point)" % (
-               summ["stand/paper"]["recovered"], summ["stand/capture_point"]["recovered"]), s)
+cases = json.load(open(report))["cases"]
+stand = lambda pl: [c for c in cases if c.get("family", "matrix") == "matrix" and c["motion"] == "stand" and not c["name"]
+                    and c["placement"] == pl]
+s = re.sub(r"Standing, \d+ of \d+ cases recover with\nthe paper's placement \(\d+ with the capture point\)",
+           "Standing, %d of %d cases recover with\nthe paper's placement (%d with the capture point)" % (
+               sum(c["recovered"] for c in stand("paper")), len(stand("paper")),
+               sum(c["recovered"] for c in stand("capture_point"))), s)
 open(readme, "w").write(s)

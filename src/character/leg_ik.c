@@ -18,6 +18,20 @@ static const int32_t k_ankle[2] = {RC_JOINT_L_ANKLE, RC_JOINT_R_ANKLE};
 static const int32_t k_foot[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
 static const int32_t k_shin[2] = {RC_BODY_L_SHIN, RC_BODY_R_SHIN};
 
+/* The ankle anchor wanted: the foot centre less the foot's own offset from its ankle, for the
+ * foot turned to foot_rot (normalised into qf). */
+static void ankle_wanted(const rc_character* c, int32_t leg, const float foot_pos[3], const float foot_rot[4], float qf[4],
+                         float a[3])
+{
+    const rc_humanoid_desc* d = &c->desc;
+    float off[3];
+    memcpy(qf, foot_rot, 4 * sizeof(float));
+    if (!rc_quat_normalize_checked(qf)) qf[0] = qf[1] = qf[2] = 0.0f, qf[3] = 1.0f;
+    glm_vec3_sub((float*)d->bodies[k_foot[leg]].center, (float*)d->joints[k_ankle[leg]].anchor, off);
+    rc_qrot(qf, off, off);
+    glm_vec3_sub((float*)foot_pos, off, a);
+}
+
 /* An anchor point (bind coordinates) carried by body i at transform t. */
 static void anchor_world(const rc_humanoid_desc* d, const rc_transform* t, int32_t i, const float anchor[3], float out[3])
 {
@@ -35,14 +49,8 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     const rc_joint_desc* knee = &d->joints[k_knee[leg]];
     const rc_joint_desc* ankle = &d->joints[k_ankle[leg]];
     const float l1 = hip->anchor[1] - knee->anchor[1], l2 = knee->anchor[1] - ankle->anchor[1];
-
-    /* the ankle anchor wanted: the foot centre less the foot's own offset from its ankle */
-    float qf[4], off[3], a[3];
-    memcpy(qf, foot_rot, sizeof qf);
-    if (!rc_quat_normalize_checked(qf)) qf[0] = qf[1] = qf[2] = 0.0f, qf[3] = 1.0f;
-    glm_vec3_sub((float*)d->bodies[k_foot[leg]].center, (float*)ankle->anchor, off);
-    rc_qrot(qf, off, off);
-    glm_vec3_sub((float*)foot_pos, off, a);
+    float qf[4], a[3];
+    ankle_wanted(c, leg, foot_pos, foot_rot, qf, a);
 
     /* the thigh's twist about its bone (bones point along -Y in the bind pose) */
     static const float bone[3] = {0.0f, 1.0f, 0.0f};
@@ -132,14 +140,8 @@ float rc_leg_ik_joints(const rc_character* c, rc_pose* pose, int32_t leg, const 
     const rc_joint_desc* knee = &d->joints[k_knee[leg]];
     const rc_joint_desc* ankle = &d->joints[k_ankle[leg]];
     const float l1 = hip->anchor[1] - knee->anchor[1], l2 = knee->anchor[1] - ankle->anchor[1];
-
-    /* the ankle anchor wanted: the foot centre less the foot's own offset from its ankle */
-    float qf[4], off[3], a[3];
-    memcpy(qf, foot_rot, sizeof qf);
-    if (!rc_quat_normalize_checked(qf)) qf[0] = qf[1] = qf[2] = 0.0f, qf[3] = 1.0f;
-    glm_vec3_sub((float*)d->bodies[k_foot[leg]].center, (float*)ankle->anchor, off);
-    rc_qrot(qf, off, off);
-    glm_vec3_sub((float*)foot_pos, off, a);
+    float qf[4], a[3];
+    ankle_wanted(c, leg, foot_pos, foot_rot, qf, a);
 
     /* in the pelvis frame, from the hip anchor */
     float qp[4], inv[4], h[3], v[3];
