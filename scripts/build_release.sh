@@ -21,6 +21,12 @@ cd "$repo"
 build="$repo/build-release"
 baseline=2.17
 bash scripts/setup.sh --zig || exit 1
+# the zig executable itself for the compiler wrappers (cmake/toolchains/zig/run), rather than
+# starting Python for every compile
+if [ -z "${RC_ZIG:-}" ]; then
+  RC_ZIG="$("${PYTHON:-python3}" -c 'import os, ziglang; print(os.path.join(os.path.dirname(ziglang.__file__), "zig"))')"
+  [ -x "$RC_ZIG" ] && export RC_ZIG || unset RC_ZIG
+fi
 # zig keeps the C++ runtime it builds for the target in its cache (the first build takes longest)
 export ZIG_GLOBAL_CACHE_DIR="${ZIG_GLOBAL_CACHE_DIR:-${XDG_CACHE_HOME:-${HOME:-$build}/.cache}/zig}"
 passed=0
