@@ -3,7 +3,7 @@
 # newer (the release baseline), built with zig (cmake/toolchains/zig-x86_64-linux-gnu.2.17.cmake)
 # into build-release/, then checked and tested:
 #
-#   bash scripts/build_release.sh
+#   bash scripts/build_release.sh [--bindings]
 #
 #  1. scripts/setup.sh --zig (zig from the Python package ziglang, pinned there)
 #  2. cmake with the zig toolchain, build: the library, ODE inside it, and the C tests
@@ -11,7 +11,8 @@
 #     CXXABI_ or GCC_ version, nothing needed but glibc's own libraries (cmake/check_glibc.cmake)
 #  4. CTest on this build: every C test against the release library itself (glibc_baseline and
 #     exported_symbols among them)
-#  5. scripts/test_bindings.sh build-release: the Python and C# tests and samples against it
+#  5. with --bindings: scripts/test_bindings.sh build-release, the Python and C# tests and
+#     samples against it (left out of scripts/test.sh for CI's time; about a minute more)
 #
 # The packaged Linux binary is build-release/libreact_c.so. The last line is
 # "release: N passed, M failed".
@@ -20,6 +21,13 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
 build="$repo/build-release"
 baseline=2.17
+bindings=0
+for arg in "$@"; do
+  case "$arg" in
+    --bindings) bindings=1 ;;
+    *) echo "usage: bash scripts/build_release.sh [--bindings]" >&2; exit 2 ;;
+  esac
+done
 bash scripts/setup.sh --zig || exit 1
 # the zig executable itself for the compiler wrappers (cmake/toolchains/zig/run), rather than
 # starting Python for every compile
@@ -71,8 +79,8 @@ if [ -f "$lib" ]; then
   fi
 fi
 
-echo "== the bindings against the release library"
-if [ -f "$lib" ]; then
+if [ $bindings = 1 ] && [ -f "$lib" ]; then
+  echo "== the bindings against the release library"
   bash scripts/test_bindings.sh "$build" > "$build/test_bindings.log" 2>&1
   grep -E 'FAILED|^FAIL' "$build/test_bindings.log" | cut -c1-300
   line="$(tail -n 1 "$build/test_bindings.log")"
