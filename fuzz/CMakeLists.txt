@@ -22,12 +22,13 @@ set(RC_FUZZ_TREE ${_rc_here_tree} CACHE PATH "the react_c tree whose src/ and in
 set(RC_FUZZ_DATA_DIR ${_rc_here_tree}/data CACHE PATH "where mocap/cmu/*.bvh lives (the API fuzzer's clip)")
 set(RC_ODE_SOURCE_DIR "" CACHE PATH "ODE 0.16.x source tree (default: $RC_DEPS_DIR/ode-0.16* or <tree>/.deps/ode-0.16*)")
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE) # -O3; the sanitizer flags add line tables
 endif()
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-set(RC_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+# -gline-tables-only: file:line in every stack, at a fraction of -g's compile and link time
+set(RC_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -gline-tables-only)
 
 # ODE ----------------------------------------------------------------------------------------
 if(NOT RC_ODE_SOURCE_DIR)
@@ -71,8 +72,8 @@ ExternalProject_Add(rc_fuzz_ode_build
     -DCMAKE_BUILD_TYPE=Debug
     "-DCMAKE_C_FLAGS=${_ode_flags}"
     "-DCMAKE_CXX_FLAGS=${_ode_flags}"
-    "-DCMAKE_C_FLAGS_DEBUG=-O1 -g"
-    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g"
+    "-DCMAKE_C_FLAGS_DEBUG=-O1"
+    "-DCMAKE_CXX_FLAGS_DEBUG=-O1"
     -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}
     -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DBUILD_SHARED_LIBS=OFF
