@@ -3,7 +3,8 @@
  * The input is a program: each byte picks an operation, the bytes after it its arguments (which
  * world, character or motion slot -- live, destroyed, forged or null --, defs and params with any
  * field set to an extreme or raw float, poses with extreme quaternions, forces, frame times,
- * buffer sizes, log callbacks that call back into the library: read state, step, destroy the
+ * buffer sizes (a def with a smaller struct_size is passed as exactly that many heap bytes, so
+ * ASan sees a read past it), log callbacks that call back into the library: read state, step, destroy the
  * world or a character or a motion, load a motion, switch logging off).
  *
  * Checked after every call (fuzz_common.h): a documented result code, a message with every
@@ -170,6 +171,19 @@ static void mutate_words(fuzz_stream* s, void* obj, size_t size, const size_t* i
     }
 }
 
+/* A def whose struct_size is smaller than the struct is passed as exactly that many bytes on the
+ * heap (as an older caller would have them), so ASan sees any read past what the caller gave. */
+static const void* caller_bytes(const void* def, size_t full, void** owned)
+{
+    uint32_t size;
+    memcpy(&size, def, sizeof size);
+    *owned = NULL;
+    if (size == 0 || size >= full) return def;
+    *owned = malloc(size);
+    memcpy(*owned, def, size);
+    return *owned;
+}
+
 static rc_world_def world_def(fuzz_stream* s)
 {
     rc_world_def d = rc_default_world_def();
@@ -308,7 +322,9 @@ static void op_world_create(fuzz_stream* s)
     if (rc_world_is_valid(W[i])) return;
     rc_world_def d = world_def(s);
     rc_world_id w = {77, 77};
-    int32_t r = CALL(rc_world_create(&d, &w));
+    void* owned;
+    int32_t r = CALL(rc_world_create((const rc_world_def*)caller_bytes(&d, sizeof d, &owned), &w));
+    free(owned);
     if (r == RC_OK) W[i] = w;
     else FUZZ_ASSERT(w.index1 == 0 && w.generation == 0, "a failed world_create left a handle");
 }
@@ -356,7 +372,10 @@ static void op_char_create(fuzz_stream* s)
     rc_world_id w = pick_world(s);
     rc_character_def d = character_def(s);
     rc_character_id c = {77, 77};
-    if (CALL(rc_character_create(w, &d, &c)) == RC_OK) {
+    void* owned;
+    int32_t r = CALL(rc_character_create(w, (const rc_character_def*)caller_bytes(&d, sizeof d, &owned), &c));
+    free(owned);
+    if (r == RC_OK) {
         C[i] = c;
         rc_world_id got;
         CALL(rc_character_get_world(c, &got));
@@ -366,7 +385,9 @@ static void op_char_create(fuzz_stream* s)
         FUZZ_ASSERT(ud == d.user_data, "user data %u, def %u", ud, d.user_data);
     }
     rc_proportions pr;
-    if (CALL(rc_resolve_proportions(&d, &pr)) == RC_OK) fuzz_finite((const float*)&pr, (int)(sizeof pr / 4), "proportions");
+    r = CALL(rc_resolve_proportions((const rc_character_def*)caller_bytes(&d, sizeof d, &owned), &pr));
+    free(owned);
+    if (r == RC_OK) fuzz_finite((const float*)&pr, (int)(sizeof pr / 4), "proportions");
 }
 
 static void op_set_targets(fuzz_stream* s)
@@ -464,7 +485,10 @@ static void op_params(fuzz_stream* s)
         p = rc_default_params();
     }
     mutate_params(s, &p);
-    CALL(rc_character_set_params(c, (fs_u8(s) & 31) ? &p : NULL));
+    void* owned;
+    const rc_params* pp = (const rc_params*)caller_bytes(&p, sizeof p, &owned);
+    CALL(rc_character_set_params(c, (fs_u8(s) & 31) ? pp : NULL));
+    free(owned);
 }
 
 static void op_events(fuzz_stream* s)

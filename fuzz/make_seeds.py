@@ -137,6 +137,9 @@ def api_programs():
         "stale": [0, OP["CHAR_DESTROY"], 0, OP["STATE"], 0, OP["CHAR_CREATE"], 0, 0, 0, 0x80, 2, 4, F["3e38"], 8,
                   F["0"], 1, 1, OP["GET_POSE"], 0] + step,
         "alignment": [0, OP["ALIGNMENT"], 0, 1, 2, 0, F["1e5"], 6, F["0"], 1] + push + step * 4,
+        # a character def of the smallest accepted size (276 bytes: up to params.c_f) whose params
+        # claim the full size: passed as exactly 276 heap bytes, a read past them is an ASan error
+        "def_smallest_size": [0, OP["CHAR_CREATE"], 1, 0, 0x80, 1, 0, 69, 0] + step,
         "names": [0x80, OP["NAMES"], 4, ord("h"), ord("e"), ord("a"), ord("d"), 0x20, F["1.75"], OP["NAMES"], 5,
                   ord("b"), ord("e"), ord("l"), ord("l"), ord("y"), 1, F["1e5"]],
     }
