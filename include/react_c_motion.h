@@ -105,7 +105,7 @@ RC_API int32_t rc_motion_load_bvh(const char* path, const rc_motion_load_def* de
 RC_API int32_t rc_motion_load_bvh_memory(const char* data, int32_t length, const rc_motion_load_def* def,
                                          rc_motion_id* out_motion);
 /// Writes the motion as BVH text (Y up; opens in Blender). Lengths are divided by scale (1 = metres;
-/// the load scale gives the original units), in (0, 1e6]. Values print with 9 significant digits,
+/// the load scale gives the original units), in [1e-6, 1e6] (the load range). Values print with 9 significant digits,
 /// so a reload gives the same floats.
 RC_API int32_t rc_motion_save_bvh(rc_motion_id motion, const char* path, float scale);
 /// The BVH text into a caller buffer. *out_length (required) receives the text length without the
@@ -137,7 +137,8 @@ RC_API int32_t rc_motion_has_reference_frame(rc_motion_id motion, int32_t* out_f
 RC_API int32_t rc_motion_drop_frames(rc_motion_id motion, int32_t first, int32_t count);
 
 /// A joint's name into a caller buffer (NUL-terminated). *out_length (Nullable) receives its
-/// length. RC_ERR_BUFFER_TOO_SMALL if capacity <= length.
+/// length. Size query: capacity 0 (buffer Nullable then) returns RC_OK with only *out_length.
+/// RC_ERR_BUFFER_TOO_SMALL if 0 < capacity <= length.
 RC_API int32_t rc_motion_get_joint_name(rc_motion_id motion, int32_t joint, char* buffer, int32_t capacity,
                                         int32_t* out_length);
 /// The joint index for a name (exact, else case-insensitive ignoring a "namespace:" prefix).

@@ -330,7 +330,8 @@ RC_API int32_t rc_motion_load_bvh_memory(const char* data, int32_t length, const
 static int32_t check_save_scale(float scale)
 {
     if (!rc_finitef(scale)) return rc_fail(RC_ERR_NOT_FINITE, "save scale is not finite");
-    if (!(scale > 0.0f && scale <= 1e6f)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "save scale %g is not in (0, 1e6]", (double)scale);
+    if (!(scale >= 1e-6f && scale <= 1e6f))
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "save scale %g is not in [1e-6, 1e6] (the load range: what is saved reloads)", (double)scale);
     return RC_OK;
 }
 

@@ -296,6 +296,17 @@ static void huge_values(void)
     CHECK_OK(rc_motion_load_bvh_memory(saved, len, NULL, &again));
     CHECK_OK(rc_motion_destroy(again));
     free(saved);
+    /* a save scale the loader would refuse (the fuzzer's finding: saved at 1e-30, the text could
+     * not be loaded back at that scale) is refused; the smallest one that loads saves and reloads */
+    BAD(RC_ERR_INVALID_ARGUMENT, rc_motion_save_bvh_memory(rec, 1e-30f, NULL, 0, &len));
+    CHECK_OK(rc_motion_save_bvh_memory(rec, 1e-6f, NULL, 0, &len));
+    saved = (char*)malloc((size_t)len + 1);
+    CHECK_OK(rc_motion_save_bvh_memory(rec, 1e-6f, saved, len + 1, &len));
+    rc_motion_load_def ld = rc_default_motion_load_def();
+    ld.scale = 1e-6f;
+    CHECK_OK(rc_motion_load_bvh_memory(saved, len, &ld, &again));
+    CHECK_OK(rc_motion_destroy(again));
+    free(saved);
     CHECK_OK(rc_motion_destroy(rec));
     CHECK_OK(rc_motion_destroy(m));
 }
