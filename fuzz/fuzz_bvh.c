@@ -293,7 +293,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 
     int32_t conv = -1, ready = -1;
     CALL(rc_motion_get_skeleton_convention(m, &conv));
-    FUZZ_ASSERT(conv >= RC_SKELETON_UNKNOWN && conv <= RC_SKELETON_CUSTOM, "convention %d", conv);
+    FUZZ_ASSERT(conv >= RC_SKELETON_UNKNOWN && conv <= RC_SKELETON_GUESSED, "convention %d", conv);
     CALL(rc_motion_is_mapped(m, &ready));
     FUZZ_ASSERT(ready == 0 || ready == 1, "is_mapped %d", ready);
     for (int32_t s = 0; s < RC_MOTION_SLOT_COUNT; ++s) {
