@@ -109,6 +109,10 @@ static void check_state(const rc_character_state* s)
     fuzz_finite(&s->root_yaw_offset, 1, "state.root_yaw_offset");
     fuzz_finite(s->assist_impulse, 4, "state.assist_impulse");
     FUZZ_ASSERT(s->legs_touching == 0 || s->legs_touching == 1, "legs_touching %d", s->legs_touching);
+    FUZZ_ASSERT(s->absorbing == 0 || s->absorbing == 1, "absorbing %d", s->absorbing);
+    FUZZ_ASSERT(!s->absorbing || s->phase == RC_PHASE_KINEMATIC || s->phase == RC_PHASE_BLENDING, "absorbing in phase %d",
+                s->phase);
+    fuzz_finite(s->sway_offset, 3, "state.sway_offset");
     fuzz_finite(&s->last_step_length, 1, "state.last_step_length");
 }
 
@@ -500,7 +504,7 @@ static void op_events(fuzz_stream* s)
     if (CALL(rc_character_poll_events(c, ev, cap, &n)) == RC_OK) {
         FUZZ_ASSERT(n >= 0 && n <= cap, "%d events in %d", n, cap);
         for (int i = 0; i < n; ++i) {
-            FUZZ_ASSERT(ev[i].type >= RC_EVENT_REACT && ev[i].type <= RC_EVENT_RESET, "event type %d", ev[i].type);
+            FUZZ_ASSERT(ev[i].type >= RC_EVENT_REACT && ev[i].type <= RC_EVENT_ABSORBED, "event type %d", ev[i].type);
             FUZZ_ASSERT(isfinite(ev[i].time) && ev[i].time >= 0, "event time %g", ev[i].time);
             fuzz_finite(ev[i].position, 3, "event position");
         }
