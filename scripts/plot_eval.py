@@ -33,7 +33,7 @@ def cell_colour(c):
 
 def main():
     rep = json.load(open(sys.argv[1]))
-    cases = [c for c in rep["cases"] if c["motion"] == "stand" and not c["name"]]
+    cases = [c for c in rep["cases"] if c["motion"] == "stand" and not c["name"] and c.get("family", "matrix") == "matrix"]
     index = {(c["placement"], c["part"], int(c["dir_deg"]), float(c["impulse_ns"])): c for c in cases}
     placements = [p for p in ("paper", "capture_point") if any(c["placement"] == p for c in cases)]
     fig, axes = plt.subplots(len(placements) + 1, len(PARTS), figsize=(3.0 * len(PARTS), 3.0 * (len(placements) + 1)))
