@@ -111,6 +111,11 @@ if [ $do_asan = 1 ]; then
     rep="$repo/build-asan/pytest-sanitizers"
     rm -rf "$rep" && mkdir -p "$rep"
     libasan="$(gcc -print-file-name=libasan.so)"
+    # libstdc++ preloaded beside it: ASan intercepts __cxa_throw, and its interceptor finds the
+    # real one only if libstdc++ is loaded when ASan starts; without it the first C++ exception
+    # of a compiled module the tests import (matplotlib's ft2font) is a CHECK failure and abort
+    libstdcxx="$(gcc -print-file-name=libstdc++.so.6)"
+    [ -e "$libstdcxx" ] && libasan="$libasan:$libstdcxx"
     ( LD_PRELOAD="$libasan" ASAN_OPTIONS="$asan_opts:log_path=$rep/asan" LSAN_OPTIONS="exitcode=0" \
       UBSAN_OPTIONS="$ubsan_opts:log_path=$rep/ubsan" REACT_C_LIBRARY="$repo/build-asan/libreact_c.so" \
       PYTHONDONTWRITEBYTECODE=1 "$py" -m pytest -q -p no:cacheprovider tests/python ) > "$rep/pytest.log" 2>&1
