@@ -40,6 +40,8 @@ if [ "${RC_NO_PLATFORMS:-0}" != 1 ]; then
   part release bash scripts/build_release.sh
   echo "== Windows DLL (MinGW-w64; C tests under wine)"
   part windows bash scripts/test_windows.sh
+  echo "== Unity package (the release .so and the DLL, both required)"
+  part package bash scripts/package_release.sh
 fi
 # The checks that stay in the project: the suites under ASan+UBSan and TSan, and a short fuzzing
 # run of each fuzz target (fuzz/README.md). RC_SKIP_SANITIZERS=1 / RC_SKIP_FUZZ=1 skip them.

@@ -13,7 +13,7 @@
 #     (tests/csharp/UnityStub, not Unity), and the Unity sample compiled against it twice: with
 #     the legacy Input class, and with ENABLE_INPUT_SYSTEM against an Input System stand-in
 #  4b. the Unity package (scripts/package_unity.py) from this build, checked by
-#     scripts/check_unity_package.py (without a Windows DLL unless build-mingw/react_c.dll exists)
+#     scripts/check_unity_package.py (without a Windows DLL unless build-mingw/bin/react_c.dll exists)
 #  5. the Python, C# and C samples, run headless; their output files must exist and be non-empty,
 #     and their default push (60 N*s from behind) must take at least one step
 #  6. every ```c, ```python and ```csharp example of README.md, bindings/python/README.md and
@@ -192,7 +192,7 @@ check "Unity sample compiles with the Input System (ENABLE_INPUT_SYSTEM)" input_
 # 4b. the Unity package from this build --------------------------------------------------------
 echo "== Unity package (scripts/package_unity.py, checked by scripts/check_unity_package.py)"
 unity_package() {
-  local dll="$repo/build-mingw/react_c.dll" allow=()
+  local dll="$repo/build-mingw/bin/react_c.dll" allow=()
   [ -f "$dll" ] || allow=(--allow-missing-windows)
   "$py" "$repo/scripts/package_unity.py" --linux-lib "$lib" --windows-lib "$dll" "${allow[@]}" \
     --out "$out/unity-package" > "$out/unity-package.log" 2>&1 || { cat "$out/unity-package.log"; return 1; }

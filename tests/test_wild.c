@@ -47,6 +47,23 @@ static void test_bare_activation(void)
     }
 }
 
+/* Bare activations of the run (35_17) where, on 1f396cd, a body started 0.6-1.1 m/s faster than
+ * the animation: the clip's arms pass through the trunk (the contacts threw them out), or its
+ * pelvis jerked in one frame over planted feet (the kinematic velocities of the whole body were
+ * replaced by the pelvis's, and a planted foot started at the run's speed). */
+static void test_run_activation_starts_at_the_animation_speed(void)
+{
+    const double times[] = {0.3201, 0.5915, 1.1064};
+    for (size_t i = 0; i < sizeof times / sizeof times[0]; ++i) {
+        char what[64];
+        snprintf(what, sizeof what, "run, activation at %.4f s", times[i]);
+        rc_scn_result r = run(rc_scn_activation(RC_SCN_RUN, times[i], RC_PLACEMENT_PAPER), what);
+        CHECK_MSG(!r.fell, "%s", what);
+        CHECK_MSG(r.start_speed_excess <= 0.5f, "%s: a body %.2f m/s faster than in the animation", what,
+                  (double)r.start_speed_excess);
+    }
+}
+
 /* Small pushes again and again while walking (all under 20 N*s, random parts, directions and
  * times 0.05-1.5 s apart): 8 of 50 fell on 86670f3. None may. */
 static void test_small_pushes_while_walking(void)
@@ -93,6 +110,7 @@ static void test_blend_keeps_feet(void)
 int main(void)
 {
     test_bare_activation();
+    test_run_activation_starts_at_the_animation_speed();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();
     return test_finish("test_wild");

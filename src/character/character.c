@@ -41,6 +41,24 @@ void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_
     }
 }
 
+void rc_character_mark_overlaps(rc_character* c)
+{
+    const uint32_t left_leg = (1u << RC_BODY_L_THIGH) | (1u << RC_BODY_L_SHIN) | (1u << RC_BODY_L_FOOT);
+    const uint32_t right_leg = (1u << RC_BODY_R_THIGH) | (1u << RC_BODY_R_SHIN) | (1u << RC_BODY_R_FOOT);
+    memset(c->start_overlap, 0, sizeof c->start_overlap);
+    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        for (int k = i + 1; k < RC_BODY_COUNT; ++k) {
+            if (c->no_collide[i] >> k & 1u) continue;
+            if (((left_leg >> i & 1u) && (right_leg >> k & 1u)) || ((right_leg >> i & 1u) && (left_leg >> k & 1u))) continue;
+            dContactGeom cg;
+            if (dCollide(c->geom[i], c->geom[k], 1, &cg, sizeof cg) > 0) {
+                c->start_overlap[i] |= 1u << k;
+                c->start_overlap[k] |= 1u << i;
+            }
+        }
+    }
+}
+
 void rc_character_read_bodies(const rc_character* c, rc_transform out[RC_BODY_COUNT])
 {
     for (int i = 0; i < RC_BODY_COUNT; ++i) {

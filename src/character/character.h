@@ -45,6 +45,9 @@ struct rc_character {
     dJointID motor[RC_JOINT_COUNT]; /* eq. 2 drives */
     rc_geom_tag tag[RC_BODY_COUNT];
     uint32_t no_collide[RC_BODY_COUNT]; /* bit b set: never collide with own body b */
+    uint32_t start_overlap[RC_BODY_COUNT]; /* bit b set: overlapped own body b when physics took
+                                              over; not solved until the two have parted */
+    uint32_t overlap_seen[RC_BODY_COUNT];  /* those pairs still touching this substep */
 
     int32_t phase;
     int32_t dynamic;                 /* bodies are dynamic (REACTING, BLENDING or FALLEN) */
@@ -106,6 +109,11 @@ void rc_character_bodies_to_pose(const rc_character* c, rc_pose* out);
 void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], const float (*lin)[3],
                         const float (*ang)[3]);
 void rc_character_read_bodies(const rc_character* c, rc_transform out[RC_BODY_COUNT]);
+/* Marks the pairs of the character's own bodies that overlap where the bodies are now (a pose
+ * whose arms pass through the trunk): the world does not solve them until they have parted, so
+ * physics taking over does not throw them apart. Pairs of a left-leg and a right-leg body are
+ * left out (those contacts keep the legs from crossing; leg clearance puts them apart). */
+void rc_character_mark_overlaps(rc_character* c);
 void rc_character_set_dynamic(rc_character* c, int dynamic);
 /* Joint angle per axis of the simulated joint (dof 1: [1] = 0) and its rate. */
 void rc_character_joint_angles(const rc_character* c, int32_t j, float angle[2], float rate[2]);

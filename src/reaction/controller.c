@@ -272,7 +272,8 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
      * more than RC_KIN_JUMP_ACCEL (RC_KIN_JUMP_*_ANG_ACCEL) allows in one frame has jumped (a clip
      * that does not loop seamlessly, a teleport, a foot snapped by a lock); a steady new velocity
      * is taken a frame later. */
-    int jumps = 0;
+    int jumps = 0, limb_jumps = 0;
+    int steady[RC_BODY_COUNT]; /* moved on from its last velocity within the pelvis's bounds */
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         float v[3], w[3], dv = 0.0f, dw = 0.0f, dv_kept = 0.0f, dw_kept = 0.0f;
         for (int k = 0; k < 3; ++k) v[k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
@@ -288,8 +289,10 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         /* a jump: far from what the last frame implied and from the velocity the body has (the
          * frame after a jump is judged against the velocity before it, not the jump's) */
         float ang_limit = (i == RC_BODY_PELVIS ? RC_KIN_JUMP_ROOT_ANG_ACCEL : RC_KIN_JUMP_ANG_ACCEL) * dt;
-        float lin_limit = RC_KIN_JUMP_ACCEL * dt;
+        float lin_limit = RC_KIN_JUMP_ACCEL * dt, steady_ang = RC_KIN_JUMP_ROOT_ANG_ACCEL * dt;
+        steady[i] = (sqrtf(dv) <= lin_limit && sqrtf(dw) <= steady_ang) || (sqrtf(dv_kept) <= lin_limit && sqrtf(dw_kept) <= steady_ang);
         if ((sqrtf(dv) > lin_limit || sqrtf(dw) > ang_limit) && (sqrtf(dv_kept) > lin_limit || sqrtf(dw_kept) > ang_limit)) {
+            if (i != RC_BODY_PELVIS) limb_jumps++;
             jumps++;
             /* it keeps the velocity it had (the pelvis; the limbs follow it, below) */
             continue;
@@ -297,12 +300,14 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         memcpy(c->kin_lin[i], v, sizeof v);
         memcpy(c->kin_ang[i], w, sizeof w);
     }
-    /* In a frame that jumped every limb moves with the pelvis: a jumped limb's own velocity from
-     * before belonged to another phase of the gait (a loop seam swaps the legs: a foot that was
-     * swinging is now planted) and would launch it, and the limbs that did not jump by the
-     * threshold still carry the jump's turn of the whole body. */
-    for (int i = 0; jumps && i < RC_BODY_COUNT; ++i) {
-        if (i == RC_BODY_PELVIS) continue;
+    /* In a frame that jumped every limb that did not move on steadily moves with the pelvis: a
+     * jumped limb's own velocity from before belonged to another phase of the gait (a loop seam
+     * swaps the legs: a foot that was swinging is now planted) and would launch it, and a limb
+     * that did not jump by its own threshold may still carry the jump's turn of the whole body.
+     * A limb that moved on within the pelvis's own bounds keeps its velocity, and so do all of
+     * them if only the pelvis jumped (a clip's pelvis that jerks over planted feet). */
+    for (int i = 0; limb_jumps && i < RC_BODY_COUNT; ++i) {
+        if (i == RC_BODY_PELVIS || steady[i]) continue;
         float r[3], wxr[3];
         for (int k = 0; k < 3; ++k) r[k] = c->target_bodies[i].position[k] - c->target_bodies[RC_BODY_PELVIS].position[k];
         glm_vec3_cross(c->kin_ang[RC_BODY_PELVIS], r, wxr);
@@ -546,6 +551,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
         rc_character_pose_to_bodies(c, &held, t);
         rc_character_set_dynamic(c, 1);
         rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
+        rc_character_mark_overlaps(c);
         c->gain_scale = 1.0f;
         memset(&c->state.assist, 0, sizeof c->state.assist);
         memset(c->state.assist_impulse, 0, sizeof c->state.assist_impulse);

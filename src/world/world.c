@@ -140,6 +140,11 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     int n = dCollide(a, b, RC_MAX_CONTACTS_PER_PAIR, &contact[0].geom, sizeof(dContact));
     if (n <= 0) return;
     if (legs_pair) ta->owner->legs_touching = 1;
+    if (ta && tb && ta->owner == tb->owner && (ta->owner->start_overlap[ta->body] >> tb->body & 1u)) {
+        ta->owner->overlap_seen[ta->body] |= 1u << tb->body; /* still overlapping since the start */
+        ta->owner->overlap_seen[tb->body] |= 1u << ta->body;
+        return;
+    }
 
     /* Bookkeeping first: ground contacts and kinematic characters touched by dynamic bodies. */
     if (ta && !tb) ta->owner->ground_contacts |= 1u << ta->body;
@@ -208,9 +213,14 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             c->ground_contacts = 0;
             c->legs_touching = 0;
             c->kinematic_push = 0.0f;
+            memset(c->overlap_seen, 0, sizeof c->overlap_seen);
             rc_controller_pre_substep(c, s, n, (float)h);
         }
         dSpaceCollide(w->space, w, near_callback);
+        for (int32_t i = 0; i < w->character_count; ++i) { /* pairs that parted are solved again */
+            rc_character* c = w->characters[i];
+            for (int b = 0; b < RC_BODY_COUNT; ++b) c->start_overlap[b] &= c->overlap_seen[b];
+        }
         for (int32_t i = 0; i < w->character_count; ++i) rc_controller_apply(w->characters[i], (float)h);
         /* The solver shuffles constraints from a seed per island (patched ODE): set per step for
          * replay, whichever thread steps the world. */
