@@ -64,6 +64,24 @@ static void test_run_activation_starts_at_the_animation_speed(void)
     }
 }
 
+/* Sequences that fell on 20e85f9 by a rule that gave up whenever both feet were off the ground
+ * with the body 29 degrees over and tipping (a run's flight, a walk between two steps): 190 of the
+ * 250 falls of the random families, none of them hopeless. Each recovers now. */
+static void test_pushed_with_both_feet_in_the_air(void)
+{
+    static const struct { rc_scn_motion m; uint32_t seed; int small; } cases[] = {
+        {RC_SCN_RUN, 2015, 1}, {RC_SCN_RUN, 2046, 1}, {RC_SCN_RUN, 2066, 1},
+        {RC_SCN_WALK, 1007, 0}, {RC_SCN_WALK, 1054, 0}, {RC_SCN_WALK, 1066, 0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        rc_scn_case c = rc_scn_random(cases[i].m, cases[i].seed, cases[i].small, RC_PLACEMENT_PAPER, clip_duration(cases[i].m));
+        char what[64];
+        snprintf(what, sizeof what, "%s, %s pushes, seed %u", cases[i].m == RC_SCN_RUN ? "run" : "walk",
+                 cases[i].small ? "small" : "random", (unsigned)cases[i].seed);
+        rc_scn_result r = run(c, what);
+        CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
+    }
+}
+
 /* Small pushes again and again while walking (all under 20 N*s, random parts, directions and
  * times 0.05-1.5 s apart): 8 of 50 fell on 86670f3. None may. */
 static void test_small_pushes_while_walking(void)
@@ -111,6 +129,7 @@ int main(void)
 {
     test_bare_activation();
     test_run_activation_starts_at_the_animation_speed();
+    test_pushed_with_both_feet_in_the_air();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();
     return test_finish("test_wild");

@@ -8,8 +8,6 @@
 #include "reaction/step_planning.h"
 #include "world/world.h"
 
-#define RC_HOPELESS_TILT 0.5f      /* of fall_tilt: ...with both feet in the air */
-#define RC_HOPELESS_TILT_RATE 2.0f /* rad/s, and tipping further at least this fast */
 #define RC_SUPPORT_AIR_TIME 0.03f /* s: a support foot off the ground this long holds its stance */
 #define RC_FOOT_BRAKE_SPEED 1.0f /* m/s: foot speed the guide force brakes with its full cap, at the target */
 #define RC_FORCE_FADE 0.1f /* s: eq. 3's force term fades this fast once the push is over */
@@ -798,16 +796,6 @@ void rc_stepping_post(rc_character* c, float h)
     s->force_off_time = c->force_count > 0 ? 0.0f : s->force_off_time + h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};
     for (int leg = 0; leg < 2; ++leg) s->foot_air[leg] = down[leg] ? 0.0f : s->foot_air[leg] + h;
-    /* Both feet in the air with the body far over and tipping further: no step can land in time
-     * to catch it, and it falls now (limp) instead of flailing its legs on. */
-    float tilt = c->state.tilt;
-    if (s->tilt_valid) s->tilt_rate += 0.3f * ((tilt - s->last_tilt) / h - s->tilt_rate);
-    s->last_tilt = tilt;
-    s->tilt_valid = 1;
-    if (!down[0] && !down[1] && tilt > RC_HOPELESS_TILT * p->fall_tilt && s->tilt_rate > RC_HOPELESS_TILT_RATE) {
-        c->want_fall = 1;
-        return;
-    }
     switch (c->state.step_phase) {
     case RC_STEP_NONE: {
         if (!down[0] && !down[1]) {

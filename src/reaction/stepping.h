@@ -27,8 +27,6 @@ typedef struct rc_step_state {
     int32_t recovering;       /* this step goes to the kinematic motion's foot */
     float airborne_time;      /* time with no foot on the ground (s) */
     float foot_air[2];        /* time each foot has been off the ground (s) */
-    float last_tilt, tilt_rate; /* the tilt a substep ago, and its (smoothed) rate (rad/s) */
-    int32_t tilt_valid;
     float quiet_time;         /* time spent balanced in double support (s) */
     float pre_hold[RC_JOINT_COUNT][2]; /* the posture just before the force */
     float settle_ankle[2][2];  /* double support: the ankles of the stance taken at the last plant */
