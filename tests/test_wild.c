@@ -64,6 +64,22 @@ static void test_run_activation_starts_at_the_animation_speed(void)
     }
 }
 
+/* Bare activations where, on 1b870a8, the legs touched for 3-5 frames right after physics took
+ * over: the clip's legs pass a few millimetres apart, the activation set them 3 mm apart, and
+ * the physics carried them on into each other. They start 3 cm apart now: no contact. */
+static void test_activation_legs_start_apart(void)
+{
+    static const struct { rc_scn_motion m; double t; } cases[] = {
+        {RC_SCN_WALK, 1.4767}, {RC_SCN_RUN, 0.7306}, {RC_SCN_RUN, 0.7445}, {RC_SCN_RUN, 1.1203}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        char what[64];
+        snprintf(what, sizeof what, "%s, activation at %.4f s", cases[i].m == RC_SCN_RUN ? "run" : "walk", cases[i].t);
+        rc_scn_result r = run(rc_scn_activation(cases[i].m, cases[i].t, RC_PLACEMENT_PAPER), what);
+        CHECK_MSG(r.recovered, "%s", what);
+        CHECK_MSG(r.leg_contact_frames == 0, "%s: the legs touched in %d frames", what, (int)r.leg_contact_frames);
+    }
+}
+
 /* Sequences that fell on 20e85f9 by a rule that gave up whenever both feet were off the ground
  * with the body 29 degrees over and tipping (a run's flight, a walk between two steps): 190 of the
  * 250 falls of the random families, none of them hopeless. Each recovers now. */
@@ -130,6 +146,7 @@ int main(void)
     test_bare_activation();
     test_run_activation_starts_at_the_animation_speed();
     test_pushed_with_both_feet_in_the_air();
+    test_activation_legs_start_apart();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();
     return test_finish("test_wild");

@@ -30,6 +30,8 @@
 #define RC_KINEMATIC_PUSH_DEPTH 0.002f
 /* the gap blending keeps between the legs (at most params.leg_clearance) */
 static float blend_leg_gap(const rc_character* c) { return fminf(0.003f, c->params.leg_clearance); }
+/* At activation the legs start this many blend gaps apart (see rc_controller_activate). */
+#define RC_ACTIVATION_LEG_GAP 10.0f
 
 static void interpolate(const rc_transform* a, const rc_transform* b, float t, rc_transform* out)
 {
@@ -541,10 +543,12 @@ void rc_controller_activate(rc_character* c, int go_limp)
                 rc_character_angles_to_rotations(c, (const float(*)[2])c->hold, held.joint_rotations);
             }
         }
-        /* legs that touch in the animation start a few millimetres apart (the one in the air
+        /* legs that touch or pass close in the animation start apart by the room a swinging
+         * leg covers in a frame (RC_ACTIVATION_LEG_GAP gaps, 3 cm by default): less, and the
+         * legs the physics carries on with the animation's velocities meet (the one in the air
          * moves, if the other stands) */
         if (blend_leg_gap(c) > 0.0f) {
-            rc_legs_clear_pose(c, &held, blend_leg_gap(c), down == 1 ? RC_RIGHT : down == 2 ? RC_LEFT : -1);
+            rc_legs_clear_pose(c, &held, RC_ACTIVATION_LEG_GAP * blend_leg_gap(c), down == 1 ? RC_RIGHT : down == 2 ? RC_LEFT : -1);
             rc_character_pose_angles(c, &held, c->hold);
         }
         rc_transform t[RC_BODY_COUNT];
