@@ -41,15 +41,25 @@ void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_
     }
 }
 
+float rc_character_sole_y(const rc_character* c, const rc_transform* t, int32_t foot)
+{
+    const float* e = c->desc.bodies[foot].half_extents;
+    float lowest = 1e9f;
+    for (int i = 0; i < 8; ++i) {
+        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
+        rc_qrot(t->rotation, v, v);
+        lowest = fminf(lowest, t->position[1] + v[1]);
+    }
+    return lowest;
+}
+
 void rc_character_mark_overlaps(rc_character* c)
 {
-    const uint32_t left_leg = (1u << RC_BODY_L_THIGH) | (1u << RC_BODY_L_SHIN) | (1u << RC_BODY_L_FOOT);
-    const uint32_t right_leg = (1u << RC_BODY_R_THIGH) | (1u << RC_BODY_R_SHIN) | (1u << RC_BODY_R_FOOT);
     memset(c->start_overlap, 0, sizeof c->start_overlap);
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         for (int k = i + 1; k < RC_BODY_COUNT; ++k) {
             if (c->no_collide[i] >> k & 1u) continue;
-            if (((left_leg >> i & 1u) && (right_leg >> k & 1u)) || ((right_leg >> i & 1u) && (left_leg >> k & 1u))) continue;
+            if (rc_legs_pair(i, k)) continue;
             dContactGeom cg;
             if (dCollide(c->geom[i], c->geom[k], 1, &cg, sizeof cg) > 0) {
                 c->start_overlap[i] |= 1u << k;

@@ -109,6 +109,15 @@ void rc_character_bodies_to_pose(const rc_character* c, rc_pose* out);
 void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], const float (*lin)[3],
                         const float (*ang)[3]);
 void rc_character_read_bodies(const rc_character* c, rc_transform out[RC_BODY_COUNT]);
+/* The lowest point (world y) of a foot's box at transform t. */
+float rc_character_sole_y(const rc_character* c, const rc_transform* t, int32_t foot);
+/* Bodies a and b are one of each leg (thigh, shin or foot, left against right). */
+static inline int rc_legs_pair(int32_t a, int32_t b)
+{
+    const uint32_t left = (1u << RC_BODY_L_THIGH) | (1u << RC_BODY_L_SHIN) | (1u << RC_BODY_L_FOOT);
+    const uint32_t right = (1u << RC_BODY_R_THIGH) | (1u << RC_BODY_R_SHIN) | (1u << RC_BODY_R_FOOT);
+    return ((left >> a & 1u) && (right >> b & 1u)) || ((right >> a & 1u) && (left >> b & 1u));
+}
 /* Marks the pairs of the character's own bodies that overlap where the bodies are now (a pose
  * whose arms pass through the trunk): the world does not solve them until they have parted, so
  * physics taking over does not throw them apart. Pairs of a left-leg and a right-leg body are

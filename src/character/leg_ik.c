@@ -32,6 +32,26 @@ static void ankle_wanted(const rc_character* c, int32_t leg, const float foot_po
     glm_vec3_sub((float*)foot_pos, off, a);
 }
 
+/* The knee flexion that makes the hip-to-ankle distance dist (|hip -> ankle|^2 = l1^2 + l2^2 +
+ * 2 l1 l2 cos(flexion)), the reach clamped to what the leg can do and the flexion to the knee's
+ * limits. */
+static float knee_for_reach(const rc_joint_desc* knee, float l1, float l2, float dist)
+{
+    dist = glm_clamp(dist, fabsf(l1 - l2) + 1e-4f, 0.9999f * (l1 + l2));
+    float kf = acosf(glm_clamp((dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2), -1.0f, 1.0f));
+    return glm_clamp(kf, knee->lo[0], knee->hi[0]);
+}
+
+/* The distance (m) left between the foot centre the pose reaches and foot_pos. */
+static float foot_error(const rc_character* c, const rc_pose* pose, int32_t leg, const float foot_pos[3])
+{
+    rc_transform b[RC_BODY_COUNT];
+    float e[3];
+    rc_character_pose_to_bodies(c, pose, b);
+    glm_vec3_sub(b[k_foot[leg]].position, (float*)foot_pos, e);
+    return glm_vec3_norm(e);
+}
+
 /* An anchor point (bind coordinates) carried by body i at transform t. */
 static void anchor_world(const rc_humanoid_desc* d, const rc_transform* t, int32_t i, const float anchor[3], float out[3])
 {
@@ -60,12 +80,10 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     float h[3];
     anchor_world(d, &b[RC_BODY_PELVIS], RC_BODY_PELVIS, hip->anchor, h);
 
-    /* the knee from the reach: |hip -> ankle|^2 = l1^2 + l2^2 + 2 l1 l2 cos(flexion) */
+    /* the knee from the reach */
     float v[3];
     glm_vec3_sub(a, h, v);
-    float dist = glm_clamp(glm_vec3_norm(v), fabsf(l1 - l2) + 1e-4f, 0.9999f * (l1 + l2));
-    float kf = acosf(glm_clamp((dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2), -1.0f, 1.0f));
-    kf = glm_clamp(kf, knee->lo[0], knee->hi[0]);
+    const float kf = knee_for_reach(knee, l1, l2, glm_vec3_norm(v));
     rc_joint_compose(knee->axis1, NULL, kf, 0.0f, pose->joint_rotations[k_knee[leg]]);
 
     /* the thigh: the smallest turn that takes the ankle where it is now onto the line to the wanted one */
@@ -120,11 +138,7 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     rc_qconj(b[k_shin[leg]].rotation, sinv);
     rc_qmul(sinv, qf, pose->joint_rotations[k_ankle[leg]]);
     rc_quat_normalize_checked(pose->joint_rotations[k_ankle[leg]]);
-
-    rc_character_pose_to_bodies(c, pose, b);
-    float e[3];
-    glm_vec3_sub(b[k_foot[leg]].position, (float*)foot_pos, e);
-    return glm_vec3_norm(e);
+    return foot_error(c, pose, leg, foot_pos);
 }
 
 /* Within the ragdoll's joints: in the built-in model the hip, knee and ankle anchors lie on one
@@ -155,11 +169,7 @@ float rc_leg_ik_joints(const rc_character* c, rc_pose* pose, int32_t leg, const 
     rc_qrot(inv, v, v);
 
     /* the knee from the reach */
-    float dist = glm_vec3_norm(v);
-    dist = glm_clamp(dist, fabsf(l1 - l2) + 1e-4f, 0.9999f * (l1 + l2));
-    float ck = (dist * dist - l1 * l1 - l2 * l2) / (2.0f * l1 * l2);
-    float kf = acosf(glm_clamp(ck, -1.0f, 1.0f));
-    kf = glm_clamp(kf, knee->lo[0], knee->hi[0]);
+    const float kf = knee_for_reach(knee, l1, l2, glm_vec3_norm(v));
     float py = -l1 - l2 * cosf(kf), pz = -l2 * sinf(kf);
     /* the hip: the sideways swing, then the turn of the leg's plane */
     float sphi = glm_clamp(-v[0] / py, -1.0f, 1.0f);
@@ -182,9 +192,5 @@ float rc_leg_ik_joints(const rc_character* c, rc_pose* pose, int32_t leg, const 
     rc_joint_decompose(rel, ankle->axis1, ankle->axis2, &aa[0], &aa[1]);
     rc_character_clamp_to_limits(c, k_ankle[leg], aa);
     rc_joint_compose(ankle->axis1, ankle->axis2, aa[0], aa[1], pose->joint_rotations[k_ankle[leg]]);
-
-    rc_character_pose_to_bodies(c, pose, b);
-    float e[3];
-    glm_vec3_sub(b[k_foot[leg]].position, (float*)foot_pos, e);
-    return glm_vec3_norm(e);
+    return foot_error(c, pose, leg, foot_pos);
 }

@@ -70,14 +70,7 @@ static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUN
 /* The lowest point of a foot's box at a transform, above the ground (m). */
 static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
 {
-    const float* e = c->desc.bodies[foot].half_extents;
-    float lowest = 1e9f;
-    for (int i = 0; i < 8; ++i) {
-        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
-        rc_qrot(t[foot].rotation, v, v);
-        lowest = fminf(lowest, t[foot].position[1] + v[1]);
-    }
-    return lowest - rc_world_ground_y(c->world);
+    return rc_character_sole_y(c, &t[foot], foot) - rc_world_ground_y(c->world);
 }
 
 /* The shift that stands the aligned animation's planted feet on the ground (the lower one on it),

@@ -23,24 +23,11 @@ static float smooth(float x)
     return x * x * (3.0f - 2.0f * x);
 }
 
-/* The lowest point of a foot box at a transform. */
-static float sole_y(const rc_character* c, const rc_transform* t, int32_t foot)
-{
-    const float* e = c->desc.bodies[foot].half_extents;
-    float lowest = 1e9f;
-    for (int i = 0; i < 8; ++i) {
-        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
-        rc_qrot(t->rotation, v, v);
-        lowest = fminf(lowest, t->position[1] + v[1]);
-    }
-    return lowest;
-}
-
 static int anim_planted(const rc_character* c, const rc_pose* anim, const rc_transform b[RC_BODY_COUNT], int leg)
 {
     int32_t flag = anim->foot_contact[leg];
     if (flag != RC_CONTACT_UNKNOWN) return flag == RC_CONTACT_ON;
-    return sole_y(c, &b[k_foot[leg]], k_foot[leg]) - rc_world_ground_y(c->world) < RC_LOCK_LIFTED;
+    return rc_character_sole_y(c, &b[k_foot[leg]], k_foot[leg]) - rc_world_ground_y(c->world) < RC_LOCK_LIFTED;
 }
 
 static void start_swing(rc_foot_locks* L, int leg, const rc_transform* from, float duration)
@@ -121,7 +108,7 @@ void rc_foot_locks_update(rc_character* c, const rc_pose* anim, const rc_pose* o
             int done = L->swing_t[leg] >= L->swing_T[leg];
             if (!done && planted && out && L->swing_t[leg] > 0.7f * L->swing_T[leg]) {
                 if (!have_out) rc_character_pose_to_bodies(c, out, o), have_out = 1;
-                done = sole_y(c, &o[k_foot[leg]], k_foot[leg]) - sole_y(c, af, k_foot[leg]) < 0.005f;
+                done = rc_character_sole_y(c, &o[k_foot[leg]], k_foot[leg]) - rc_character_sole_y(c, af, k_foot[leg]) < 0.005f;
                 if (done) {
                     L->mode[leg] = RC_FOOT_LOCKED;
                     L->at[leg] = o[k_foot[leg]];

@@ -33,7 +33,7 @@ static void yaw_quat(float heading, float q[4])
     rc_quat_axis_angle(up, heading, q);
 }
 
-static float ground_y(const rc_character* c) { return c->world->def.ground_enabled ? c->world->def.ground_height : -1e9f; }
+static float ground_y(const rc_character* c) { return rc_world_ground_y(c->world); }
 
 /* The capture point's time constant sqrt(h / g) for a COM at com (the linear inverted pendulum):
  * the capture point is COM + v * capture_time. */

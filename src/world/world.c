@@ -130,11 +130,7 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     int dyn_a = ba && !dBodyIsKinematic(ba), dyn_b = bb && !dBodyIsKinematic(bb);
     if (ta && tb && ta->owner == tb->owner && (ta->owner->no_collide[ta->body] >> tb->body & 1u)) return;
     /* the legs of one character: left thigh, shin, foot against right (for the leg-cross measure) */
-    const uint32_t left_leg = (1u << RC_BODY_L_THIGH) | (1u << RC_BODY_L_SHIN) | (1u << RC_BODY_L_FOOT);
-    const uint32_t right_leg = (1u << RC_BODY_R_THIGH) | (1u << RC_BODY_R_SHIN) | (1u << RC_BODY_R_FOOT);
-    int legs_pair = ta && tb && ta->owner == tb->owner &&
-                    (((left_leg >> ta->body & 1u) && (right_leg >> tb->body & 1u)) ||
-                     ((right_leg >> ta->body & 1u) && (left_leg >> tb->body & 1u)));
+    int legs_pair = ta && tb && ta->owner == tb->owner && rc_legs_pair(ta->body, tb->body);
 
     dContact contact[RC_MAX_CONTACTS_PER_PAIR];
     int n = dCollide(a, b, RC_MAX_CONTACTS_PER_PAIR, &contact[0].geom, sizeof(dContact));
