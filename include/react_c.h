@@ -242,6 +242,14 @@ typedef struct rc_world_def {
     float contact_cfm;         ///< contact softness, in [0, 1]; default 1e-4
     uint32_t seed;             ///< seed of the solver's constraint order (determinism); default 1
     int32_t thread_count;      ///< reserved; must be 1 (0 means 1)
+    /* appended in 0.3 */
+    uint32_t character_collide_mask; ///< the layers (rc_shape_def.layer bits) the characters'
+                               ///  bodies collide with; bit 0 (RC_LAYER_DEFAULT) also stands for
+                               ///  the ground plane above; default 0x7FFFFFFF (every layer)
+    float contact_event_impulse; ///< N*s; > 0 records contact events (rc_world_get_contact_events)
+                               ///  for contacts of a character body with a shape or with another
+                               ///  character whose impulse over one rc_world_step exceeds it;
+                               ///  0 = off; in [0, 1e5]; default 0 (off)
 } rc_world_def;
 
 RC_API rc_world_def rc_default_world_def(void);
@@ -268,6 +276,132 @@ RC_API int32_t rc_world_get_character_count(rc_world_id world, int32_t* out_coun
 /// first failing world and returns its code; *out_failed_index (Nullable) is its index or -1.
 RC_API int32_t rc_worlds_step(const rc_world_id* worlds, int32_t count, float dt,
                               int32_t* out_failed_index);
+
+/* ---------------------------------------------------------------------------------------------
+ * World geometry: static and engine-moved (kinematic) shapes the characters stand on and hit
+ *
+ * Layers: a shape is on the layers set in its `layer` (bits 0..30; bit 31 is
+ * RC_LAYER_CHARACTERS, the characters' own layer). A shape and a character's body collide when
+ * (shape.layer & world_def.character_collide_mask) != 0 and
+ * (shape.collide_mask & RC_LAYER_CHARACTERS) != 0; shapes never collide with each other. The
+ * ground plane of rc_world_def counts as a shape on RC_LAYER_DEFAULT.
+ * ------------------------------------------------------------------------------------------- */
+
+/// A shape in a world. {0, 0} is null.
+typedef struct rc_shape_id {
+    int32_t index1;
+    uint32_t generation;
+} rc_shape_id;
+
+#define RC_MAX_SHAPES 16384 ///< shapes alive at once, all worlds together
+
+#define RC_SHAPE_BOX 0         ///< half_extents
+#define RC_SHAPE_CAPSULE 1     ///< radius, half_height (of the cylinder part, along local Y)
+#define RC_SHAPE_SPHERE 2      ///< radius
+#define RC_SHAPE_PLANE 3       ///< normal, offset: the points p with dot(normal, p) = offset;
+                               ///  solid on the side opposite the normal; position/rotation unused
+#define RC_SHAPE_HEIGHTFIELD 4 ///< heights, count_x, count_z, cell_size_x, cell_size_z
+#define RC_SHAPE_MESH 5        ///< vertices, vertex_count, indices, index_count
+
+#define RC_LAYER_DEFAULT 0x00000001u    ///< the default layer of shapes (and the ground plane)
+#define RC_LAYER_CHARACTERS 0x80000000u ///< the characters' bodies (collide masks, raycasts)
+
+typedef struct rc_shape_def {
+    uint32_t struct_size;  ///< sizeof(rc_shape_def), set by rc_default_shape_def()
+    int32_t type;          ///< RC_SHAPE_*; default RC_SHAPE_BOX
+    float position[3];     ///< the shape's centre (m), |x|, |y|, |z| <= 1e5; default (0, 0, 0)
+    float rotation[4];     ///< unit quaternion (length within 1e-3 of 1); default identity
+    float friction;        ///< Coulomb friction, in [0, 100]; combined with a body's as the ground's
+                           ///  is (square root of the product); default 1.0
+    uint32_t layer;        ///< the shape's layers, nonzero, without RC_LAYER_CHARACTERS;
+                           ///  default RC_LAYER_DEFAULT
+    uint32_t collide_mask; ///< RC_LAYER_CHARACTERS set: the shape collides with characters;
+                           ///  default 0xFFFFFFFF
+    int32_t kinematic;     ///< 1: moved by the engine (rc_shape_set_transform) with a velocity
+                           ///  that pushes the bodies it meets, and a moving one touching a
+                           ///  KINEMATIC character starts its reaction; 0: static; default 0.
+                           ///  Planes cannot be kinematic.
+    float half_extents[3]; ///< box (m), each in (0, 1e5]; default (0.5, 0.5, 0.5)
+    float radius;          ///< sphere, capsule (m), in (0, 1e5]; default 0.5
+    float half_height;     ///< capsule: half the length of its cylinder part (m), in (0, 1e5];
+                           ///  the capsule's tips are half_height + radius from its centre; 0.5
+    float normal[3];       ///< plane: nonzero (normalised); default (0, 1, 0)
+    float offset;          ///< plane: dot(normal, p) = offset (m, after normalising); default 0
+    const float* heights;  ///< heightfield: count_x * count_z heights (m, local Y), row by row
+                           ///  along z: heights[iz * count_x + ix] is at local
+                           ///  x = (ix - (count_x - 1) / 2) * cell_size_x, z likewise; copied
+    int32_t count_x;       ///< heightfield samples along x, in [2, 4096]; default 0
+    int32_t count_z;       ///< heightfield samples along z, in [2, 4096]; default 0
+    float cell_size_x;     ///< heightfield sample spacing (m), in (0, 1e4]; default 1
+    float cell_size_z;     ///< default 1
+    const float* vertices; ///< mesh: vertex_count * 3 floats (local x, y, z); copied
+    const int32_t* indices; ///< mesh: 3 vertex indices per triangle, counter-clockwise seen from
+                           ///  outside; copied
+    int32_t vertex_count;  ///< mesh: in [3, 1 << 22]
+    int32_t index_count;   ///< mesh: a multiple of 3, in [3, 3 << 22]
+} rc_shape_def;
+
+RC_API rc_shape_def rc_default_shape_def(void);
+/// Adds a shape to the world (the world owns it; rc_world_destroy frees it). Arrays the def
+/// points at are copied. *out_shape is null on failure. RC_ERR_CAPACITY beyond RC_MAX_SHAPES;
+/// RC_ERR_WRONG_STATE from inside this world's step.
+RC_API int32_t rc_world_add_shape(rc_world_id world, const rc_shape_def* def, rc_shape_id* out_shape);
+/// Removes a shape from its world. RC_ERR_WRONG_STATE from inside this world's step.
+RC_API int32_t rc_world_remove_shape(rc_world_id world, rc_shape_id shape);
+/// 1 if the handle names a live shape of this world, else 0.
+RC_API int32_t rc_shape_is_valid(rc_world_id world, rc_shape_id shape);
+/// Number of shapes in the world (the ground plane of rc_world_def is not one).
+RC_API int32_t rc_world_get_shape_count(rc_world_id world, int32_t* out_count);
+/// Moves a shape (not a plane: RC_ERR_UNSUPPORTED) to a position and unit rotation. A kinematic
+/// shape also takes the velocities (Nullable: linear_velocity in m/s, angular_velocity in rad/s
+/// about world axes through its centre; NULL = zero) it moves with through the next step: pass
+/// the engine's own so contacts push with them. A static shape is placed (teleported); it has
+/// no velocity (a non-NULL velocity: RC_ERR_WRONG_STATE).
+RC_API int32_t rc_shape_set_transform(rc_world_id world, rc_shape_id shape, const float position[3],
+                                      const float rotation[4], const float* linear_velocity,
+                                      const float* angular_velocity);
+/// The shape's current position and rotation (a plane: its def's position and rotation).
+RC_API int32_t rc_shape_get_transform(rc_world_id world, rc_shape_id shape, rc_transform* out_transform);
+
+/// What a ray hit. A shape: shape set, character null, body -1. A character's body: character
+/// and body set, shape null. The ground plane of rc_world_def: both null, body -1.
+typedef struct rc_ray_hit {
+    float position[3];         ///< the hit point
+    float normal[3];           ///< the surface normal there, facing the ray (unit)
+    float distance;            ///< from the origin along the (normalised) direction (m)
+    rc_shape_id shape;
+    rc_character_id character;
+    int32_t body;              ///< RC_BODY_* or -1
+} rc_ray_hit;
+
+/// Casts a ray from origin along direction (nonzero; normalised) up to max_distance (in
+/// (0, 1e6]) and reports the nearest hit: shapes whose layer & layer_mask is nonzero, the ground
+/// plane when layer_mask has RC_LAYER_DEFAULT, and the characters' bodies when layer_mask has
+/// RC_LAYER_CHARACTERS (e.g. 0xFFFFFFFF: everything; 0x7FFFFFFF: everything but characters).
+/// *out_hit_found is 1 and *out_hit filled on a hit, else 0 (and *out_hit zeroed, body -1).
+RC_API int32_t rc_world_raycast(rc_world_id world, const float origin[3], const float direction[3],
+                                float max_distance, uint32_t layer_mask, rc_ray_hit* out_hit,
+                                int32_t* out_hit_found);
+
+/// A contact of a character's body with a shape or another character's body during the last
+/// rc_world_step whose impulse exceeded rc_world_def.contact_event_impulse: one event per pair of
+/// bodies (or body and shape) per step, the impulses of all its contacts and substeps summed.
+typedef struct rc_contact_event {
+    rc_character_id character;       ///< the character whose body was hit
+    int32_t body;                    ///< its body (RC_BODY_*)
+    rc_shape_id other_shape;         ///< the shape, or null
+    rc_character_id other_character; ///< the other character, or null
+    int32_t other_body;              ///< the other character's body, or -1
+    float position[3];               ///< the contact point of the strongest contact
+    float normal[3];                 ///< its normal, pointing toward the character's body
+    float impulse;                   ///< normal impulse over the step (N*s)
+} rc_contact_event;
+
+/// The contact events of the last rc_world_step (none when the threshold is 0). *out_count gets
+/// the number of events; RC_ERR_BUFFER_TOO_SMALL (nothing written) when capacity is less (a size
+/// query: capacity 0, out_events Nullable then). The world keeps at most 1024 per step.
+RC_API int32_t rc_world_get_contact_events(rc_world_id world, rc_contact_event* out_events,
+                                           int32_t capacity, int32_t* out_count);
 
 /* ---------------------------------------------------------------------------------------------
  * Character definition and parameters

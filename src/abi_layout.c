@@ -10,7 +10,9 @@ _Static_assert(sizeof(rc_world_id) == 8 && sizeof(rc_character_id) == 8 && sizeo
 _Static_assert(sizeof(rc_transform) == 28, "rc_transform");
 _Static_assert(sizeof(rc_pose) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT + 2), "rc_pose");
 _Static_assert(offsetof(rc_pose, foot_contact) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT), "rc_pose.foot_contact");
-_Static_assert(sizeof(rc_world_def) == 4 * 17, "rc_world_def");
+_Static_assert(sizeof(rc_world_def) == 4 * 19, "rc_world_def");
+_Static_assert(sizeof(rc_shape_id) == 8 && sizeof(rc_ray_hit) == 4 * 7 + 8 + 8 + 4, "rc_shape_id, rc_ray_hit");
+_Static_assert(sizeof(rc_contact_event) == 4 * (2 + 1 + 2 + 2 + 1 + 3 + 3 + 1), "rc_contact_event");
 _Static_assert(sizeof(rc_proportions) == 4 * 16, "rc_proportions");
 _Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 27), "rc_params");
 _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2), "rc_character_def.params");
@@ -32,7 +34,20 @@ static const field k_fields[] = {
     F(rc_world_def, ground_height), F(rc_world_def, ground_friction), F(rc_world_def, substep),
     F(rc_world_def, max_substeps), F(rc_world_def, solver_iterations), F(rc_world_def, solver_sor),
     F(rc_world_def, erp), F(rc_world_def, cfm), F(rc_world_def, contact_erp), F(rc_world_def, contact_cfm),
-    F(rc_world_def, seed), F(rc_world_def, thread_count),
+    F(rc_world_def, seed), F(rc_world_def, thread_count), F(rc_world_def, character_collide_mask),
+    F(rc_world_def, contact_event_impulse),
+    F(rc_shape_id, index1), F(rc_shape_id, generation),
+    F(rc_shape_def, struct_size), F(rc_shape_def, type), F(rc_shape_def, position), F(rc_shape_def, rotation),
+    F(rc_shape_def, friction), F(rc_shape_def, layer), F(rc_shape_def, collide_mask), F(rc_shape_def, kinematic),
+    F(rc_shape_def, half_extents), F(rc_shape_def, radius), F(rc_shape_def, half_height), F(rc_shape_def, normal),
+    F(rc_shape_def, offset), F(rc_shape_def, heights), F(rc_shape_def, count_x), F(rc_shape_def, count_z),
+    F(rc_shape_def, cell_size_x), F(rc_shape_def, cell_size_z), F(rc_shape_def, vertices), F(rc_shape_def, indices),
+    F(rc_shape_def, vertex_count), F(rc_shape_def, index_count),
+    F(rc_ray_hit, position), F(rc_ray_hit, normal), F(rc_ray_hit, distance), F(rc_ray_hit, shape),
+    F(rc_ray_hit, character), F(rc_ray_hit, body),
+    F(rc_contact_event, character), F(rc_contact_event, body), F(rc_contact_event, other_shape),
+    F(rc_contact_event, other_character), F(rc_contact_event, other_body), F(rc_contact_event, position),
+    F(rc_contact_event, normal), F(rc_contact_event, impulse),
     F(rc_proportions, pelvis_height), F(rc_proportions, hip_width), F(rc_proportions, thigh),
     F(rc_proportions, shin), F(rc_proportions, ankle_height), F(rc_proportions, foot_length),
     F(rc_proportions, foot_width), F(rc_proportions, heel), F(rc_proportions, abdomen), F(rc_proportions, chest),
@@ -77,6 +92,8 @@ static const struct { const char* s; int32_t size; } k_sizes[] = {
     {"rc_character_state", sizeof(rc_character_state)}, {"rc_event", sizeof(rc_event)},
     {"rc_contact_def", sizeof(rc_contact_def)}, {"rc_motion_load_def", sizeof(rc_motion_load_def)},
     {"rc_retarget_error", sizeof(rc_retarget_error)},
+    {"rc_shape_id", sizeof(rc_shape_id)}, {"rc_shape_def", sizeof(rc_shape_def)},
+    {"rc_ray_hit", sizeof(rc_ray_hit)}, {"rc_contact_event", sizeof(rc_contact_event)},
 };
 
 RC_API int32_t rc_struct_size(const char* struct_name)

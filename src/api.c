@@ -29,6 +29,8 @@ static rc_slot g_world_slot_storage[RC_MAX_WORLDS];
 static rc_slot g_character_slot_storage[RC_MAX_CHARACTERS];
 static rc_slot_table g_worlds = {g_world_slot_storage, RC_MAX_WORLDS, 0};
 static rc_slot_table g_characters = {g_character_slot_storage, RC_MAX_CHARACTERS, 0};
+static rc_slot g_shape_slot_storage[RC_MAX_SHAPES];
+static rc_slot_table g_shapes = {g_shape_slot_storage, RC_MAX_SHAPES, 0};
 
 /* ------------------------------------------------------------------------------------------ */
 /* version                                                                                     */
@@ -227,6 +229,26 @@ RC_API rc_world_def rc_default_world_def(void)
     d.contact_cfm = 1e-4f;
     d.seed = 1;
     d.thread_count = 1;
+    d.character_collide_mask = ~RC_LAYER_CHARACTERS;
+    d.contact_event_impulse = 0.0f;
+    return d;
+}
+
+RC_API rc_shape_def rc_default_shape_def(void)
+{
+    rc_shape_def d;
+    memset(&d, 0, sizeof d);
+    d.struct_size = (uint32_t)sizeof d;
+    d.type = RC_SHAPE_BOX;
+    d.rotation[3] = 1.0f;
+    d.friction = 1.0f;
+    d.layer = RC_LAYER_DEFAULT;
+    d.collide_mask = 0xFFFFFFFFu;
+    d.half_extents[0] = d.half_extents[1] = d.half_extents[2] = 0.5f;
+    d.radius = 0.5f;
+    d.half_height = 0.5f;
+    d.normal[1] = 1.0f;
+    d.cell_size_x = d.cell_size_z = 1.0f;
     return d;
 }
 
@@ -366,7 +388,7 @@ RC_API int32_t rc_world_create(const rc_world_def* def, rc_world_id* out_world)
     out_world->index1 = 0, out_world->generation = 0;
     REQUIRE_PTR(def);
     rc_world_def d = rc_default_world_def();
-    TRY(take_def(__func__, def, (uint32_t)sizeof(rc_world_def), (uint32_t)sizeof(rc_world_def), &d));
+    TRY(take_def(__func__, def, (uint32_t)offsetof(rc_world_def, character_collide_mask), (uint32_t)sizeof(rc_world_def), &d));
     TRY(check_finite_n(__func__, "def.gravity", d.gravity, 3));
     for (int k = 0; k < 3; ++k)
         if (fabsf(d.gravity[k]) > 1000.0f)
@@ -387,6 +409,7 @@ RC_API int32_t rc_world_create(const rc_world_def* def, rc_world_id* out_world)
     TRY(check_range(__func__, "def.cfm", d.cfm, 0.0f, 1.0f));
     TRY(check_range(__func__, "def.contact_erp", d.contact_erp, 0.0f, 1.0f));
     TRY(check_range(__func__, "def.contact_cfm", d.contact_cfm, 0.0f, 1.0f));
+    TRY(check_range(__func__, "def.contact_event_impulse", d.contact_event_impulse, 0.0f, 1e5f));
     if (d.thread_count == 0) d.thread_count = 1;
     if (d.thread_count != 1)
         return rc_fail(RC_ERR_UNSUPPORTED, "%s: def.thread_count = %d; only 1 is supported", __func__, (int)d.thread_count);
@@ -438,6 +461,7 @@ RC_API int32_t rc_world_destroy(rc_world_id world)
             rc_character* c = w->characters[i];
             rc_slot_free(&g_characters, c->index1, c->generation);
         }
+        for (int32_t i = 0; i < w->shape_count; ++i) rc_slot_free(&g_shapes, w->shapes[i]->index1, w->shapes[i]->generation);
     }
     rc_global_unlock();
     if (!w) return rc_fail(RC_ERR_INVALID_HANDLE, "%s: world {%d, %u} is null, destroyed or stale", __func__,
@@ -501,6 +525,293 @@ RC_API int32_t rc_world_get_character_count(rc_world_id world, int32_t* out_coun
     REQUIRE_PTR(out_count);
     WORLD_OR_FAIL(w, world);
     *out_count = w->character_count;
+    return rc_ok();
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* world geometry                                                                              */
+
+static int32_t check_position(const char* fn, const char* what, const float p[3])
+{
+    TRY(check_finite_n(fn, what, p, 3));
+    for (int k = 0; k < 3; ++k)
+        if (fabsf(p[k]) > 1e5f) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: %s[%d] = %g is beyond 1e5 m", fn, what, k, (double)p[k]);
+    return RC_OK;
+}
+
+/* A unit quaternion (length within 1e-3 of 1), normalised into out. */
+static int32_t check_unit_quat(const char* fn, const char* what, const float q[4], float out[4])
+{
+    TRY(check_finite_n(fn, what, q, 4));
+    double len = sqrt((double)q[0] * q[0] + (double)q[1] * q[1] + (double)q[2] * q[2] + (double)q[3] * q[3]);
+    if (fabs(len - 1.0) > 1e-3)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: %s has length %g; a unit quaternion (x, y, z, w) is needed", fn, what, len);
+    for (int k = 0; k < 4; ++k) out[k] = (float)(q[k] / len);
+    return RC_OK;
+}
+
+static int32_t check_size(const char* fn, const char* what, float v, float hi)
+{
+    if (!rc_finitef(v)) return rc_fail(RC_ERR_NOT_FINITE, "%s: %s is not finite", fn, what);
+    if (!(v > 0.0f) || v > hi)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: %s = %g is not in (0, %g]", fn, what, (double)v, (double)hi);
+    return RC_OK;
+}
+
+static int32_t check_shape_def(const char* fn, const rc_shape_def* in, rc_shape_def* d)
+{
+    *d = rc_default_shape_def();
+    TRY(take_def(fn, in, (uint32_t)sizeof(rc_shape_def), (uint32_t)sizeof(rc_shape_def), d));
+    if (d->type < RC_SHAPE_BOX || d->type > RC_SHAPE_MESH)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.type = %d is not an RC_SHAPE_* value", fn, (int)d->type);
+    TRY(check_position(fn, "def.position", d->position));
+    TRY(check_unit_quat(fn, "def.rotation", in->rotation, d->rotation));
+    TRY(check_range(fn, "def.friction", d->friction, 0.0f, 100.0f));
+    if (d->layer == 0 || (d->layer & RC_LAYER_CHARACTERS))
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.layer = 0x%08x must be nonzero and without RC_LAYER_CHARACTERS", fn,
+                       (unsigned)d->layer);
+    if (d->kinematic != 0 && d->kinematic != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.kinematic = %d is not 0 or 1", fn, (int)d->kinematic);
+    switch (d->type) {
+    case RC_SHAPE_BOX:
+        for (int k = 0; k < 3; ++k) {
+            char what[32];
+            snprintf(what, sizeof what, "def.half_extents[%d]", k);
+            TRY(check_size(fn, what, d->half_extents[k], 1e5f));
+        }
+        break;
+    case RC_SHAPE_SPHERE: TRY(check_size(fn, "def.radius", d->radius, 1e5f)); break;
+    case RC_SHAPE_CAPSULE:
+        TRY(check_size(fn, "def.radius", d->radius, 1e5f));
+        TRY(check_size(fn, "def.half_height", d->half_height, 1e5f));
+        break;
+    case RC_SHAPE_PLANE: {
+        if (d->kinematic) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: a plane cannot be kinematic", fn);
+        TRY(check_finite_n(fn, "def.normal", d->normal, 3));
+        TRY(check_range(fn, "def.offset", d->offset, -1e5f, 1e5f));
+        double len = sqrt((double)d->normal[0] * d->normal[0] + (double)d->normal[1] * d->normal[1] +
+                          (double)d->normal[2] * d->normal[2]);
+        if (!(len > 1e-6)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.normal is zero", fn);
+        for (int k = 0; k < 3; ++k) d->normal[k] = (float)(d->normal[k] / len);
+        break;
+    }
+    case RC_SHAPE_HEIGHTFIELD: {
+        if (!in->heights) return rc_fail(RC_ERR_NULL_ARGUMENT, "%s: def.heights is NULL for a heightfield", fn);
+        if (d->count_x < 2 || d->count_x > 4096 || d->count_z < 2 || d->count_z > 4096)
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.count_x = %d, def.count_z = %d: each must be in [2, 4096]", fn,
+                           (int)d->count_x, (int)d->count_z);
+        TRY(check_size(fn, "def.cell_size_x", d->cell_size_x, 1e4f));
+        TRY(check_size(fn, "def.cell_size_z", d->cell_size_z, 1e4f));
+        int32_t n = d->count_x * d->count_z;
+        for (int32_t i = 0; i < n; ++i) {
+            float h = in->heights[i];
+            if (!rc_finitef(h)) return rc_fail(RC_ERR_NOT_FINITE, "%s: def.heights[%d] is not finite", fn, (int)i);
+            if (fabsf(h) > 1e5f) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.heights[%d] = %g is beyond 1e5 m", fn, (int)i, (double)h);
+        }
+        d->heights = in->heights;
+        break;
+    }
+    case RC_SHAPE_MESH: {
+        if (!in->vertices) return rc_fail(RC_ERR_NULL_ARGUMENT, "%s: def.vertices is NULL for a mesh", fn);
+        if (!in->indices) return rc_fail(RC_ERR_NULL_ARGUMENT, "%s: def.indices is NULL for a mesh", fn);
+        if (d->vertex_count < 3 || d->vertex_count > (1 << 22))
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.vertex_count = %d is not in [3, %d]", fn, (int)d->vertex_count, 1 << 22);
+        if (d->index_count < 3 || d->index_count > 3 * (1 << 22) || d->index_count % 3 != 0)
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.index_count = %d is not a multiple of 3 in [3, %d]", fn,
+                           (int)d->index_count, 3 * (1 << 22));
+        for (int32_t i = 0; i < 3 * d->vertex_count; ++i) {
+            float v = in->vertices[i];
+            if (!rc_finitef(v)) return rc_fail(RC_ERR_NOT_FINITE, "%s: def.vertices[%d] is not finite", fn, (int)i);
+            if (fabsf(v) > 1e5f) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.vertices[%d] = %g is beyond 1e5 m", fn, (int)i, (double)v);
+        }
+        for (int32_t i = 0; i < d->index_count; ++i)
+            if (in->indices[i] < 0 || in->indices[i] >= d->vertex_count)
+                return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.indices[%d] = %d is not in [0, %d)", fn, (int)i,
+                               (int)in->indices[i], (int)d->vertex_count);
+        d->vertices = in->vertices;
+        d->indices = in->indices;
+        break;
+    }
+    }
+    return RC_OK;
+}
+
+static rc_shape* get_shape(const rc_world* w, rc_shape_id id, const char* fn)
+{
+    rc_shape* s = rc_slot_get(&g_shapes, id.index1, id.generation);
+    if (!s || s->world != w) {
+        rc_fail(RC_ERR_INVALID_HANDLE, "%s: shape {%d, %u} is null, removed, stale or of another world", fn, (int)id.index1,
+                (unsigned)id.generation);
+        return NULL;
+    }
+    return s;
+}
+
+#define SHAPE_OR_FAIL(var, w, id)                          \
+    rc_shape* var = get_shape((w), (id), __func__);        \
+    if (!var) return RC_ERR_INVALID_HANDLE
+
+RC_API int32_t rc_world_add_shape(rc_world_id world, const rc_shape_def* def, rc_shape_id* out_shape)
+{
+    REQUIRE_PTR(out_shape);
+    out_shape->index1 = 0, out_shape->generation = 0;
+    REQUIRE_PTR(def);
+    WORLD_OR_FAIL(w, world);
+    TRY(refuse_while_stepping(w, __func__));
+    rc_shape_def d;
+    TRY(check_shape_def(__func__, def, &d));
+    rc_shape* s = calloc(1, sizeof *s);
+    if (!s) return rc_fail(RC_ERR_OUT_OF_MEMORY, "%s: no memory for a shape", __func__);
+    rc_global_lock();
+    uint32_t gen = 0;
+    int32_t index1 = rc_slot_alloc(&g_shapes, s, &gen);
+    rc_global_unlock();
+    if (!index1) {
+        free(s);
+        return rc_fail(RC_ERR_CAPACITY, "%s: %d shapes are alive already", __func__, RC_MAX_SHAPES);
+    }
+    s->index1 = index1;
+    s->generation = gen;
+    s->world = w; /* before the slot can be looked up through this world */
+    int32_t r = rc_world_add_shape_internal(w, &d, s);
+    if (r != RC_OK) {
+        rc_global_lock();
+        rc_slot_free(&g_shapes, index1, gen);
+        rc_global_unlock();
+        rc_shape_discard(s);
+        return r;
+    }
+    out_shape->index1 = index1, out_shape->generation = gen;
+    return rc_ok();
+}
+
+RC_API int32_t rc_world_remove_shape(rc_world_id world, rc_shape_id shape)
+{
+    WORLD_OR_FAIL(w, world);
+    TRY(refuse_while_stepping(w, __func__));
+    SHAPE_OR_FAIL(s, w, shape);
+    rc_global_lock();
+    rc_slot_free(&g_shapes, shape.index1, shape.generation);
+    rc_global_unlock();
+    rc_world_remove_shape_internal(w, s);
+    return rc_ok();
+}
+
+RC_API int32_t rc_shape_is_valid(rc_world_id world, rc_shape_id shape)
+{
+    rc_world* w = rc_slot_get(&g_worlds, world.index1, world.generation);
+    if (!w) return 0;
+    rc_shape* s = rc_slot_get(&g_shapes, shape.index1, shape.generation);
+    return s != NULL && s->world == w;
+}
+
+RC_API int32_t rc_world_get_shape_count(rc_world_id world, int32_t* out_count)
+{
+    REQUIRE_PTR(out_count);
+    WORLD_OR_FAIL(w, world);
+    *out_count = w->shape_count;
+    return rc_ok();
+}
+
+static int32_t check_velocity(const char* fn, const char* what, const float* v, float hi)
+{
+    if (!v) return RC_OK;
+    TRY(check_finite_n(fn, what, v, 3));
+    for (int k = 0; k < 3; ++k)
+        if (fabsf(v[k]) > hi) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: %s[%d] = %g is beyond %g", fn, what, k, (double)v[k], (double)hi);
+    return RC_OK;
+}
+
+RC_API int32_t rc_shape_set_transform(rc_world_id world, rc_shape_id shape, const float position[3], const float rotation[4],
+                                      const float* linear_velocity, const float* angular_velocity)
+{
+    REQUIRE_PTR(position);
+    REQUIRE_PTR(rotation);
+    WORLD_OR_FAIL(w, world);
+    SHAPE_OR_FAIL(s, w, shape);
+    if (s->def.type == RC_SHAPE_PLANE)
+        return rc_fail(RC_ERR_UNSUPPORTED, "%s: a plane is placed by its def's normal and offset; remove and add it again", __func__);
+    TRY(check_position(__func__, "position", position));
+    float q[4];
+    TRY(check_unit_quat(__func__, "rotation", rotation, q));
+    TRY(check_velocity(__func__, "linear_velocity", linear_velocity, 1e4f));
+    TRY(check_velocity(__func__, "angular_velocity", angular_velocity, 1e4f));
+    if (!s->body && (linear_velocity || angular_velocity))
+        return rc_fail(RC_ERR_WRONG_STATE, "%s: the shape is static (def.kinematic = 0): it takes no velocity", __func__);
+    rc_shape_place(s, position, q, linear_velocity, angular_velocity);
+    return rc_ok();
+}
+
+RC_API int32_t rc_shape_get_transform(rc_world_id world, rc_shape_id shape, rc_transform* out_transform)
+{
+    REQUIRE_PTR(out_transform);
+    WORLD_OR_FAIL(w, world);
+    SHAPE_OR_FAIL(s, w, shape);
+    if (s->body) { /* a kinematic shape moves on with its velocity during a step */
+        const dReal* p = dBodyGetPosition(s->body);
+        const dReal* q = dBodyGetQuaternion(s->body);
+        float r[4] = {(float)q[1], (float)q[2], (float)q[3], (float)q[0]};
+        for (int k = 0; k < 3; ++k) out_transform->position[k] = (float)p[k];
+        memcpy(out_transform->rotation, r, sizeof r);
+    } else {
+        memcpy(out_transform->position, s->def.position, sizeof out_transform->position);
+        memcpy(out_transform->rotation, s->def.rotation, sizeof out_transform->rotation);
+    }
+    return rc_ok();
+}
+
+RC_API int32_t rc_world_raycast(rc_world_id world, const float origin[3], const float direction[3], float max_distance,
+                                uint32_t layer_mask, rc_ray_hit* out_hit, int32_t* out_hit_found)
+{
+    REQUIRE_PTR(out_hit_found);
+    *out_hit_found = 0;
+    REQUIRE_PTR(out_hit);
+    memset(out_hit, 0, sizeof *out_hit);
+    out_hit->body = -1;
+    REQUIRE_PTR(origin);
+    REQUIRE_PTR(direction);
+    WORLD_OR_FAIL(w, world);
+    TRY(check_position(__func__, "origin", origin));
+    TRY(check_finite_n(__func__, "direction", direction, 3));
+    double len = sqrt((double)direction[0] * direction[0] + (double)direction[1] * direction[1] +
+                      (double)direction[2] * direction[2]);
+    if (!(len > 1e-12)) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: direction is zero", __func__);
+    if (!rc_finitef(max_distance)) return rc_fail(RC_ERR_NOT_FINITE, "%s: max_distance is not finite", __func__);
+    if (!(max_distance > 0.0f) || max_distance > 1e6f)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: max_distance = %g is not in (0, 1e6]", __func__, (double)max_distance);
+    float dir[3] = {(float)(direction[0] / len), (float)(direction[1] / len), (float)(direction[2] / len)};
+    dAllocateODEDataForThread(dAllocateMaskAll); /* the mesh collider's per-thread data (once per thread) */
+    rc_shape* s;
+    rc_character* c;
+    int32_t body;
+    float dist;
+    if (rc_world_ray(w, origin, dir, max_distance, layer_mask, out_hit->position, out_hit->normal, &dist, &s, &c, &body)) {
+        out_hit->distance = dist;
+        if (s) out_hit->shape.index1 = s->index1, out_hit->shape.generation = s->generation;
+        if (c) out_hit->character.index1 = c->index1, out_hit->character.generation = c->generation;
+        out_hit->body = body;
+        *out_hit_found = 1;
+    } else {
+        memset(out_hit, 0, sizeof *out_hit);
+        out_hit->body = -1;
+    }
+    return rc_ok();
+}
+
+RC_API int32_t rc_world_get_contact_events(rc_world_id world, rc_contact_event* out_events, int32_t capacity,
+                                           int32_t* out_count)
+{
+    REQUIRE_PTR(out_count);
+    *out_count = 0;
+    WORLD_OR_FAIL(w, world);
+    if (capacity < 0) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: capacity %d is negative", __func__, (int)capacity);
+    *out_count = w->event_count;
+    if (capacity == 0 && !out_events) return rc_ok(); /* size query */
+    if (!out_events) return rc_fail(RC_ERR_NULL_ARGUMENT, "%s: out_events is NULL with capacity %d", __func__, (int)capacity);
+    if (capacity < w->event_count)
+        return rc_fail(RC_ERR_BUFFER_TOO_SMALL, "%s: capacity %d is less than the %d events", __func__, (int)capacity,
+                       (int)w->event_count);
+    memcpy(out_events, w->events, (size_t)w->event_count * sizeof *out_events);
     return rc_ok();
 }
 

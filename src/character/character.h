@@ -16,8 +16,9 @@ typedef struct rc_character rc_character;
 
 /* What a geom belongs to, for the collision callback. */
 typedef struct rc_geom_tag {
-    rc_character* owner;
+    rc_character* owner;     /* NULL for a shape of the world */
     int32_t body;
+    struct rc_shape* shape;  /* the world's shape (owner NULL), else NULL */
 } rc_geom_tag;
 
 typedef struct rc_timed_force {

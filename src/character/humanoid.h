@@ -5,8 +5,8 @@
 
 #include "react_c.h"
 
-#define RC_SHAPE_BOX 0
-#define RC_SHAPE_CAPSULE 1 /* along the body's local Y axis */
+/* A body's shape: RC_SHAPE_BOX or RC_SHAPE_CAPSULE (react_c.h; a capsule lies along the body's
+ * local Y axis). */
 
 typedef struct rc_body_desc {
     int32_t parent;

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/handles.h"
+#include "math/pose_math.h"
 #include "reaction/controller.h"
 
 /* The world this thread is stepping (ODE's handlers report to it). */
@@ -72,7 +73,32 @@ int32_t rc_world_build(rc_world* w, const rc_world_def* def)
     dWorldSetContactMaxCorrectingVel(w->ode_world, 2.0);
     dWorldSetAutoDisableFlag(w->ode_world, 0);
     if (def->ground_enabled) w->ground = dCreatePlane(w->space, 0, 1, 0, def->ground_height);
+    /* the query ray: never in the space, so it takes no part in a step */
+    w->ray = dCreateRay(0, 1.0);
+    if (!w->ray) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed (query ray)");
+    dGeomRaySetFirstContact(w->ray, 0);
+    dGeomRaySetBackfaceCull(w->ray, 0);
+    dGeomRaySetClosestHit(w->ray, 1);
+    if (def->contact_event_impulse > 0.0f) {
+        w->feedback = calloc(RC_MAX_EVENT_FEEDBACK, sizeof *w->feedback);
+        w->pending = calloc(RC_MAX_CONTACT_EVENTS, sizeof *w->pending);
+        w->events = calloc(RC_MAX_CONTACT_EVENTS, sizeof *w->events);
+        if (!w->feedback || !w->pending || !w->events)
+            return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's contact events");
+    }
     return RC_OK;
+}
+
+static void shape_free(rc_shape* s)
+{
+    /* the geom first (it refers to the data), then its body and data */
+    if (s->geom) dGeomDestroy(s->geom);
+    if (s->body) dBodyDestroy(s->body);
+    if (s->heightfield) dGeomHeightfieldDataDestroy(s->heightfield);
+    if (s->mesh) dGeomTriMeshDataDestroy(s->mesh);
+    free(s->vertices);
+    free(s->indices);
+    free(s);
 }
 
 void rc_world_teardown(rc_world* w)
@@ -81,6 +107,12 @@ void rc_world_teardown(rc_world* w)
         rc_character_teardown(w->characters[i]);
         free(w->characters[i]);
     }
+    for (int32_t i = 0; i < w->shape_count; ++i) shape_free(w->shapes[i]);
+    free(w->shapes);
+    if (w->ray) dGeomDestroy(w->ray);
+    free(w->feedback);
+    free(w->pending);
+    free(w->events);
     if (w->contact_group) dJointGroupDestroy(w->contact_group);
     if (w->space) dSpaceDestroy(w->space); /* destroys the ground and any geoms left */
     if (w->ode_world) dWorldDestroy(w->ode_world);
@@ -121,11 +153,50 @@ static float geom_friction(const rc_geom_tag* t)
     return (t->body == RC_BODY_L_FOOT || t->body == RC_BODY_R_FOOT) ? c->def.foot_friction : c->def.body_friction;
 }
 
+/* A shape and the characters' bodies collide (react_c.h: layers). */
+static int shape_meets_characters(const rc_world* w, const rc_shape* s)
+{
+    return (s->def.layer & w->def.character_collide_mask) != 0 && (s->def.collide_mask & RC_LAYER_CHARACTERS) != 0;
+}
+
+static int shape_moving(const rc_shape* s)
+{
+    return s->body && (s->lin[0] != 0.0f || s->lin[1] != 0.0f || s->lin[2] != 0.0f || s->ang[0] != 0.0f ||
+                       s->ang[1] != 0.0f || s->ang[2] != 0.0f);
+}
+
+/* Watches a contact joint for contact events: character body ta against a shape or another
+ * character's body. normal_to_a: the contact normal points toward a's body. */
+static void watch_contact(rc_world* w, dJointID j, const dContactGeom* g, const rc_geom_tag* ta, rc_shape* sb,
+                          const rc_geom_tag* tb, int a_is_body1, float sign)
+{
+    if (w->feedback_count >= RC_MAX_EVENT_FEEDBACK) return;
+    rc_event_feedback* f = &w->feedback[w->feedback_count++];
+    memset(f, 0, sizeof *f);
+    f->c = ta->owner;
+    f->body = ta->body;
+    f->shape = sb;
+    f->other = tb ? tb->owner : NULL;
+    f->other_body = tb ? tb->body : -1;
+    f->c_is_body1 = a_is_body1;
+    for (int k = 0; k < 3; ++k) f->position[k] = (float)g->pos[k], f->normal[k] = sign * (float)g->normal[k];
+    dJointSetFeedback(j, &f->fb);
+}
+
 static void near_callback(void* data, dGeomID a, dGeomID b)
 {
     rc_world* w = data;
-    rc_geom_tag* ta = dGeomGetData(a);
-    rc_geom_tag* tb = dGeomGetData(b);
+    rc_geom_tag* ga = dGeomGetData(a);
+    rc_geom_tag* gb = dGeomGetData(b);
+    /* a geom's data: a character's tag, a shape's tag (owner NULL), or none (the ground plane) */
+    rc_shape* sa = ga ? ga->shape : NULL;
+    rc_shape* sb = gb ? gb->shape : NULL;
+    rc_geom_tag* ta = sa ? NULL : ga;
+    rc_geom_tag* tb = sb ? NULL : gb;
+    if (!ta && !tb) return; /* the world's own pieces never collide with each other */
+    if (sa && !shape_meets_characters(w, sa)) return;
+    if (sb && !shape_meets_characters(w, sb)) return;
+    if ((!ga || !gb) && !(w->def.character_collide_mask & RC_LAYER_DEFAULT)) return; /* the ground plane */
     dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
     int dyn_a = ba && !dBodyIsKinematic(ba), dyn_b = bb && !dBodyIsKinematic(bb);
     if (ta && tb && ta->owner == tb->owner && (ta->owner->no_collide[ta->body] >> tb->body & 1u)) return;
@@ -142,7 +213,8 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
         return;
     }
 
-    /* Bookkeeping first: ground contacts and kinematic characters touched by dynamic bodies. */
+    /* Bookkeeping first: ground contacts (the plane or any shape) and kinematic characters touched
+     * by dynamic bodies or by moving kinematic shapes. */
     if (ta && !tb) ta->owner->ground_contacts |= 1u << ta->body;
     if (tb && !ta) tb->owner->ground_contacts |= 1u << tb->body;
     if (ta && tb && ta->owner != tb->owner) {
@@ -152,11 +224,20 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
             if (!tb->owner->dynamic && dyn_a && depth > tb->owner->kinematic_push) tb->owner->kinematic_push = depth;
         }
     }
+    if ((ta && sb && !ta->owner->dynamic && shape_moving(sb)) || (tb && sa && !tb->owner->dynamic && shape_moving(sa))) {
+        rc_character* c = ta ? ta->owner : tb->owner;
+        for (int i = 0; i < n; ++i) {
+            float depth = (float)contact[i].geom.depth;
+            if (depth > c->kinematic_push) c->kinematic_push = depth;
+        }
+    }
     if (!dyn_a && !dyn_b) return; /* nothing to solve between kinematic/static geoms */
 
-    float mu_a = ta ? geom_friction(ta) : w->def.ground_friction;
-    float mu_b = tb ? geom_friction(tb) : w->def.ground_friction;
+    float mu_a = ta ? geom_friction(ta) : sa ? sa->def.friction : w->def.ground_friction;
+    float mu_b = tb ? geom_friction(tb) : sb ? sb->def.friction : w->def.ground_friction;
     float mu = sqrtf(mu_a * mu_b);
+    /* contact events: a character's body against a shape or another character's body */
+    int watch = w->feedback && ((ta && (sb || (tb && tb->owner != ta->owner))) || (tb && sa));
     for (int i = 0; i < n; ++i) {
         contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
         contact[i].surface.mu = mu;
@@ -164,7 +245,68 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
         contact[i].surface.soft_cfm = w->def.contact_cfm;
         dJointID j = dJointCreateContact(w->ode_world, w->contact_group, &contact[i]);
         dJointAttach(j, ba, bb);
+        if (watch) { /* ODE's normal points toward geom a */
+            if (ta) watch_contact(w, j, &contact[i].geom, ta, sb, tb, 1, 1.0f);
+            else watch_contact(w, j, &contact[i].geom, tb, sa, NULL, 0, -1.0f);
+        }
     }
+}
+
+/* Sums this substep's watched contacts into the step's events. */
+static void gather_contact_events(rc_world* w, float h)
+{
+    for (int32_t i = 0; i < w->feedback_count; ++i) {
+        const rc_event_feedback* f = &w->feedback[i];
+        float n1 = 0.0f, n2 = 0.0f;
+        for (int k = 0; k < 3; ++k) {
+            n1 += (float)f->fb.f1[k] * f->normal[k];
+            n2 += (float)f->fb.f2[k] * f->normal[k];
+        }
+        float impulse = fmaxf(fabsf(n1), fabsf(n2)) * h;
+        if (!rc_finitef(impulse) || impulse <= 0.0f) continue;
+        rc_pending_event* e = NULL;
+        for (int32_t k = 0; k < w->pending_count; ++k) {
+            rc_pending_event* p = &w->pending[k];
+            if (p->c == f->c && p->body == f->body && p->shape == f->shape && p->other == f->other &&
+                p->other_body == f->other_body) {
+                e = p;
+                break;
+            }
+        }
+        if (!e) {
+            if (w->pending_count >= RC_MAX_CONTACT_EVENTS) continue;
+            e = &w->pending[w->pending_count++];
+            memset(e, 0, sizeof *e);
+            e->c = f->c, e->body = f->body, e->shape = f->shape, e->other = f->other, e->other_body = f->other_body;
+        }
+        e->impulse += impulse;
+        if (impulse > e->strongest) {
+            e->strongest = impulse;
+            memcpy(e->position, f->position, sizeof e->position);
+            memcpy(e->normal, f->normal, sizeof e->normal);
+        }
+    }
+    w->feedback_count = 0;
+}
+
+static void finish_contact_events(rc_world* w)
+{
+    w->event_count = 0;
+    for (int32_t i = 0; i < w->pending_count; ++i) {
+        const rc_pending_event* p = &w->pending[i];
+        if (!(p->impulse > w->def.contact_event_impulse)) continue;
+        rc_contact_event* e = &w->events[w->event_count++];
+        memset(e, 0, sizeof *e);
+        e->character.index1 = p->c->index1, e->character.generation = p->c->generation;
+        e->body = p->body;
+        if (p->shape) e->other_shape.index1 = p->shape->index1, e->other_shape.generation = p->shape->generation;
+        if (p->other) e->other_character.index1 = p->other->index1, e->other_character.generation = p->other->generation;
+        e->other_body = p->other_body;
+        memcpy(e->position, p->position, sizeof e->position);
+        memcpy(e->normal, p->normal, sizeof e->normal);
+        e->impulse = p->impulse;
+    }
+    w->pending_count = 0;
 }
 
 static int32_t advance(rc_world* w, float dt, int32_t* out_substeps);
@@ -227,6 +369,7 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             dDebug(0, "injected internal error (test)");
         }
         if (!dWorldQuickStep(w->ode_world, h)) result = rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE step ran out of memory");
+        if (w->feedback) gather_contact_events(w, (float)h);
         dJointGroupEmpty(w->contact_group);
         w->substeps += 1;
         w->time = (double)w->substeps * h;
@@ -250,6 +393,225 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         }
     }
     for (int32_t i = 0; i < w->character_count; ++i) rc_controller_end_step(w->characters[i]);
+    if (w->feedback) finish_contact_events(w);
     if (out_substeps) *out_substeps = n;
     return result;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* shapes                                                                                      */
+
+/* ODE capsules lie along their local Z; ours along Y (as the characters' limbs). */
+static const float k_capsule_offset[4] = {-0.70710678f, 0.0f, 0.0f, 0.70710678f}; /* -90 deg about X */
+
+static void quat_mul(const float a[4], const float b[4], float out[4])
+{
+    float r[4];
+    r[0] = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
+    r[1] = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
+    r[2] = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
+    r[3] = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
+    memcpy(out, r, sizeof r);
+}
+
+void rc_shape_place(rc_shape* s, const float position[3], const float rotation[4], const float* lin, const float* ang)
+{
+    memcpy(s->def.position, position, sizeof s->def.position);
+    memcpy(s->def.rotation, rotation, sizeof s->def.rotation);
+    if (s->def.type == RC_SHAPE_PLANE) return;
+    for (int k = 0; k < 3; ++k) {
+        s->lin[k] = lin ? lin[k] : 0.0f;
+        s->ang[k] = ang ? ang[k] : 0.0f;
+    }
+    if (s->body) {
+        dQuaternion q = {rotation[3], rotation[0], rotation[1], rotation[2]};
+        dBodySetPosition(s->body, position[0], position[1], position[2]);
+        dBodySetQuaternion(s->body, q);
+        dBodySetLinearVel(s->body, s->lin[0], s->lin[1], s->lin[2]);
+        dBodySetAngularVel(s->body, s->ang[0], s->ang[1], s->ang[2]);
+        return;
+    }
+    float r[4];
+    memcpy(r, rotation, sizeof r);
+    if (s->def.type == RC_SHAPE_CAPSULE) quat_mul(rotation, k_capsule_offset, r);
+    dQuaternion q = {r[3], r[0], r[1], r[2]};
+    dGeomSetPosition(s->geom, position[0], position[1], position[2]);
+    dGeomSetQuaternion(s->geom, q);
+}
+
+int32_t rc_world_add_shape_internal(rc_world* w, const rc_shape_def* def, rc_shape* s)
+{
+    if (w->shape_count == w->shape_capacity) {
+        int32_t cap = w->shape_capacity ? 2 * w->shape_capacity : 16;
+        rc_shape** p = realloc(w->shapes, (size_t)cap * sizeof *p);
+        if (!p) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's shape list");
+        w->shapes = p;
+        w->shape_capacity = cap;
+    }
+    s->world = w;
+    s->def = *def;
+    s->def.heights = NULL, s->def.vertices = NULL, s->def.indices = NULL;
+    s->tag.owner = NULL;
+    s->tag.body = -1;
+    s->tag.shape = s;
+    switch (def->type) {
+    case RC_SHAPE_BOX:
+        s->geom = dCreateBox(w->space, 2 * def->half_extents[0], 2 * def->half_extents[1], 2 * def->half_extents[2]);
+        break;
+    case RC_SHAPE_SPHERE: s->geom = dCreateSphere(w->space, def->radius); break;
+    case RC_SHAPE_CAPSULE: s->geom = dCreateCapsule(w->space, def->radius, 2 * def->half_height); break;
+    case RC_SHAPE_PLANE: s->geom = dCreatePlane(w->space, def->normal[0], def->normal[1], def->normal[2], def->offset); break;
+    case RC_SHAPE_HEIGHTFIELD: {
+        float lo = def->heights[0], hi = def->heights[0];
+        int32_t n = def->count_x * def->count_z;
+        for (int32_t i = 1; i < n; ++i) lo = fminf(lo, def->heights[i]), hi = fmaxf(hi, def->heights[i]);
+        s->heightfield = dGeomHeightfieldDataCreate();
+        if (!s->heightfield) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for a heightfield");
+        /* the heights are copied (bCopyHeightData); the grid is centred on the origin */
+        dGeomHeightfieldDataBuildSingle(s->heightfield, def->heights, 1, (dReal)(def->count_x - 1) * def->cell_size_x,
+                                        (dReal)(def->count_z - 1) * def->cell_size_z, def->count_x, def->count_z, 1.0, 0.0,
+                                        1.0, 0);
+        dGeomHeightfieldDataSetBounds(s->heightfield, lo, hi);
+        s->geom = dCreateHeightfield(w->space, s->heightfield, 1);
+        break;
+    }
+    case RC_SHAPE_MESH: {
+        s->vertices = malloc((size_t)def->vertex_count * 3 * sizeof *s->vertices);
+        s->indices = malloc((size_t)def->index_count * sizeof *s->indices);
+        if (!s->vertices || !s->indices) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for a mesh's copy");
+        memcpy(s->vertices, def->vertices, (size_t)def->vertex_count * 3 * sizeof *s->vertices);
+        for (int32_t i = 0; i < def->index_count; ++i) s->indices[i] = (dTriIndex)def->indices[i];
+        s->mesh = dGeomTriMeshDataCreate();
+        if (!s->mesh) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for a mesh");
+        dGeomTriMeshDataBuildSingle(s->mesh, s->vertices, 3 * sizeof(float), def->vertex_count, s->indices,
+                                    def->index_count, 3 * sizeof(dTriIndex));
+        s->geom = dCreateTriMesh(w->space, s->mesh, NULL, NULL, NULL);
+        break;
+    }
+    default: return rc_fail(RC_ERR_INVALID_ARGUMENT, "unknown shape type %d", (int)def->type);
+    }
+    if (!s->geom) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE could not create the shape");
+    dGeomSetData(s->geom, &s->tag);
+    if (def->kinematic) {
+        s->body = dBodyCreate(w->ode_world);
+        if (!s->body) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE could not create the shape's body");
+        dBodySetKinematic(s->body);
+        dGeomSetBody(s->geom, s->body);
+        if (def->type == RC_SHAPE_CAPSULE) {
+            dQuaternion q = {k_capsule_offset[3], k_capsule_offset[0], k_capsule_offset[1], k_capsule_offset[2]};
+            dGeomSetOffsetQuaternion(s->geom, q);
+        }
+    }
+    rc_shape_place(s, def->position, def->rotation, NULL, NULL);
+    w->shapes[w->shape_count++] = s;
+    return RC_OK;
+}
+
+/* Frees a shape that failed to be added (not in the list). */
+void rc_shape_discard(rc_shape* s) { shape_free(s); }
+
+void rc_world_remove_shape_internal(rc_world* w, rc_shape* s)
+{
+    for (int32_t i = 0; i < w->shape_count; ++i) {
+        if (w->shapes[i] == s) {
+            memmove(&w->shapes[i], &w->shapes[i + 1], (size_t)(w->shape_count - i - 1) * sizeof *w->shapes);
+            w->shape_count -= 1;
+            break;
+        }
+    }
+    shape_free(s);
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* queries                                                                                     */
+
+/* The nearest hit of the world's query ray (already set) against one geom. */
+static int ray_geom(dGeomID ray, dGeomID g, const float dir[3], float* best, float pos[3], float normal[3])
+{
+    dContactGeom cg[RC_MAX_CONTACTS_PER_PAIR];
+    int n = dCollide(ray, g, RC_MAX_CONTACTS_PER_PAIR, cg, sizeof cg[0]);
+    int found = 0;
+    for (int i = 0; i < n; ++i) {
+        float d = (float)cg[i].depth;
+        if (!(d >= 0.0f) || !(d < *best)) continue;
+        float nn[3] = {(float)cg[i].normal[0], (float)cg[i].normal[1], (float)cg[i].normal[2]};
+        float len = sqrtf(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        if (!(len > 0.0f) || !rc_finitef(len)) continue;
+        float side = nn[0] * dir[0] + nn[1] * dir[1] + nn[2] * dir[2] > 0.0f ? -1.0f : 1.0f; /* facing the ray */
+        for (int k = 0; k < 3; ++k) pos[k] = (float)cg[i].pos[k], normal[k] = side * nn[k] / len;
+        *best = d;
+        found = 1;
+    }
+    return found;
+}
+
+#define RAY_LAYERS 0     /* shapes with layer & mask; the plane with RC_LAYER_DEFAULT in mask */
+#define RAY_GROUND 1     /* shapes that collide with characters; the plane always */
+
+static int32_t cast(rc_world* w, const float origin[3], const float dir[3], float max_distance, uint32_t mask,
+                    int mode, float out_pos[3], float out_normal[3], float* out_distance, rc_shape** out_shape,
+                    rc_character** out_character, int32_t* out_body)
+{
+    dGeomRaySetLength(w->ray, max_distance);
+    dGeomRaySet(w->ray, origin[0], origin[1], origin[2], dir[0], dir[1], dir[2]);
+    float best = max_distance * 1.0000001f + 1e-6f;
+    int32_t found = 0;
+    *out_shape = NULL, *out_character = NULL, *out_body = -1;
+    if (w->ground && mode == RAY_LAYERS && (mask & RC_LAYER_DEFAULT)) {
+        if (ray_geom(w->ray, w->ground, dir, &best, out_pos, out_normal)) found = 1;
+    }
+    for (int32_t i = 0; i < w->shape_count; ++i) {
+        rc_shape* s = w->shapes[i];
+        int take = mode == RAY_LAYERS ? (s->def.layer & mask) != 0 : shape_meets_characters(w, s);
+        if (!take) continue;
+        if (ray_geom(w->ray, s->geom, dir, &best, out_pos, out_normal)) {
+            found = 1;
+            *out_shape = s;
+        }
+    }
+    if (mode == RAY_LAYERS && (mask & RC_LAYER_CHARACTERS)) {
+        for (int32_t i = 0; i < w->character_count; ++i) {
+            rc_character* c = w->characters[i];
+            for (int32_t b = 0; b < RC_BODY_COUNT; ++b) {
+                if (ray_geom(w->ray, c->geom[b], dir, &best, out_pos, out_normal)) {
+                    found = 1;
+                    *out_shape = NULL, *out_character = c, *out_body = b;
+                }
+            }
+        }
+    }
+    if (found && best > max_distance) best = max_distance;
+    *out_distance = found ? best : 0.0f;
+    return found;
+}
+
+int32_t rc_world_ray(rc_world* w, const float origin[3], const float dir[3], float max_distance, uint32_t mask,
+                     float out_pos[3], float out_normal[3], float* out_distance, rc_shape** out_shape,
+                     rc_character** out_character, int32_t* out_body)
+{
+    return cast(w, origin, dir, max_distance, mask, RAY_LAYERS, out_pos, out_normal, out_distance, out_shape,
+                out_character, out_body);
+}
+
+int32_t rc_world_ground_at(const rc_world* cw, float x, float z, float y_from, float* out_y, float out_normal[3])
+{
+    rc_world* w = (rc_world*)cw; /* only the query ray changes */
+    int32_t found = 0;
+    float y = rc_world_ground_y(w), n[3] = {0.0f, 1.0f, 0.0f};
+    if (w->ground && (w->def.character_collide_mask & RC_LAYER_DEFAULT)) found = 1; /* exactly the plane's height */
+    if (w->shape_count > 0) {
+        const float origin[3] = {x, y_from, z}, down[3] = {0.0f, -1.0f, 0.0f};
+        float pos[3], normal[3], dist;
+        rc_shape* s;
+        rc_character* c;
+        int32_t body;
+        if (cast(w, origin, down, 2e5f, 0u, RAY_GROUND, pos, normal, &dist, &s, &c, &body) && (!found || pos[1] > y)) {
+            y = pos[1];
+            memcpy(n, normal, sizeof n);
+            found = 1;
+        }
+    }
+    if (out_y) *out_y = y;
+    if (out_normal) memcpy(out_normal, n, sizeof n);
+    return found;
 }

@@ -8,6 +8,47 @@
 #include "react_c.h"
 
 #define RC_MAX_CONTACTS_PER_PAIR 4
+#define RC_MAX_CONTACT_EVENTS 1024   /* per step */
+#define RC_MAX_EVENT_FEEDBACK 4096   /* contact joints watched per substep */
+
+/* A piece of the world's geometry (rc_world_add_shape). */
+typedef struct rc_shape {
+    rc_geom_tag tag;       /* owner NULL, shape = this: near_callback tells it from a character */
+    rc_world* world;
+    int32_t index1;
+    uint32_t generation;
+    rc_shape_def def;      /* as validated; its array pointers are NULL (the copies are below) */
+    dGeomID geom;
+    dBodyID body;          /* kinematic shapes: an ODE kinematic body; else 0 */
+    dHeightfieldDataID heightfield;
+    dTriMeshDataID mesh;
+    float* vertices;       /* the mesh's copies */
+    dTriIndex* indices;
+    float lin[3], ang[3];  /* a kinematic shape's velocities */
+} rc_shape;
+
+/* A contact joint watched for contact events in this substep. */
+typedef struct rc_event_feedback {
+    dJointFeedback fb;
+    rc_character* c;
+    int32_t body;
+    rc_shape* shape;
+    rc_character* other;
+    int32_t other_body;
+    int32_t c_is_body1;    /* the character's body is the joint's first body */
+    float position[3], normal[3]; /* the normal toward the character's body */
+} rc_event_feedback;
+
+/* A contact event being summed over the step (character ids resolved when it is read). */
+typedef struct rc_pending_event {
+    rc_character* c;
+    int32_t body;
+    rc_shape* shape;
+    rc_character* other;
+    int32_t other_body;
+    float position[3], normal[3];
+    float impulse, strongest;
+} rc_pending_event;
 
 struct rc_world {
     int32_t index1;
@@ -27,6 +68,15 @@ struct rc_world {
     char ode_message[256]; /* the first such message of the step */
     int32_t stepping;     /* inside rc_world_advance (the world must not be destroyed now) */
     int32_t inject_ode_debug; /* internal tests only: the next substep calls ODE's dDebug once */
+    rc_shape** shapes;    /* in the order they were added (queries visit them in this order) */
+    int32_t shape_count, shape_capacity;
+    dGeomID ray;          /* for queries; never in the space */
+    rc_event_feedback* feedback; /* contact events: the joints watched this substep */
+    int32_t feedback_count;
+    rc_pending_event* pending;   /* this step's events, summed */
+    int32_t pending_count;
+    rc_contact_event* events;    /* the last step's events, ids resolved */
+    int32_t event_count;
 };
 
 int32_t rc_world_build(rc_world* w, const rc_world_def* def);
@@ -39,6 +89,26 @@ int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps);
 
 /* The ground's height (the plane; -1e9 without one). */
 float rc_world_ground_y(const rc_world* w);
+/* The ground below (x, y_from, z): the highest of the ground plane (when enabled; a point below
+ * it is inside the ground, so the plane always counts) and the nearest hit of a ray cast
+ * straight down from y_from against the static and kinematic shapes that collide with
+ * characters (never character bodies). Returns 1 and the hit's height and upward normal, or 0
+ * when nothing is below: *out_y = rc_world_ground_y(w), normal (0, 1, 0). Nullable:
+ * out_normal. Allocation-free and deterministic; the ray is never in the world's space. */
+int32_t rc_world_ground_at(const rc_world* w, float x, float z, float y_from, float* out_y, float out_normal[3]);
+
+/* Shapes (validated defs only; see api.c). add writes a message on failure. */
+int32_t rc_world_add_shape_internal(rc_world* w, const rc_shape_def* def, rc_shape* s);
+void rc_world_remove_shape_internal(rc_world* w, rc_shape* s);
+void rc_shape_discard(rc_shape* s); /* frees a shape rc_world_add_shape_internal refused */
+void rc_shape_place(rc_shape* s, const float position[3], const float rotation[4], const float* lin, const float* ang);
+
+/* The nearest hit of a ray (direction unit) among the plane, the shapes with layer & mask and,
+ * with RC_LAYER_CHARACTERS in mask, the characters' bodies. Returns 1 on a hit. Fills
+ * hit->shape/character with pointers through the out parameters. */
+int32_t rc_world_ray(rc_world* w, const float origin[3], const float dir[3], float max_distance, uint32_t mask,
+                     float out_pos[3], float out_normal[3], float* out_distance, rc_shape** out_shape,
+                     rc_character** out_character, int32_t* out_body);
 
 /* The world or character behind a handle, or NULL (for the library's internal tests). */
 rc_world* rc_world_lookup(rc_world_id id);
