@@ -548,12 +548,26 @@ static int ray_geom(dGeomID ray, dGeomID g, const float dir[3], float* best, flo
 #define RAY_LAYERS 0     /* shapes with layer & mask; the plane with RC_LAYER_DEFAULT in mask */
 #define RAY_GROUND 1     /* shapes that collide with characters; the plane always */
 
+/* The point is inside the (solid) shape: a box, sphere or capsule. */
+static int starts_inside(const rc_shape* s, const float p[3])
+{
+    switch (s->def.type) {
+    case RC_SHAPE_BOX: return dGeomBoxPointDepth(s->geom, p[0], p[1], p[2]) > 0;
+    case RC_SHAPE_SPHERE: return dGeomSpherePointDepth(s->geom, p[0], p[1], p[2]) > 0;
+    case RC_SHAPE_CAPSULE: return dGeomCapsulePointDepth(s->geom, p[0], p[1], p[2]) > 0;
+    default: return 0;
+    }
+}
+
 static int32_t cast(rc_world* w, const float origin[3], const float dir[3], float max_distance, uint32_t mask,
                     int mode, float out_pos[3], float out_normal[3], float* out_distance, rc_shape** out_shape,
                     rc_character** out_character, int32_t* out_body)
 {
     dGeomRaySetLength(w->ray, max_distance);
     dGeomRaySet(w->ray, origin[0], origin[1], origin[2], dir[0], dir[1], dir[2]);
+    /* the ground is what is under a point: seen from above only (ODE reports the far side of a
+     * solid the ray starts in, and a mesh's triangles from behind) */
+    dGeomRaySetBackfaceCull(w->ray, mode == RAY_GROUND);
     float best = max_distance * 1.0000001f + 1e-6f;
     int32_t found = 0;
     *out_shape = NULL, *out_character = NULL, *out_body = -1;
@@ -562,7 +576,7 @@ static int32_t cast(rc_world* w, const float origin[3], const float dir[3], floa
     }
     for (int32_t i = 0; i < w->shape_count; ++i) {
         rc_shape* s = w->shapes[i];
-        int take = mode == RAY_LAYERS ? (s->def.layer & mask) != 0 : shape_meets_characters(w, s);
+        int take = mode == RAY_LAYERS ? (s->def.layer & mask) != 0 : shape_meets_characters(w, s) && !starts_inside(s, origin);
         if (!take) continue;
         if (ray_geom(w->ray, s->geom, dir, &best, out_pos, out_normal)) {
             found = 1;

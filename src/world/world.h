@@ -92,7 +92,8 @@ float rc_world_ground_y(const rc_world* w);
 /* The ground below (x, y_from, z): the highest of the ground plane (when enabled; a point below
  * it is inside the ground, so the plane always counts) and the nearest hit of a ray cast
  * straight down from y_from against the static and kinematic shapes that collide with
- * characters (never character bodies). Returns 1 and the hit's height and upward normal, or 0
+ * characters (never character bodies; a box, sphere or capsule the point is inside, and a mesh's
+ * triangles seen from behind, do not count). Returns 1 and the hit's height and upward normal, or 0
  * when nothing is below: *out_y = rc_world_ground_y(w), normal (0, 1, 0). Nullable:
  * out_normal. Allocation-free and deterministic; the ray is never in the world's space. */
 int32_t rc_world_ground_at(const rc_world* w, float x, float z, float y_from, float* out_y, float out_normal[3]);
