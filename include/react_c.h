@@ -245,7 +245,8 @@ typedef struct rc_world_def {
     /* appended in 0.3 */
     uint32_t character_collide_mask; ///< the layers (rc_shape_def.layer bits) the characters'
                                ///  bodies collide with; bit 0 (RC_LAYER_DEFAULT) also stands for
-                               ///  the ground plane above; default 0x7FFFFFFF (every layer)
+                               ///  the ground plane above; by default every layer but
+                               ///  RC_LAYER_CHARACTERS (0x7FFFFFFF)
     float contact_event_impulse; ///< N*s; > 0 records contact events (rc_world_get_contact_events)
                                ///  for contacts of a character body with a shape or with another
                                ///  character whose impulse over one rc_world_step exceeds it;
@@ -316,7 +317,7 @@ typedef struct rc_shape_def {
     uint32_t layer;        ///< the shape's layers, nonzero, without RC_LAYER_CHARACTERS;
                            ///  default RC_LAYER_DEFAULT
     uint32_t collide_mask; ///< RC_LAYER_CHARACTERS set: the shape collides with characters;
-                           ///  default 0xFFFFFFFF
+                           ///  by default all bits are set (0xFFFFFFFF)
     int32_t kinematic;     ///< 1: moved by the engine (rc_shape_set_transform) with a velocity
                            ///  that pushes the bodies it meets, and a moving one touching a
                            ///  KINEMATIC character starts its reaction; 0: static; default 0.

@@ -53,3 +53,11 @@ def test_world_defaults_match_header():
     assert abs(d.substep - 1.0 / 480.0) < 1e-9
     wrong = {k: (v, getattr(d, k)) for k, v in docs.items() if abs(getattr(d, k) - v) > 1e-6 * max(1, abs(v))}
     assert not wrong, wrong
+
+
+def test_shape_defaults_match_header():
+    d = N.rc_default_shape_def()
+    docs = documented_defaults("rc_shape_def")
+    assert {"friction", "radius", "half_height", "cell_size_x", "offset"} <= set(docs), docs
+    wrong = {k: (v, getattr(d, k)) for k, v in docs.items() if abs(getattr(d, k) - v) > 1e-6 * max(1, abs(v))}
+    assert not wrong, wrong

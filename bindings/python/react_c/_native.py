@@ -182,6 +182,67 @@ class rc_world_def(_Struct):
         ("contact_cfm", c_float),
         ("seed", c_uint32),
         ("thread_count", c_int32),
+        # appended in 0.3
+        ("character_collide_mask", c_uint32),
+        ("contact_event_impulse", c_float),
+    ]
+
+
+class rc_shape_id(_Handle):
+    """A shape handle (world geometry); {0, 0} is null."""
+
+
+class rc_shape_def(_Struct):
+    """The pointer fields (heights, vertices, indices) must point at memory that lives until
+    rc_world_add_shape returns (the library copies it); the wrapper's World.add_shape keeps it."""
+
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("type", c_int32),
+        ("position", Vec3),
+        ("rotation", Quat),
+        ("friction", c_float),
+        ("layer", c_uint32),
+        ("collide_mask", c_uint32),
+        ("kinematic", c_int32),
+        ("half_extents", Vec3),
+        ("radius", c_float),
+        ("half_height", c_float),
+        ("normal", Vec3),
+        ("offset", c_float),
+        ("heights", POINTER(c_float)),
+        ("count_x", c_int32),
+        ("count_z", c_int32),
+        ("cell_size_x", c_float),
+        ("cell_size_z", c_float),
+        ("vertices", POINTER(c_float)),
+        ("indices", POINTER(c_int32)),
+        ("vertex_count", c_int32),
+        ("index_count", c_int32),
+    ]
+
+
+class rc_ray_hit(_Struct):
+    _fields_ = [
+        ("position", Vec3),
+        ("normal", Vec3),
+        ("distance", c_float),
+        ("shape", rc_shape_id),
+        ("character", rc_character_id),
+        ("body", c_int32),
+    ]
+
+
+class rc_contact_event(_Struct):
+    _fields_ = [
+        ("character", rc_character_id),
+        ("body", c_int32),
+        ("other_shape", rc_shape_id),
+        ("other_character", rc_character_id),
+        ("other_body", c_int32),
+        ("position", Vec3),
+        ("normal", Vec3),
+        ("impulse", c_float),
     ]
 
 
@@ -356,6 +417,10 @@ STRUCTS: Dict[str, Type[Structure]] = {
         rc_transform,
         rc_pose,
         rc_world_def,
+        rc_shape_id,
+        rc_shape_def,
+        rc_ray_hit,
+        rc_contact_event,
         rc_proportions,
         rc_params,
         rc_character_def,
@@ -434,6 +499,24 @@ _PROTOTYPES: Dict[str, Tuple[str, Any, List[Any]]] = {
     "rc_world_set_gravity": (RESULT, c_int32, [rc_world_id, P(c_float)]),
     "rc_world_get_character_count": (RESULT, c_int32, [rc_world_id, P(c_int32)]),
     "rc_worlds_step": (RESULT, c_int32, [P(rc_world_id), c_int32, c_float, P(c_int32)]),
+    # world geometry
+    "rc_default_shape_def": (VALUE, rc_shape_def, []),
+    "rc_world_add_shape": (RESULT, c_int32, [rc_world_id, P(rc_shape_def), P(rc_shape_id)]),
+    "rc_world_remove_shape": (RESULT, c_int32, [rc_world_id, rc_shape_id]),
+    "rc_shape_is_valid": (VALUE, c_int32, [rc_world_id, rc_shape_id]),
+    "rc_world_get_shape_count": (RESULT, c_int32, [rc_world_id, P(c_int32)]),
+    "rc_shape_set_transform": (
+        RESULT,
+        c_int32,
+        [rc_world_id, rc_shape_id, P(c_float), P(c_float), P(c_float), P(c_float)],
+    ),
+    "rc_shape_get_transform": (RESULT, c_int32, [rc_world_id, rc_shape_id, P(rc_transform)]),
+    "rc_world_raycast": (
+        RESULT,
+        c_int32,
+        [rc_world_id, P(c_float), P(c_float), c_float, c_uint32, P(rc_ray_hit), P(c_int32)],
+    ),
+    "rc_world_get_contact_events": (RESULT, c_int32, [rc_world_id, P(rc_contact_event), c_int32, P(c_int32)]),
     # character definition and parameters
     "rc_default_params": (VALUE, rc_params, []),
     "rc_default_character_def": (VALUE, rc_character_def, []),

@@ -191,6 +191,11 @@ def default_world_def(**fields: Any) -> N.rc_world_def:
     return set_fields(N.rc_default_world_def(), fields)
 
 
+def default_shape_def(**fields: Any) -> N.rc_shape_def:
+    """rc_default_shape_def(), with the given fields changed."""
+    return set_fields(N.rc_default_shape_def(), fields)
+
+
 def default_params(**fields: Any) -> N.rc_params:
     """rc_default_params(), with the given fields changed."""
     return set_fields(N.rc_default_params(), fields)
@@ -409,6 +414,101 @@ class World:
         N.rc_world_get_character_count(self._id, byref(n))
         return n.value
 
+    def add_shape(
+        self,
+        definition: Optional[N.rc_shape_def] = None,
+        *,
+        heights: Any = None,
+        vertices: Any = None,
+        indices: Any = None,
+        **fields: Any,
+    ) -> "Shape":
+        """Adds a piece of static or kinematic world geometry (rc_world_add_shape).
+
+        Starts from rc_default_shape_def() (a 1 m box) and changes the named fields, e.g.
+        ``world.add_shape(type=rc.SHAPE_SPHERE, radius=0.3, position=(0, 1, 2))``. A heightfield
+        takes ``heights`` (a (count_z, count_x) array, or flat with count_x/count_z given); a mesh
+        takes ``vertices`` ((n, 3) or flat) and ``indices`` ((m, 3) or flat). The arrays are
+        copied by the library."""
+        d = definition.copy() if definition is not None else N.rc_default_shape_def()
+        set_fields(d, fields)
+        keep: List[Any] = []
+        if heights is not None:
+            rows = heights.tolist() if hasattr(heights, "tolist") else list(heights)
+            if rows and isinstance(rows[0], (list, tuple)):
+                if "count_z" not in fields:
+                    d.count_z = len(rows)
+                if "count_x" not in fields:
+                    d.count_x = len(rows[0])
+                flat = [float(v) for row in rows for v in row]
+            else:
+                flat = [float(v) for v in rows]
+            arr = (c_float * max(1, len(flat)))(*flat)
+            if len(flat) < d.count_x * d.count_z:
+                raise ValueError(f"heights: {len(flat)} values for a {d.count_x} x {d.count_z} grid")
+            keep.append(arr)
+            d.heights = ctypes.cast(arr, ctypes.POINTER(c_float))
+        if vertices is not None:
+            vs = vertices.tolist() if hasattr(vertices, "tolist") else list(vertices)
+            flat = [float(v) for row in vs for v in row] if vs and isinstance(vs[0], (list, tuple)) else [float(v) for v in vs]
+            if len(flat) % 3:
+                raise ValueError(f"vertices: {len(flat)} values is not 3 per vertex")
+            arr = (c_float * max(1, len(flat)))(*flat)
+            keep.append(arr)
+            d.vertices = ctypes.cast(arr, ctypes.POINTER(c_float))
+            if "vertex_count" not in fields:
+                d.vertex_count = len(flat) // 3
+        if indices is not None:
+            ix = indices.tolist() if hasattr(indices, "tolist") else list(indices)
+            flat_i = [int(v) for row in ix for v in row] if ix and isinstance(ix[0], (list, tuple)) else [int(v) for v in ix]
+            arr_i = (c_int32 * max(1, len(flat_i)))(*flat_i)
+            keep.append(arr_i)
+            d.indices = ctypes.cast(arr_i, ctypes.POINTER(c_int32))
+            if "index_count" not in fields:
+                d.index_count = len(flat_i)
+        handle = N.rc_shape_id()
+        N.rc_world_add_shape(self._id, byref(d), byref(handle))
+        del keep  # copied by the library
+        return Shape(self, handle)
+
+    @property
+    def shape_count(self) -> int:
+        """Number of shapes in the world (rc_world_get_shape_count)."""
+        n = c_int32(0)
+        N.rc_world_get_shape_count(self._id, byref(n))
+        return n.value
+
+    def raycast(
+        self, origin: Vector, direction: Vector, max_distance: float = 1000.0, layer_mask: int = 0xFFFFFFFF
+    ) -> Optional[N.rc_ray_hit]:
+        """The nearest hit of a ray (rc_world_raycast), or None. ``layer_mask`` selects shapes
+        by layer; LAYER_DEFAULT includes the ground plane and LAYER_CHARACTERS the characters'
+        bodies (the default mask: everything). The hit has position, normal, distance, shape,
+        character and body (-1 unless a character's body)."""
+        hit = N.rc_ray_hit()
+        found = c_int32(0)
+        N.rc_world_raycast(
+            self._id,
+            _floats(origin, 3, "origin"),
+            _floats(direction, 3, "direction"),
+            max_distance,
+            int(layer_mask) & 0xFFFFFFFF,
+            byref(hit),
+            byref(found),
+        )
+        return hit if found.value else None
+
+    def contact_events(self) -> List[N.rc_contact_event]:
+        """The contact events of the last step (rc_world_get_contact_events); the world def's
+        contact_event_impulse turns them on."""
+        n = c_int32(0)
+        N.rc_world_get_contact_events(self._id, None, 0, byref(n))
+        if n.value == 0:
+            return []
+        buf = (N.rc_contact_event * n.value)()
+        N.rc_world_get_contact_events(self._id, buf, n.value, byref(n))
+        return [buf[i].copy() for i in range(n.value)]
+
     def add_character(self, definition: Optional[N.rc_character_def] = None, **fields: Any) -> "Character":
         """Creates a character (see :class:`Character`)."""
         return Character(self, definition, **fields)
@@ -439,6 +539,70 @@ class World:
     def __repr__(self) -> str:
         state = "closed" if self.closed else f"t={self.time:.4f}s, {self.character_count} characters"
         return f"World({{{self._id.index1}, {self._id.generation}}}, {state})"
+
+
+# ---------------------------------------------------------------------------------------------
+# Shape
+# ---------------------------------------------------------------------------------------------
+
+
+class Shape:
+    """A piece of world geometry (rc_shape_*), made by :meth:`World.add_shape`. It lives until
+    :meth:`remove` or until its world is closed."""
+
+    __slots__ = ("world", "_id")
+
+    def __init__(self, world: World, handle: N.rc_shape_id) -> None:
+        self.world = world
+        self._id = handle
+
+    @property
+    def id(self) -> N.rc_shape_id:
+        """The native handle (a copy)."""
+        return _handle_copy(self._id)
+
+    @property
+    def valid(self) -> bool:
+        """True while the shape is in its (live) world (rc_shape_is_valid)."""
+        return bool(N.rc_shape_is_valid(self.world._id, self._id))
+
+    def remove(self) -> None:
+        """Removes the shape from its world (rc_world_remove_shape)."""
+        N.rc_world_remove_shape(self.world._id, self._id)
+
+    def set_transform(
+        self,
+        position: Vector,
+        rotation: Vector = (0.0, 0.0, 0.0, 1.0),
+        linear_velocity: Optional[Vector] = None,
+        angular_velocity: Optional[Vector] = None,
+    ) -> None:
+        """Moves the shape (rc_shape_set_transform); a kinematic shape also takes the velocities
+        it moves with through the next step (None: zero; a static shape takes none)."""
+        N.rc_shape_set_transform(
+            self.world._id,
+            self._id,
+            _floats(position, 3, "position"),
+            _floats(rotation, 4, "rotation"),
+            _floats(linear_velocity, 3, "linear_velocity"),
+            _floats(angular_velocity, 3, "angular_velocity"),
+        )
+
+    @property
+    def transform(self) -> N.rc_transform:
+        """The shape's position and rotation now (rc_shape_get_transform)."""
+        t = N.rc_transform()
+        N.rc_shape_get_transform(self.world._id, self._id, byref(t))
+        return t
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Shape) and other._id == self._id
+
+    def __hash__(self) -> int:
+        return hash(("Shape", self._id.index1, self._id.generation))
+
+    def __repr__(self) -> str:
+        return f"Shape({{{self._id.index1}, {self._id.generation}}}, {'valid' if self.valid else 'removed'})"
 
 
 # ---------------------------------------------------------------------------------------------
