@@ -202,6 +202,66 @@ namespace ReactC
         public float contact_cfm;
         public uint seed;
         public int thread_count;
+        // appended in 0.3
+        public uint character_collide_mask;
+        public float contact_event_impulse;
+    }
+
+    /// <summary>A shape handle (world geometry); {0, 0} is null.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct rc_shape_id { public int index1; public uint generation; public bool IsNull { get { return index1 == 0; } } }
+
+    /// <summary>World geometry. heights, vertices and indices point at arrays the library copies
+    /// in rc_world_add_shape (World.AddShape pins managed arrays for the call).</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct rc_shape_def
+    {
+        public uint struct_size;
+        public int type;            // RC.SHAPE_*
+        public Vec3 position;
+        public Quat rotation;
+        public float friction;
+        public uint layer;
+        public uint collide_mask;
+        public int kinematic;
+        public Vec3 half_extents;   // box
+        public float radius;        // sphere, capsule
+        public float half_height;   // capsule: half its cylinder part, along local Y
+        public Vec3 normal;         // plane
+        public float offset;        // plane
+        public IntPtr heights;      // heightfield: count_x * count_z floats
+        public int count_x;
+        public int count_z;
+        public float cell_size_x;
+        public float cell_size_z;
+        public IntPtr vertices;     // mesh: 3 floats per vertex
+        public IntPtr indices;      // mesh: 3 int32 per triangle
+        public int vertex_count;
+        public int index_count;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct rc_ray_hit
+    {
+        public Vec3 position;
+        public Vec3 normal;
+        public float distance;
+        public rc_shape_id shape;          // null unless a shape was hit
+        public rc_character_id character;  // null unless a character's body was hit
+        public int body;                   // RC.BODY_* or -1
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct rc_contact_event
+    {
+        public rc_character_id character;
+        public int body;
+        public rc_shape_id other_shape;
+        public rc_character_id other_character;
+        public int other_body;
+        public Vec3 position;
+        public Vec3 normal;
+        public float impulse;
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -395,6 +455,19 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_set_gravity(rc_world_id world, ref Vec3 gravity);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_get_character_count(rc_world_id world, out int out_count);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_worlds_step([In] rc_world_id[] worlds, int count, float dt, out int out_failed_index);
+
+        // world geometry
+        [DllImport(Lib, CallingConvention = CC)] public static extern rc_shape_def rc_default_shape_def();
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_add_shape(rc_world_id world, ref rc_shape_def def, out rc_shape_id out_shape);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_add_shape(rc_world_id world, IntPtr def, out rc_shape_id out_shape);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_remove_shape(rc_world_id world, rc_shape_id shape);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_shape_is_valid(rc_world_id world, rc_shape_id shape);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_get_shape_count(rc_world_id world, out int out_count);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_shape_set_transform(rc_world_id world, rc_shape_id shape, ref Vec3 position, ref Quat rotation, ref Vec3 linear_velocity, ref Vec3 angular_velocity);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_shape_set_transform(rc_world_id world, rc_shape_id shape, ref Vec3 position, ref Quat rotation, IntPtr linear_velocity, IntPtr angular_velocity);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_shape_get_transform(rc_world_id world, rc_shape_id shape, out rc_transform out_transform);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_raycast(rc_world_id world, ref Vec3 origin, ref Vec3 direction, float max_distance, uint layer_mask, out rc_ray_hit out_hit, out int out_hit_found);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_world_get_contact_events(rc_world_id world, [Out] rc_contact_event[] out_events, int capacity, out int out_count);
 
         // character definition and parameters
         [DllImport(Lib, CallingConvention = CC)] public static extern rc_params rc_default_params();

@@ -38,7 +38,10 @@ namespace ReactC
 
         public const int LOG_ERROR = 0, LOG_WARNING = 1, LOG_INFO = 2, LOG_DEBUG = 3;
 
-        public const int MAX_WORLDS = 256, MAX_CHARACTERS = 4096, MAX_MOTIONS = 1024;
+        public const int MAX_WORLDS = 256, MAX_CHARACTERS = 4096, MAX_MOTIONS = 1024, MAX_SHAPES = 16384;
+
+        public const int SHAPE_BOX = 0, SHAPE_CAPSULE = 1, SHAPE_SPHERE = 2, SHAPE_PLANE = 3, SHAPE_HEIGHTFIELD = 4, SHAPE_MESH = 5;
+        public const uint LAYER_DEFAULT = 0x00000001u, LAYER_CHARACTERS = 0x80000000u;
 
         public const int BODY_COUNT = 14, JOINT_COUNT = 13;
         public const int BODY_PELVIS = 0, BODY_ABDOMEN = 1, BODY_CHEST = 2, BODY_HEAD = 3;
@@ -150,6 +153,7 @@ namespace ReactC
         public static rc_pose BindPose() { return BindPose(Native.rc_default_character_def().height); }
 
         public static rc_world_def DefaultWorldDef() { return Native.rc_default_world_def(); }
+        public static rc_shape_def DefaultShapeDef() { return Native.rc_default_shape_def(); }
         public static rc_params DefaultParams() { return Native.rc_default_params(); }
         public static rc_character_def DefaultCharacterDef() { return Native.rc_default_character_def(); }
         public static rc_contact_def DefaultContactDef() { return Native.rc_default_contact_def(); }
@@ -255,6 +259,69 @@ namespace ReactC
             get { int n; ReactCLib.Check(Native.rc_world_get_character_count(_id, out n), "rc_world_get_character_count"); return n; }
         }
 
+        /// <summary>Adds a box, sphere, capsule or plane (rc_world_add_shape).</summary>
+        public Shape AddShape(rc_shape_def def) { return AddShape(def, null, null, null); }
+
+        /// <summary>Adds any shape: heights for a heightfield (count_x * count_z, row by row along z),
+        /// vertices (3 per vertex) and indices (3 per triangle) for a mesh; the counts of def left 0
+        /// are taken from the arrays. The arrays are pinned for the call; the library copies them.</summary>
+        public Shape AddShape(rc_shape_def def, float[] heights, float[] vertices, int[] indices)
+        {
+            var pins = new List<GCHandle>();
+            try
+            {
+                if (heights != null) { var h = GCHandle.Alloc(heights, GCHandleType.Pinned); pins.Add(h); def.heights = h.AddrOfPinnedObject(); }
+                if (vertices != null)
+                {
+                    var h = GCHandle.Alloc(vertices, GCHandleType.Pinned); pins.Add(h); def.vertices = h.AddrOfPinnedObject();
+                    if (def.vertex_count == 0) def.vertex_count = vertices.Length / 3;
+                }
+                if (indices != null)
+                {
+                    var h = GCHandle.Alloc(indices, GCHandleType.Pinned); pins.Add(h); def.indices = h.AddrOfPinnedObject();
+                    if (def.index_count == 0) def.index_count = indices.Length;
+                }
+                rc_shape_id id;
+                ReactCLib.Check(Native.rc_world_add_shape(_id, ref def, out id), "rc_world_add_shape");
+                return new Shape(this, id);
+            }
+            finally
+            {
+                foreach (var h in pins) h.Free();
+            }
+        }
+
+        public int ShapeCount
+        {
+            get { int n; ReactCLib.Check(Native.rc_world_get_shape_count(_id, out n), "rc_world_get_shape_count"); return n; }
+        }
+
+        /// <summary>The nearest hit of a ray (rc_world_raycast): shapes with layer &amp; layerMask,
+        /// the ground plane with RC.LAYER_DEFAULT, characters' bodies with RC.LAYER_CHARACTERS.
+        /// Returns false (hit zeroed, body -1) when nothing is hit.</summary>
+        public bool Raycast(Vec3 origin, Vec3 direction, float maxDistance, uint layerMask, out rc_ray_hit hit)
+        {
+            int found;
+            ReactCLib.Check(Native.rc_world_raycast(_id, ref origin, ref direction, maxDistance, layerMask, out hit, out found), "rc_world_raycast");
+            return found != 0;
+        }
+
+        public bool Raycast(Vec3 origin, Vec3 direction, float maxDistance, out rc_ray_hit hit)
+        {
+            return Raycast(origin, direction, maxDistance, 0xFFFFFFFFu, out hit);
+        }
+
+        /// <summary>The contact events of the last Step (rc_world_get_contact_events); the world
+        /// def's contact_event_impulse turns them on.</summary>
+        public rc_contact_event[] GetContactEvents()
+        {
+            int n;
+            ReactCLib.Check(Native.rc_world_get_contact_events(_id, null, 0, out n), "rc_world_get_contact_events");
+            var events = new rc_contact_event[n];
+            if (n > 0) ReactCLib.Check(Native.rc_world_get_contact_events(_id, events, n, out n), "rc_world_get_contact_events");
+            return events;
+        }
+
         public Character AddCharacter() { return new Character(this, Native.rc_default_character_def()); }
         public Character AddCharacter(rc_character_def def) { return new Character(this, def); }
 
@@ -264,6 +331,39 @@ namespace ReactC
             if (_disposed) return;
             _disposed = true;
             if (Native.rc_world_is_valid(_id) != 0) ReactCLib.Check(Native.rc_world_destroy(_id), "rc_world_destroy");
+        }
+    }
+
+    /// <summary>A piece of world geometry (rc_shape_*), made by World.AddShape; it lives until
+    /// Remove or until its world is disposed.</summary>
+    public sealed class Shape
+    {
+        readonly rc_shape_id _id;
+
+        public Shape(World world, rc_shape_id id) { World = world; _id = id; }
+
+        public World World { get; private set; }
+        public rc_shape_id Id { get { return _id; } }
+        public bool IsValid { get { return Native.rc_shape_is_valid(World.Id, _id) != 0; } }
+
+        /// <summary>Removes the shape from its world (rc_world_remove_shape).</summary>
+        public void Remove() { ReactCLib.Check(Native.rc_world_remove_shape(World.Id, _id), "rc_world_remove_shape"); }
+
+        /// <summary>Places the shape; a kinematic one stops (zero velocity).</summary>
+        public void SetTransform(Vec3 position, Quat rotation)
+        {
+            ReactCLib.Check(Native.rc_shape_set_transform(World.Id, _id, ref position, ref rotation, IntPtr.Zero, IntPtr.Zero), "rc_shape_set_transform");
+        }
+
+        /// <summary>Moves a kinematic shape with the velocities it moves at (m/s, rad/s) through the next step.</summary>
+        public void SetTransform(Vec3 position, Quat rotation, Vec3 linearVelocity, Vec3 angularVelocity)
+        {
+            ReactCLib.Check(Native.rc_shape_set_transform(World.Id, _id, ref position, ref rotation, ref linearVelocity, ref angularVelocity), "rc_shape_set_transform");
+        }
+
+        public rc_transform Transform
+        {
+            get { rc_transform t; ReactCLib.Check(Native.rc_shape_get_transform(World.Id, _id, out t), "rc_shape_get_transform"); return t; }
         }
     }
 

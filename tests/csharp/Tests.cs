@@ -695,6 +695,168 @@ static class Tests
     static Vec3 Vec3Zero() { return new Vec3(0, 0, 0); }
 
     // ---------------------------------------------------------------------------------------
+    // world geometry
+    // ---------------------------------------------------------------------------------------
+
+    static readonly float[] BoxMeshVertices = { -2, -0.5f, -2, 2, -0.5f, -2, 2, 0.5f, -2, -2, 0.5f, -2,
+                                                -2, -0.5f, 2, 2, -0.5f, 2, 2, 0.5f, 2, -2, 0.5f, 2 };
+    static readonly int[] BoxMeshIndices = { 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                                             3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5 };
+
+    static float LowestBody(Character c)
+    {
+        float lo = 1e9f;
+        foreach (var t in c.GetBodyTransforms()) lo = Math.Min(lo, t.position.y);
+        return lo;
+    }
+
+    static void TestShapesHoldARagdoll()
+    {
+        int[] types = { RC.SHAPE_BOX, RC.SHAPE_SPHERE, RC.SHAPE_HEIGHTFIELD, RC.SHAPE_MESH, RC.SHAPE_PLANE };
+        foreach (int type in types)
+        {
+            rc_world_def wd = ReactCLib.DefaultWorldDef();
+            wd.ground_enabled = 0;
+            using (var w = new World(wd))
+            {
+                rc_shape_def d = ReactCLib.DefaultShapeDef();
+                d.type = type;
+                float[] heights = null, verts = null;
+                int[] idx = null;
+                if (type == RC.SHAPE_BOX) { d.half_extents = new Vec3(2, 0.5f, 2); d.position = new Vec3(0, -0.5f, 0); }
+                if (type == RC.SHAPE_SPHERE) { d.radius = 20; d.position = new Vec3(0, -20, 0); }
+                if (type == RC.SHAPE_HEIGHTFIELD) { heights = new float[81]; d.count_x = d.count_z = 9; d.cell_size_x = d.cell_size_z = 0.5f; }
+                if (type == RC.SHAPE_MESH) { verts = BoxMeshVertices; idx = BoxMeshIndices; d.position = new Vec3(0, -0.5f, 0); }
+                Shape s = w.AddShape(d, heights, verts, idx);
+                Assert(s.IsValid, "shape valid");
+                Eq(1, w.ShapeCount, "shape count");
+                var c = w.AddCharacter();
+                c.Activate(true);
+                for (int i = 0; i < 150; ++i) w.Step(Dt);
+                float lo = LowestBody(c);
+                Assert(lo > -0.08f && lo < 0.2f, "shape type " + type + ": lowest body at " + lo);
+                Assert(c.State.ground_contacts != 0, "ground contacts on the shape");
+            }
+        }
+    }
+
+    static void TestRaycastAndMovingShapes()
+    {
+        using (var w = new World())
+        {
+            rc_shape_def d = ReactCLib.DefaultShapeDef();
+            d.position = new Vec3(5, 1, 0); // a 1 m box, top at 1.5
+            Shape box = w.AddShape(d);
+            rc_ray_hit hit;
+            Assert(w.Raycast(new Vec3(5, 4, 0), new Vec3(0, -1, 0), 10, out hit), "hit the box");
+            Eq(box.Id.index1, hit.shape.index1, "hit shape");
+            Near(2.5, hit.distance, 1e-3, "distance to the box");
+            Near(1.0, hit.normal.y, 1e-3, "box normal");
+            Eq(-1, hit.body, "no body");
+            Assert(w.Raycast(new Vec3(0, 4, 9), new Vec3(0, -1, 0), 10, RC.LAYER_DEFAULT, out hit), "hit the ground plane");
+            Assert(hit.shape.IsNull && hit.character.IsNull, "ground: no shape, no character");
+            Near(4.0, hit.distance, 1e-4, "distance to the ground");
+            Assert(!w.Raycast(new Vec3(0, 4, 9), new Vec3(0, -1, 0), 10, 0u, out hit), "mask 0 hits nothing");
+            var c = w.AddCharacter();
+            Assert(w.Raycast(new Vec3(0, 1, 5), new Vec3(0, 0, -1), 10, out hit), "hit the character");
+            Eq(c.Id.index1, hit.character.index1, "hit character");
+            Assert(hit.body >= 0 && hit.body < RC.BODY_COUNT, "hit body");
+            Assert(!w.Raycast(new Vec3(0, 1, 5), new Vec3(0, 0, -1), 10, ~RC.LAYER_CHARACTERS, out hit), "characters masked out");
+
+            // a kinematic box moving into the character's back starts its reaction
+            d = ReactCLib.DefaultShapeDef();
+            d.kinematic = 1;
+            d.half_extents = new Vec3(0.3f, 0.2f, 0.2f);
+            d.position = new Vec3(0, 1.25f, -0.6f);
+            Shape mover = w.AddShape(d);
+            float z = -0.6f;
+            int reacted = -1;
+            for (int i = 0; i < 60; ++i)
+            {
+                mover.SetTransform(new Vec3(0, 1.25f, z), Quat.Identity, new Vec3(0, 0, 1.5f), Vec3Zero());
+                w.Step(Dt);
+                z += 1.5f * Dt;
+                Near(z, mover.Transform.position.z, 1e-3, "the kinematic box moved with its velocity");
+                if (reacted < 0 && c.Phase != RC.PHASE_KINEMATIC) reacted = i;
+            }
+            Assert(reacted >= 0 && reacted < 30, "reacted at frame " + reacted);
+            mover.SetTransform(new Vec3(0, 3, -5), Quat.Identity); // stops
+            box.Remove();
+            Assert(!box.IsValid, "removed");
+            Eq(1, w.ShapeCount, "one shape left");
+            Throws(RC.ERR_INVALID_HANDLE, () => box.Remove(), "stale shape");
+            for (int i = 0; i < 10; ++i) w.Step(Dt);
+        }
+    }
+
+    static void TestGeometryErrorsAndContactEvents()
+    {
+        rc_world_def wd = ReactCLib.DefaultWorldDef();
+        Eq(0x7FFFFFFFu, wd.character_collide_mask, "default character mask");
+        Eq(0f, wd.contact_event_impulse, "events off by default");
+        wd.ground_enabled = 0;
+        wd.contact_event_impulse = 5f;
+        using (var w = new World(wd))
+        {
+            rc_shape_def d = ReactCLib.DefaultShapeDef();
+            Eq((uint)Marshal.SizeOf(typeof(rc_shape_def)), d.struct_size, "shape def size");
+            d.half_extents.y = 0;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddShape(d), "zero size");
+            d = ReactCLib.DefaultShapeDef();
+            d.position.x = float.NaN;
+            Throws(RC.ERR_NOT_FINITE, () => w.AddShape(d), "NaN position");
+            d = ReactCLib.DefaultShapeDef();
+            d.rotation = new Quat(0, 0, 0, 2);
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddShape(d), "non-unit rotation");
+            d = ReactCLib.DefaultShapeDef();
+            d.friction = -1;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddShape(d), "negative friction");
+            d = ReactCLib.DefaultShapeDef();
+            d.type = RC.SHAPE_MESH;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddShape(d, null, BoxMeshVertices, new[] { 0, 1, 2, 3 }), "index count not 3n");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddShape(d, null, BoxMeshVertices, new[] { 0, 1, 9 }), "index out of range");
+            Throws(RC.ERR_NULL_ARGUMENT, () => w.AddShape(d), "mesh without arrays");
+            d = ReactCLib.DefaultShapeDef();
+            d.type = RC.SHAPE_HEIGHTFIELD;
+            d.count_x = d.count_z = 2;
+            Throws(RC.ERR_NOT_FINITE, () => w.AddShape(d, new[] { 0f, float.PositiveInfinity, 0f, 0f }, null, null), "inf height");
+            rc_shape_id none;
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_world_add_shape(w.Id, IntPtr.Zero, out none), "null def");
+            rc_ray_hit hit;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.Raycast(new Vec3(0, 1, 0), Vec3Zero(), 10, out hit), "zero direction");
+
+            d = ReactCLib.DefaultShapeDef();
+            d.half_extents = new Vec3(2, 0.5f, 2);
+            d.position = new Vec3(0, -0.5f, 0);
+            Shape floor = w.AddShape(d);
+            rc_character_def cd = ReactCLib.DefaultCharacterDef();
+            cd.position.y = 1f;
+            var c = w.AddCharacter(cd);
+            c.Activate(true);
+            int seen = 0;
+            for (int i = 0; i < 90; ++i)
+            {
+                w.Step(Dt);
+                rc_contact_event[] events = w.GetContactEvents();
+                foreach (var e in events)
+                {
+                    Eq(c.Id.index1, e.character.index1, "event character");
+                    Eq(floor.Id.index1, e.other_shape.index1, "event shape");
+                    Assert(e.impulse > 5f && e.normal.y > 0.5f, "event impulse and normal");
+                    seen++;
+                }
+                if (events.Length > 1)
+                {
+                    int n;
+                    Code(RC.ERR_BUFFER_TOO_SMALL, Native.rc_world_get_contact_events(w.Id, new rc_contact_event[1], 1, out n), "small event buffer");
+                    Eq(events.Length, n, "event count with a small buffer");
+                }
+            }
+            Assert(seen > 0, "contact events seen");
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
     // motion
     // ---------------------------------------------------------------------------------------
 
