@@ -242,7 +242,7 @@ typedef struct rc_world_def {
     float contact_cfm;         ///< contact softness, in [0, 1]; default 1e-4
     uint32_t seed;             ///< seed of the solver's constraint order (determinism); default 1
     int32_t thread_count;      ///< reserved; must be 1 (0 means 1)
-    /* appended in 0.3 */
+    /* appended in 0.2 */
     uint32_t character_collide_mask; ///< the layers (rc_shape_def.layer bits) the characters'
                                ///  bodies collide with; bit 0 (RC_LAYER_DEFAULT) also stands for
                                ///  the ground plane above; by default every layer but

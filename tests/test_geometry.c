@@ -437,7 +437,7 @@ static void test_bad_input(void)
     CHECK_RC(RC_ERR_NOT_FINITE, rc_world_create(&wd, &w2));
     wd.contact_event_impulse = -1;
     CHECK_RC(RC_ERR_INVALID_ARGUMENT, rc_world_create(&wd, &w2));
-    /* an older world def (without the 0.3 fields) takes their defaults */
+    /* an older world def (without the fields appended in 0.2) takes their defaults */
     wd = rc_default_world_def();
     wd.struct_size = (uint32_t)offsetof(rc_world_def, character_collide_mask);
     wd.character_collide_mask = 0;

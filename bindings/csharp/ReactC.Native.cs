@@ -202,7 +202,7 @@ namespace ReactC
         public float contact_cfm;
         public uint seed;
         public int thread_count;
-        // appended in 0.3
+        // appended in 0.2
         public uint character_collide_mask;
         public float contact_event_impulse;
     }

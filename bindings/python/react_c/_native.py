@@ -182,7 +182,7 @@ class rc_world_def(_Struct):
         ("contact_cfm", c_float),
         ("seed", c_uint32),
         ("thread_count", c_int32),
-        # appended in 0.3
+        # appended in 0.2
         ("character_collide_mask", c_uint32),
         ("contact_event_impulse", c_float),
     ]
