@@ -7,9 +7,9 @@
 #include "core/error.h"
 #include "math/pose_math.h"
 #include "reaction/foot_lock.h"
+#include "reaction/ground.h"
 #include "reaction/leg_clearance.h"
 #include "reaction/stepping.h"
-#include "world/world.h"
 
 /* A body whose animated velocity changes faster than this from one target to the next has jumped
  * (a clip's loop seam, a teleport): that frame's velocities are not the motion's (m/s^2, rad/s^2). */
@@ -70,7 +70,7 @@ static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUN
 /* The lowest point of a foot's box at a transform, above the ground (m). */
 static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
 {
-    return rc_character_sole_y(c, &t[foot], foot) - rc_world_ground_y(c->world);
+    return rc_ground_sole_height(c, t, foot);
 }
 
 /* The shift that stands the aligned animation's planted feet on the ground (the lower one on it),
@@ -80,7 +80,7 @@ static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COU
  * when it is near the ground. */
 static float ground_shift(const rc_character* c, float keep)
 {
-    if (!c->world->def.ground_enabled || !c->params.ground_feet) return 0.0f;
+    if (!c->params.ground_feet) return 0.0f;
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     const float reach = RC_GROUND_REACH * c->def.height;
     rc_transform t[RC_BODY_COUNT];
@@ -113,7 +113,7 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
 {
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     float want[2] = {0.0f, 0.0f};
-    if (c->world->def.ground_enabled && c->params.ground_feet) {
+    if (c->params.ground_feet) {
         const float reach = RC_GROUND_REACH * c->def.height, clear = RC_SWING_CLEARANCE * c->def.height / 1.75f;
         rc_pose p;
         rc_transform t[RC_BODY_COUNT];

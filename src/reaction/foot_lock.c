@@ -7,7 +7,7 @@
 #include "character/leg_ik.h"
 #include "math/pose_math.h"
 #include "reaction/controller.h"
-#include "world/world.h"
+#include "reaction/ground.h"
 
 #define RC_LOCK_REACH 0.35f        /* of the leg's length: a lock this far from the animation's foot lets go */
 #define RC_LOCK_LIFTED 0.02f       /* m: an animation foot of unknown contact this far up is lifted */
@@ -27,7 +27,7 @@ static int anim_planted(const rc_character* c, const rc_pose* anim, const rc_tra
 {
     int32_t flag = anim->foot_contact[leg];
     if (flag != RC_CONTACT_UNKNOWN) return flag == RC_CONTACT_ON;
-    return rc_character_sole_y(c, &b[k_foot[leg]], k_foot[leg]) - rc_world_ground_y(c->world) < RC_LOCK_LIFTED;
+    return rc_ground_sole_height(c, b, k_foot[leg]) < RC_LOCK_LIFTED;
 }
 
 static void start_swing(rc_foot_locks* L, int leg, const rc_transform* from, float duration)

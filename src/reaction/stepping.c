@@ -5,8 +5,8 @@
 
 #include "character/character.h"
 #include "math/pose_math.h"
+#include "reaction/ground.h"
 #include "reaction/step_planning.h"
-#include "world/world.h"
 
 #define RC_SUPPORT_AIR_TIME 0.03f /* s: a support foot off the ground this long holds its stance */
 #define RC_FOOT_BRAKE_SPEED 1.0f /* m/s: foot speed the guide force brakes with its full cap, at the target */
@@ -33,29 +33,34 @@ static void yaw_quat(float heading, float q[4])
     rc_quat_axis_angle(up, heading, q);
 }
 
-static float ground_y(const rc_character* c) { return rc_world_ground_y(c->world); }
+/* The ground's height under a point (the world's ground query, from the hip level down). */
+static float ground_at(const rc_character* c, float x, float z)
+{
+    const float p[3] = {x, -1e9f, z};
+    return rc_ground_under(c, p, NULL);
+}
 
 /* The capture point's time constant sqrt(h / g) for a COM at com (the linear inverted pendulum):
  * the capture point is COM + v * capture_time. */
 static float capture_time(const rc_character* c, const float com[3])
 {
-    return sqrtf(fmaxf(com[1] - ground_y(c), 0.1f) / fmaxf(fabsf(c->world->def.gravity[1]), 0.1f));
+    return sqrtf(fmaxf(com[1] - ground_at(c, com[0], com[2]), 0.1f) / fmaxf(rc_ground_gravity(c), 0.1f));
 }
 
 static int on_ground(const rc_character* c, int leg) { return (c->ground_contacts >> k_foot[leg]) & 1u; }
 
-/* The foot's centre on the ground plane. */
+/* The foot's centre on the ground under it. */
 static void foot_ground(const rc_character* c, int leg, float out[3])
 {
     rc_body_pos(c, k_foot[leg], out);
-    out[1] = 0.0f;
+    out[1] = ground_at(c, out[0], out[2]);
 }
 
 static float foot_height(const rc_character* c, int leg)
 {
     float p[3];
     rc_body_pos(c, k_foot[leg], p);
-    return p[1] - c->desc.bodies[k_foot[leg]].half_extents[1] - ground_y(c);
+    return p[1] - c->desc.bodies[k_foot[leg]].half_extents[1] - ground_at(c, p[0], p[2]);
 }
 
 
@@ -227,8 +232,8 @@ static void plan_target(rc_character* c, int leg)
     float base[3] = {com[0] + lead * c->kin_com_vel[0], com[1], com[2] + lead * c->kin_com_vel[2]};
     for (int k = 0; k < 3; k += 2) vel[k] -= kv * c->kin_com_vel[k];
     if (p->placement == RC_PLACEMENT_CAPTURE_POINT) {
-        float hgt = com[1] - ground_y(c);
-        rc_target_capture_point(base, vel, hgt, fabsf(c->world->def.gravity[1]), p->capture_margin, s->target);
+        float hgt = com[1] - ground_at(c, com[0], com[2]);
+        rc_target_capture_point(base, vel, hgt, rc_ground_gravity(c), p->capture_margin, s->target);
     } else if (s->first) {
         /* eq. 3. The target is re-planned while the foot swings; once the push is over, its
          * effect is in the COM velocity, so its own term fades (over 0.1 s) instead of being
@@ -252,9 +257,8 @@ static void plan_target(rc_character* c, int leg)
     rc_apply_leg_crossing(s->target, stance, rc_character_heading(c), leg, p->phi_max, p->tau_max,
                           1.0f * c->desc.dims.hip_width, &tau);
     s->tau = tau * (c->def.mass / 70.0f) * (c->def.height / 1.75f);
-    s->target[1] = 0.0f;
+    s->target[1] = ground_at(c, s->target[0], s->target[2]);
     memcpy(c->state.foot_target, s->target, sizeof s->target);
-    c->state.foot_target[1] = ground_y(c);
 }
 
 /* Double support holds the stance the feet were planted in: the ankle (and knee) angles at
@@ -465,7 +469,7 @@ void rc_stepping_apply(rc_character* c, float h)
         if (!stepping && s->last_leg >= 0 && s->pinned[leg] && s->foot_air[leg] > RC_SUPPORT_AIR_TIME &&
             (on_ground(c, 1 - leg))) {
             float goal[3];
-            ankle_goal(c, leg, s->pin[leg][0], ground_y(c) + c->desc.dims.ankle_height - 0.03f * c->def.height / 1.75f,
+            ankle_goal(c, leg, s->pin[leg][0], ground_at(c, s->pin[leg][0], s->pin[leg][2]) + c->desc.dims.ankle_height - 0.03f * c->def.height / 1.75f,
                        s->pin[leg][2], goal);
             swing_leg_ik(c, leg, goal);
             flat_ankle(c, leg);
@@ -489,7 +493,9 @@ void rc_stepping_apply(rc_character* c, float h)
             float hh = rc_character_heading(c);
             float px = s->lift_from[0] + 0.33f * (s->target[0] - s->lift_from[0]);
             float pz = s->lift_from[2] + 0.33f * (s->target[2] - s->lift_from[2]);
-            ankle_goal(c, leg, px, ground_y(c) + c->desc.dims.ankle_height + 0.1f * hs * p->lift_knee, pz, goal);
+            /* lifted over the higher of the ground below it and the ground it goes to (a step up) */
+            float under = fmaxf(ground_at(c, px, pz), s->target[1]);
+            ankle_goal(c, leg, px, under + c->desc.dims.ankle_height + 0.1f * hs * p->lift_knee, pz, goal);
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
             /* the knee bends at least as the paper's lifted posture asks; a step straight back,
@@ -535,7 +541,7 @@ void rc_stepping_apply(rc_character* c, float h)
              * swing slows onto the target instead of overshooting it */
             float fvel[3];
             rc_body_vel(c, k_foot[leg], fvel);
-            ankle_goal(c, leg, s->target[0], ground_y(c) + c->desc.dims.ankle_height + clearance, s->target[2], goal);
+            ankle_goal(c, leg, s->target[0], s->target[1] + c->desc.dims.ankle_height + clearance, s->target[2], goal);
             goal[0] -= RC_SWING_LEAD * fvel[0], goal[2] -= RC_SWING_LEAD * fvel[2];
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
@@ -678,7 +684,7 @@ static void plant(rc_character* c)
     c->state.step_count += 1;
     s->steps_since_force += 1;
     float len = dist_xz(s->pin[leg], s->lift_from);
-    float at[3] = {s->pin[leg][0], ground_y(c), s->pin[leg][2]};
+    float at[3] = {s->pin[leg][0], ground_at(c, s->pin[leg][0], s->pin[leg][2]), s->pin[leg][2]};
     rc_character_push_event(c, RC_EVENT_PLANT, leg, at);
     take_settle(c);
     c->state.last_step_length = len;
@@ -700,8 +706,8 @@ static void recovery_guard(rc_character* c)
     rc_character_com(c, com, vel);
     for (int k = 0; k < 3; k += 2) vel[k] -= c->kin_com_vel[k];
     lateral_guard(c, c->step.leg, com, vel, c->step.target);
+    c->step.target[1] = ground_at(c, c->step.target[0], c->step.target[2]);
     memcpy(c->state.foot_target, c->step.target, sizeof c->step.target);
-    c->state.foot_target[1] = ground_y(c);
 }
 
 /* Recovery (4.2): align the kinematic motion around the planted foot; if the other foot is
@@ -736,7 +742,11 @@ static void try_recover(rc_character* c, int may_hand_back)
     if (in_place || s->recovering) {
         /* hand back: BLENDING from the simulated pose to the aligned kinematic motion */
         c->align_yaw = yaw;
-        c->align_pos[0] = t[0], c->align_pos[1] = 0.0f, c->align_pos[2] = t[2];
+        /* raised by the ground's rise from under the animation's stance foot to under ours (a
+         * step up a stair; 0 on level ground) */
+        const float* kf = tb[k_foot[stance]].position;
+        float rise = actual[1] - ground_at(c, kf[0], kf[2]);
+        c->align_pos[0] = t[0], c->align_pos[1] = rise, c->align_pos[2] = t[2];
         rc_character_bodies_to_pose(c, &s->blend_from);
         rc_character_push_event(c, RC_EVENT_RECOVERED, 0, c->state.com);
         c->blend_start = 1;
@@ -755,7 +765,7 @@ static int needs_step(const rc_character* c, float margin_scale)
 {
     float com[3], v[3];
     rc_character_com(c, com, v);
-    float g = fmaxf(fabsf(c->world->def.gravity[1]), 0.1f);
+    float g = fmaxf(rc_ground_gravity(c), 0.1f);
     float t = capture_time(c, com);
     float cp[2] = {com[0] + t * v[0], com[2] + t * v[2]};
     /* A push still acting needs the centre of pressure moved by F h / (m g) (h: its height over
@@ -766,7 +776,7 @@ static int needs_step(const rc_character* c, float margin_scale)
         const rc_timed_force* f = &c->forces[i];
         float at[3];
         rc_body_point(c, f->body, f->local_point, at);
-        float hgt = fmaxf(at[1] - ground_y(c), 0.0f);
+        float hgt = fmaxf(at[1] - ground_at(c, at[0], at[2]), 0.0f);
         cp[0] += f->force[0] * hgt / (m * g);
         cp[1] += f->force[2] * hgt / (m * g);
     }

@@ -6,7 +6,7 @@
 #include "character/character.h"
 #include "math/pose_math.h"
 #include "reaction/foot_lock.h"
-#include "world/world.h"
+#include "reaction/ground.h"
 
 #define RC_SWAY_OMEGA 4.0f   /* rad/s: the sway's return (critically damped: settled in about 1.5 s, two or three steps) */
 #define RC_SWAY_LEAN 0.3f    /* rad of trunk lean (at the waist) per m/s of sway */
@@ -19,7 +19,7 @@ static float horizontal(const float v[3]) { return sqrtf(v[0] * v[0] + v[2] * v[
 static float lip_omega(const rc_character* c)
 {
     float h = 0.55f * c->def.height; /* a standing body's centre of mass */
-    return sqrtf(fmaxf(fabsf(c->world->def.gravity[1]), 0.1f) / h);
+    return sqrtf(fmaxf(rc_ground_gravity(c), 0.1f) / h);
 }
 
 int32_t rc_sway_absorbs(const rc_character* c, const float force[3], float duration)
