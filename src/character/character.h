@@ -85,6 +85,8 @@ struct rc_character {
                                         planted feet on the ground (m) */
     float foot_lift[2];              /* then each foot raised (or lowered) by leg IK: a planted foot onto
                                         the ground, a swinging one above it (m) */
+    float foot_tilt[2][4];           /* and a planted foot turned onto the ground under it where that is not
+                                        level (the shortest rotation from +Y to its normal; 0 or identity: none) */
     rc_pose target_cache;            /* rc_controller_target_pose(), while target_cache_valid */
     int32_t target_cache_valid;
     rc_foot_locks locks;             /* planted feet held through the hand-back and after it */

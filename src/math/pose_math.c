@@ -99,3 +99,12 @@ void rc_qslerp(const float a[4], const float b[4], float t, float out[4])
     for (int i = 0; i < 4; ++i) out[i] = wa * a[i] + s * wb * b[i];
     rc_quat_normalize_checked(out);
 }
+
+void rc_quat_arc(const float a[3], const float b[3], float out[4])
+{
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+    out[3] = 1.0f + a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    if (!rc_quat_normalize_checked(out) || out[3] < 1e-4f) out[0] = 1.0f, out[1] = out[2] = out[3] = 0.0f;
+}

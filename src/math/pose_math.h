@@ -41,6 +41,8 @@ void rc_quat_axis_angle(const float axis[3], float angle, float out[4]);
 float rc_quat_twist_angle(const float q[4], const float axis[3]);
 /* Normalises q in place; returns 0 if q is (near) zero or not finite. */
 int rc_quat_normalize_checked(float q[4]);
+/* The shortest rotation taking unit a to unit b (opposite vectors: a half turn about X). */
+void rc_quat_arc(const float a[3], const float b[3], float out[4]);
 /* Decomposes q ~= R(a1, t1) R(a2, t2) for perpendicular unit axes (the universal joint); for a
  * 1-DOF joint pass a2 = NULL (t2 = 0). Returns the angle of the rotation left over (the part the
  * joint cannot represent), radians. */

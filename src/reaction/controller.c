@@ -73,6 +73,35 @@ static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COU
     return rc_ground_sole_height(c, t, foot);
 }
 
+static int tilted(const float q[4]) { return q[0] != 0.0f || q[1] != 0.0f || q[2] != 0.0f; }
+
+/* A planted foot's height above the ground under it, once turned onto that ground where it is
+ * not level (tilt gets the turn, or zero): the lowest corner of the turned box, measured
+ * vertically from the ground's plane there. Level ground: sole_height. */
+static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot, float tilt[4])
+{
+    float n[3];
+    const float* p = t[foot].position;
+    float from = fmaxf(t[RC_BODY_PELVIS].position[1], p[1]);
+    float g = rc_ground_y_from(c, p[0], p[2], from, n);
+    memset(tilt, 0, 4 * sizeof(float));
+    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return sole_height(c, t, foot);
+    const float up[3] = {0.0f, 1.0f, 0.0f};
+    float q[4];
+    rc_quat_arc(up, n, tilt);
+    rc_qmul(tilt, t[foot].rotation, q);
+    const float* e = c->desc.bodies[foot].half_extents;
+    float low = 1e9f;
+    for (int i = 0; i < 8; ++i) {
+        float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]}, w[3];
+        rc_qrot(q, v, w);
+        /* the corner's height over the ground's plane through (p.x, g, p.z), along +Y */
+        float d = (n[0] * w[0] + n[1] * (p[1] + w[1] - g) + n[2] * w[2]) / fmaxf(n[1], 0.1f);
+        low = fminf(low, d);
+    }
+    return low;
+}
+
 /* The shift that stands the aligned animation's planted feet on the ground (the lower one on it),
  * or `keep` when no foot is planted (a run's flight keeps the shift it had). An animation whose
  * planted feet float or sink a little (a retargeted clip, a hand-made pose) would otherwise start
@@ -87,7 +116,8 @@ static float ground_shift(const rc_character* c, float keep)
     rc_character_pose_to_bodies(c, &c->aligned, t);
     float lowest = 1e9f;
     for (int leg = 0; leg < 2; ++leg) {
-        float hgt = sole_height(c, t, feet[leg]);
+        float tilt[4];
+        float hgt = planted_height(c, t, feet[leg], tilt);
         int32_t flag = c->aligned.foot_contact[leg];
         if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
     }
@@ -112,7 +142,7 @@ static void shifted_pose(const rc_character* c, rc_pose* out)
 static void update_foot_lifts(rc_character* c, float dt, int snap)
 {
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
-    float want[2] = {0.0f, 0.0f};
+    float want[2] = {0.0f, 0.0f}, tilt[2][4] = {{0}};
     if (c->params.ground_feet) {
         const float reach = RC_GROUND_REACH * c->def.height, clear = RC_SWING_CLEARANCE * c->def.height / 1.75f;
         rc_pose p;
@@ -123,8 +153,11 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
             float low = sole_height(c, t, feet[leg]);
             int32_t flag = p.foot_contact[leg];
             int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(low) < 0.3f * reach);
-            if (planted) want[leg] = fabsf(low) <= reach && fabsf(low) >= RC_GROUND_DEADBAND ? -low : 0.0f;
-            else if (flag == RC_CONTACT_OFF) want[leg] = fmaxf(0.0f, clear - low);
+            if (planted) {
+                low = planted_height(c, t, feet[leg], tilt[leg]);
+                want[leg] = fabsf(low) <= reach && (fabsf(low) >= RC_GROUND_DEADBAND || tilted(tilt[leg])) ? -low : 0.0f;
+                if (fabsf(low) > reach) memset(tilt[leg], 0, sizeof tilt[leg]);
+            } else if (flag == RC_CONTACT_OFF) want[leg] = fmaxf(0.0f, clear - low);
         }
     }
     for (int leg = 0; leg < 2; ++leg) {
@@ -132,6 +165,8 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
         if (snap) c->foot_lift[leg] = want[leg];
         else c->foot_lift[leg] += glm_clamp(want[leg] - was, -2.0f * RC_GROUND_RATE * dt, 2.0f * RC_GROUND_RATE * dt);
         if (c->foot_lift[leg] != was) c->target_cache_valid = 0;
+        if (memcmp(c->foot_tilt[leg], tilt[leg], sizeof tilt[leg]) != 0) c->target_cache_valid = 0;
+        memcpy(c->foot_tilt[leg], tilt[leg], sizeof tilt[leg]);
     }
 }
 
@@ -153,13 +188,15 @@ void rc_controller_target_pose(const rc_character* c, rc_pose* out)
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     shifted_pose(c, out);
     rc_sway_apply(c, out);
-    if (fabsf(c->foot_lift[0]) > 1e-4f || fabsf(c->foot_lift[1]) > 1e-4f) {
+    if (fabsf(c->foot_lift[0]) > 1e-4f || fabsf(c->foot_lift[1]) > 1e-4f || tilted(c->foot_tilt[0]) || tilted(c->foot_tilt[1])) {
         rc_transform t[RC_BODY_COUNT];
         rc_character_pose_to_bodies(c, out, t);
         for (int leg = 0; leg < 2; ++leg) {
-            if (fabsf(c->foot_lift[leg]) <= 1e-4f) continue;
-            float p[3] = {t[feet[leg]].position[0], t[feet[leg]].position[1] + c->foot_lift[leg], t[feet[leg]].position[2]};
-            rc_leg_ik_pose(c, out, leg, p, t[feet[leg]].rotation);
+            if (fabsf(c->foot_lift[leg]) <= 1e-4f && !tilted(c->foot_tilt[leg])) continue;
+            float p[3] = {t[feet[leg]].position[0], t[feet[leg]].position[1] + c->foot_lift[leg], t[feet[leg]].position[2]}, q[4];
+            memcpy(q, t[feet[leg]].rotation, sizeof q);
+            if (tilted(c->foot_tilt[leg])) rc_qmul(c->foot_tilt[leg], t[feet[leg]].rotation, q); /* onto a slope */
+            rc_leg_ik_pose(c, out, leg, p, q);
         }
     }
     rc_character* m = (rc_character*)c; /* a cache of a pure function of the state */

@@ -72,17 +72,6 @@ static void joint_target(const rc_character* c, int32_t j, const float q[4], flo
     rc_character_clamp_to_limits(c, j, out);
 }
 
-/* The shortest rotation taking unit a to unit b. */
-static void arc(const float a[3], const float b[3], float q[4])
-{
-    float cr[3];
-    glm_vec3_cross((float*)a, (float*)b, cr);
-    float d = glm_vec3_dot((float*)a, (float*)b);
-    q[0] = cr[0], q[1] = cr[1], q[2] = cr[2], q[3] = 1.0f + d;
-    if (!rc_quat_normalize_checked(q) || q[3] < 1e-4f) { /* opposite: turn about any normal */
-        q[0] = 1, q[1] = q[2] = q[3] = 0;
-    }
-}
 
 static void hip_world(const rc_character* c, int leg, float out[3])
 {
@@ -119,11 +108,22 @@ static void stance_hip(rc_character* c, int leg)
     joint_target(c, k_hip[leg], q, c->hold[k_hip[leg]]);
 }
 
-/* 4.3: an ankle that keeps its foot parallel to the ground, whatever the shin does. */
+/* 4.3: an ankle that keeps its foot parallel to the ground, whatever the shin does: the ground
+ * under the foot, or for the stepping foot the ground where it lands (its normal from the
+ * world's ground query; a foot on a slope lies on the slope, at today's heading). */
 static void flat_ankle(rc_character* c, int leg)
 {
-    float fd[4], s[4], inv[4], q[4];
+    float fd[4], s[4], inv[4], q[4], at[3], n[3];
     yaw_quat(rc_character_heading(c), fd);
+    if (c->state.step_phase != RC_STEP_NONE && leg == c->step.leg) memcpy(at, c->step.target, sizeof at);
+    else rc_body_pos(c, k_foot[leg], at);
+    rc_ground_under(c, at, n);
+    if (n[0] != 0.0f || n[2] != 0.0f) {
+        const float up[3] = UP_Y;
+        float tilt[4];
+        rc_quat_arc(up, n, tilt);
+        rc_qmul(tilt, fd, fd);
+    }
     rc_body_rot(c, k_shin[leg], s);
     rc_qconj(s, inv);
     rc_qmul(inv, fd, q);
@@ -159,7 +159,7 @@ static void swing_leg_ik(rc_character* c, int leg, const float ankle_goal[3])
     rc_body_rot(c, RC_BODY_PELVIS, pr);
     rc_qconj(pr, inv);
     rc_qrot(inv, thigh_dir, tl);
-    arc(down, tl, q);
+    rc_quat_arc(down, tl, q);
     joint_target(c, k_hip[leg], q, c->hold[k_hip[leg]]);
     c->hold[k_knee[leg]][0] = glm_clamp(knee, 0.0f, c->desc.joints[k_knee[leg]].hi[0]);
     c->hold[k_knee[leg]][1] = 0.0f;
