@@ -268,6 +268,381 @@ static void rotate(const float q[4], float v[3])
     v[0] = x, v[1] = y, v[2] = z;
 }
 
+/* ---- the game's world: terrain cases ------------------------------------------------------- */
+
+#define TERRAIN_MAX_BOXES 8
+#define NO_GROUND -1e9f
+
+const char* rc_scn_terrain_name(int32_t t)
+{
+    static const char* n[] = {"none", "slope", "step", "wall", "crate", "heightfield", "platform", "two_characters"};
+    return (t >= 0 && t <= RC_SCN_TERRAIN_TWO) ? n[t] : "?";
+}
+
+const char* rc_scn_landing_name(int32_t landing)
+{
+    static const char* n[] = {"same", "up", "down", "edge"};
+    return (landing >= 0 && landing <= RC_SCN_LAND_EDGE) ? n[landing] : "?";
+}
+
+rc_scn_case rc_scn_terrain_case(int32_t t, float dir_deg, float impulse_ns)
+{
+    rc_scn_case c = rc_scn_make(RC_SCN_STAND, "chest", dir_deg, impulse_ns, RC_ONSET_NONE, RC_PLACEMENT_PAPER);
+    snprintf(c.family, sizeof c.family, "terrain");
+    c.terrain = t;
+    return c;
+}
+
+typedef struct terrain_box {
+    float pos[3], rot[4], half[3];
+} terrain_box;
+
+typedef struct terrain {
+    int kind;
+    float u[3];             /* the feature's direction (horizontal, unit) */
+    float level;            /* the ground height the character starts on */
+    terrain_box boxes[TERRAIN_MAX_BOXES];
+    int box_count;
+    rc_shape_id box_ids[TERRAIN_MAX_BOXES];
+    rc_shape_id platform;   /* kinematic */
+    float platform_start[3], platform_vel[3];
+    float wall_face;        /* wall: the face's offset along u */
+} terrain;
+
+static void yaw_quat(float a, float q[4])
+{
+    q[0] = 0.0f, q[1] = sinf(0.5f * a), q[2] = 0.0f, q[3] = cosf(0.5f * a);
+}
+
+static int32_t add_box(rc_world_id w, terrain* t, const float pos[3], float yaw, const float half[3], int kinematic)
+{
+    if (t->box_count >= TERRAIN_MAX_BOXES) return RC_ERR_CAPACITY;
+    terrain_box* b = &t->boxes[t->box_count];
+    memcpy(b->pos, pos, sizeof b->pos);
+    yaw_quat(yaw, b->rot);
+    memcpy(b->half, half, sizeof b->half);
+    rc_shape_def d = rc_default_shape_def();
+    d.type = RC_SHAPE_BOX;
+    memcpy(d.position, b->pos, sizeof d.position);
+    memcpy(d.rotation, b->rot, sizeof d.rotation);
+    memcpy(d.half_extents, half, sizeof d.half_extents);
+    d.kinematic = kinematic;
+    int32_t r = rc_world_add_shape(w, &d, &t->box_ids[t->box_count]);
+    if (r == RC_OK) t->box_count++;
+    return r;
+}
+
+/* A smooth random field in [0, 1] (cosine-interpolated lattice values every `cell` m). */
+static float bump_value(const float* lattice, int n, float x, float z, float cell)
+{
+    float gx = x / cell + 0.5f * (float)(n - 1), gz = z / cell + 0.5f * (float)(n - 1);
+    int ix = (int)floorf(gx), iz = (int)floorf(gz);
+    if (ix < 0) ix = 0;
+    if (iz < 0) iz = 0;
+    if (ix > n - 2) ix = n - 2;
+    if (iz > n - 2) iz = n - 2;
+    float fx = gx - (float)ix, fz = gz - (float)iz;
+    fx = 0.5f - 0.5f * cosf(3.14159265f * fx), fz = 0.5f - 0.5f * cosf(3.14159265f * fz);
+    float a = lattice[iz * n + ix], b = lattice[iz * n + ix + 1], c = lattice[(iz + 1) * n + ix], d = lattice[(iz + 1) * n + ix + 1];
+    return (a * (1 - fx) + b * fx) * (1 - fz) + (c * (1 - fx) + d * fx) * fz;
+}
+
+/* The ground under (x, z) from y_from down (shapes and the plane, not characters). */
+static float ground_below(rc_world_id w, float x, float y_from, float z)
+{
+    float o[3] = {x, y_from, z}, down[3] = {0.0f, -1.0f, 0.0f};
+    rc_ray_hit hit;
+    int32_t found = 0;
+    if (rc_world_raycast(w, o, down, 50.0f, ~RC_LAYER_CHARACTERS, &hit, &found) != RC_OK || !found) return NO_GROUND;
+    return hit.position[1];
+}
+
+/* Builds the case's terrain into w (before any character); *wd is what w was created with. */
+static int32_t build_terrain(rc_world_id w, const rc_scn_case* sc, terrain* t)
+{
+    memset(t, 0, sizeof *t);
+    t->kind = sc->terrain;
+    float a = sc->terrain_dir_deg * DEG;
+    t->u[0] = sinf(a), t->u[1] = 0.0f, t->u[2] = cosf(a);
+    const float* u = t->u;
+    int32_t r = RC_OK;
+    switch (sc->terrain) {
+    case RC_SCN_TERRAIN_SLOPE: {
+        /* a plane y = tan(angle) * dot(u, p) through the feet (the world's plane is off) */
+        float th = sc->terrain_angle_deg * DEG;
+        rc_shape_def d = rc_default_shape_def();
+        d.type = RC_SHAPE_PLANE;
+        d.normal[0] = -sinf(th) * u[0], d.normal[1] = cosf(th), d.normal[2] = -sinf(th) * u[2];
+        d.offset = 0.0f;
+        rc_shape_id id;
+        r = rc_world_add_shape(w, &d, &id);
+        break;
+    }
+    case RC_SCN_TERRAIN_STEP: {
+        const float tread = 0.30f, far = 4.0f;
+        int levels = sc->terrain_levels > 0 ? sc->terrain_levels : 1;
+        float rise = sc->terrain_rise_m, d0 = sc->terrain_dist_m;
+        for (int k = 0; k < levels && r == RC_OK; ++k) {
+            float s0, s1, top;
+            if (!sc->terrain_down) s0 = d0 + tread * (float)k, s1 = d0 + tread * (float)levels + far, top = rise * (float)(k + 1);
+            else s0 = -far, s1 = d0 + tread * (float)k, top = rise * (float)(levels - k);
+            /* (down to 1 m below the plane: a body's depth in a step is to its riser or its top) */
+            float sm = 0.5f * (s0 + s1), half[3] = {far, 0.5f * (top + 1.0f), 0.5f * (s1 - s0)};
+            float pos[3] = {sm * u[0], 0.5f * (top - 1.0f), sm * u[2]};
+            r = add_box(w, t, pos, a, half, 0);
+        }
+        t->level = sc->terrain_down ? rise * (float)levels : 0.0f;
+        break;
+    }
+    case RC_SCN_TERRAIN_WALL: {
+        float half[3] = {3.0f, 1.75f, 0.1f}, s = sc->terrain_dist_m + 0.1f; /* 2.5 m up, 1 m into the ground */
+        float pos[3] = {s * u[0], 0.75f, s * u[2]};
+        t->wall_face = sc->terrain_dist_m;
+        r = add_box(w, t, pos, a, half, 0);
+        break;
+    }
+    case RC_SCN_TERRAIN_CRATE: {
+        float e = sc->terrain_rise_m > 0 ? sc->terrain_rise_m : 0.4f, s = sc->terrain_dist_m + 0.5f * e;
+        float half[3] = {0.5f * e, 0.5f * e, 0.5f * e}, pos[3] = {s * u[0], 0.5f * e, s * u[2]};
+        r = add_box(w, t, pos, a, half, 0);
+        break;
+    }
+    case RC_SCN_TERRAIN_HEIGHTFIELD: {
+        /* 4 x 4 m, 5 cm cells, bumps up to terrain_rise_m from a 0.25 m lattice drawn from the seed */
+        enum { N = 81, L = 17 };
+        float lattice[L * L];
+        uint32_t st = sc->seed * 2654435761u + 777u;
+        for (int i = 0; i < 4; ++i) lcg_next(&st);
+        for (int i = 0; i < L * L; ++i) lattice[i] = lcg_uniform(&st, 0.0f, 1.0f);
+        float* h = malloc(sizeof(float) * N * N);
+        if (!h) return RC_ERR_OUT_OF_MEMORY;
+        for (int iz = 0; iz < N; ++iz)
+            for (int ix = 0; ix < N; ++ix)
+                h[iz * N + ix] = sc->terrain_rise_m * bump_value(lattice, L, 0.05f * (float)(ix - (N - 1) / 2),
+                                                                 0.05f * (float)(iz - (N - 1) / 2), 0.25f);
+        rc_shape_def d = rc_default_shape_def();
+        d.type = RC_SHAPE_HEIGHTFIELD;
+        d.heights = h;
+        d.count_x = N, d.count_z = N;
+        d.cell_size_x = 0.05f, d.cell_size_z = 0.05f;
+        rc_shape_id id;
+        r = rc_world_add_shape(w, &d, &id);
+        free(h);
+        break;
+    }
+    case RC_SCN_TERRAIN_PLATFORM: {
+        float half[3] = {2.0f, 0.125f, 2.0f}, pos[3] = {0.0f, 0.125f, 0.0f};
+        r = add_box(w, t, pos, 0.0f, half, 1);
+        if (r != RC_OK) break;
+        t->platform = t->box_ids[t->box_count - 1];
+        memcpy(t->platform_start, pos, sizeof pos);
+        for (int k = 0; k < 3; ++k) t->platform_vel[k] = sc->terrain_speed * u[k];
+        t->level = 0.25f;
+        break;
+    }
+    default: break;
+    }
+    return r;
+}
+
+/* Signed depth of a point in a box: > 0 inside (to the nearest face), < 0 outside (minus the
+ * distance to the box). */
+static float box_depth(const float pos[3], const float rot[4], const float half[3], const float p[3])
+{
+    float qi[4] = {-rot[0], -rot[1], -rot[2], rot[3]}, l[3] = {p[0] - pos[0], p[1] - pos[1], p[2] - pos[2]};
+    rotate(qi, l);
+    float inside = 1e9f, out2 = 0.0f;
+    int in = 1;
+    for (int k = 0; k < 3; ++k) {
+        float d = half[k] - fabsf(l[k]);
+        if (d < inside) inside = d;
+        if (d < 0) in = 0, out2 += d * d;
+    }
+    return in ? inside : -sqrtf(out2);
+}
+
+static int is_box_body(int b)
+{
+    return b <= RC_BODY_HEAD || b == RC_BODY_L_FOOT || b == RC_BODY_R_FOOT;
+}
+
+/* Sample points of a body: a box's 8 corners, 12 edge midpoints, 6 face centres and centre (27,
+ * radius 0); a capsule's axis at 9 points (radius r). Returns the count. */
+static int body_points(const rc_transform* t, const float* ext, int b, float pts[27][3], float* radius)
+{
+    int n = 0;
+    if (is_box_body(b)) {
+        *radius = 0.0f;
+        for (int i = -1; i <= 1; ++i)
+            for (int j = -1; j <= 1; ++j)
+                for (int k = -1; k <= 1; ++k) {
+                    float v[3] = {(float)i * ext[0], (float)j * ext[1], (float)k * ext[2]};
+                    rotate(t->rotation, v);
+                    for (int m = 0; m < 3; ++m) pts[n][m] = t->position[m] + v[m];
+                    n++;
+                }
+    } else {
+        *radius = ext[0];
+        float hy = ext[1] - ext[0];
+        for (int i = 0; i < 9; ++i) {
+            float v[3] = {0.0f, hy * (-1.0f + 0.25f * (float)i), 0.0f};
+            rotate(t->rotation, v);
+            for (int m = 0; m < 3; ++m) pts[n][m] = t->position[m] + v[m];
+            n++;
+        }
+    }
+    return n;
+}
+
+/* The deepest point of a body in a box shape (m; < 0: its distance outside). */
+static float body_box_depth(const rc_transform* t, const float* ext, int b, const terrain_box* box)
+{
+    float pts[27][3], rad;
+    int n = body_points(t, ext, b, pts, &rad);
+    float best = -1e9f;
+    for (int i = 0; i < n; ++i) {
+        float d = box_depth(box->pos, box->rot, box->half, pts[i]) + rad;
+        if (d > best) best = d;
+    }
+    return best;
+}
+
+static float point_segment_dist(const float p[3], const float a[3], const float b[3])
+{
+    float ab[3], ap[3], dd = 0.0f, t = 0.0f;
+    for (int k = 0; k < 3; ++k) ab[k] = b[k] - a[k], ap[k] = p[k] - a[k], dd += ab[k] * ab[k], t += ab[k] * ap[k];
+    t = dd > 1e-12f ? t / dd : 0.0f;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    float s = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+        float x = a[k] + t * ab[k] - p[k];
+        s += x * x;
+    }
+    return sqrtf(s);
+}
+
+/* How deep two bodies (of two characters) overlap (m; <= 0: apart), from sample points. */
+static float body_pair_depth(const rc_transform* ta, const float* ea, int ba, const rc_transform* tb, const float* eb, int bb)
+{
+    float pa[27][3], pb[27][3], ra, rb;
+    int na = body_points(ta, ea, ba, pa, &ra), nb = body_points(tb, eb, bb, pb, &rb);
+    float best = -1e9f;
+    if (!is_box_body(ba) && !is_box_body(bb)) {
+        for (int i = 0; i < na; ++i) {
+            float d = ra + rb - point_segment_dist(pa[i], pb[0], pb[nb - 1]);
+            if (d > best) best = d;
+        }
+        for (int i = 0; i < nb; ++i) {
+            float d = ra + rb - point_segment_dist(pb[i], pa[0], pa[na - 1]);
+            if (d > best) best = d;
+        }
+        return best;
+    }
+    /* a box against a box or a capsule: the other's points in the box */
+    for (int s = 0; s < 2; ++s) {
+        const rc_transform* tbx = s ? tb : ta;
+        const float* ebx = s ? eb : ea;
+        int bbx = s ? bb : ba;
+        if (!is_box_body(bbx)) continue;
+        float(*po)[3] = s ? pa : pb;
+        int no = s ? na : nb;
+        float ro = s ? ra : rb;
+        for (int i = 0; i < no; ++i) {
+            float d = box_depth(tbx->position, tbx->rotation, ebx, po[i]) + ro;
+            if (d > best) best = d;
+        }
+    }
+    return best;
+}
+
+/* Where a planted foot landed: the ground under 21 points of its sole; the highest is what it
+ * stands on, and the points more than half a rise below it are over the drop. */
+static int32_t classify_landing(rc_world_id w, const rc_transform* foot, const float ext[3], float start_level, float rise,
+                                float* over_drop)
+{
+    float h[21], support = NO_GROUND;
+    int n = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 7; ++j) {
+            float v[3] = {0.8f * ext[0] * (float)(i - 1), -ext[1], ext[2] * (-1.0f + (float)j / 3.0f)};
+            rotate(foot->rotation, v);
+            for (int k = 0; k < 3; ++k) v[k] += foot->position[k];
+            h[n] = ground_below(w, v[0], v[1] + 0.3f, v[2]);
+            if (h[n] > support) support = h[n];
+            n++;
+        }
+    int drop = 0;
+    for (int i = 0; i < n; ++i) drop += h[i] < support - 0.5f * rise;
+    *over_drop = (float)drop / (float)n;
+    if (*over_drop > 1.0f / 3.0f) return RC_SCN_LAND_EDGE;
+    if (support > start_level + 0.5f * rise) return RC_SCN_LAND_UP;
+    if (support < start_level - 0.5f * rise) return RC_SCN_LAND_DOWN;
+    return RC_SCN_LAND_SAME;
+}
+
+/* The lowest corner of a foot's sole above the ground under it (m; < 0: sunk). A corner inside one
+ * of the terrain's boxes (Nullable: t) is as deep as it is in the box (a toe against a riser is
+ * not under the step's top). */
+static float sole_gap(rc_world_id w, const terrain* t, const rc_transform* foot, const float ext[3])
+{
+    float best = 1e9f;
+    for (int i = 0; i < 4; ++i) {
+        float v[3] = {(i & 1) ? ext[0] : -ext[0], -ext[1], (i & 2) ? ext[2] : -ext[2]};
+        rotate(foot->rotation, v);
+        for (int k = 0; k < 3; ++k) v[k] += foot->position[k];
+        float inside = 0.0f;
+        for (int b = 0; t && b < t->box_count; ++b) {
+            rc_transform bt;
+            if (rc_shape_get_transform(w, t->box_ids[b], &bt) != RC_OK) continue;
+            float d = box_depth(bt.position, bt.rotation, t->boxes[b].half, v);
+            if (d > inside) inside = d;
+        }
+        if (inside > 0.0f) {
+            if (-inside < best) best = -inside;
+            continue;
+        }
+        float g = ground_below(w, v[0], v[1] + 0.3f, v[2]);
+        if (g > NO_GROUND && v[1] - g < best) best = v[1] - g;
+    }
+    return best;
+}
+
+static void terrain_world_def(const rc_scn_case* sc, rc_world_def* wd)
+{
+    if (sc->terrain == RC_SCN_TERRAIN_SLOPE) wd->ground_enabled = 0; /* the slope replaces it */
+    if (sc->terrain == RC_SCN_TERRAIN_TWO) wd->character_collide_mask = 0xFFFFFFFFu;
+    if (sc->terrain == RC_SCN_TERRAIN_CRATE) wd->contact_event_impulse = 0.001f;
+}
+
+int32_t rc_scn_write_terrain(const rc_scn_case* sc, FILE* f)
+{
+    rc_world_def wd = rc_default_world_def();
+    terrain_world_def(sc, &wd);
+    rc_world_id w;
+    int32_t r = rc_world_create(&wd, &w);
+    if (r != RC_OK) return r;
+    terrain t;
+    r = build_terrain(w, sc, &t);
+    if (r == RC_OK) {
+        for (int i = 0; i < t.box_count; ++i) {
+            const terrain_box* b = &t.boxes[i];
+            fprintf(f, "box %.4f %.4f %.4f %.5f %.5f %.5f %.5f %.4f %.4f %.4f\n", (double)b->pos[0], (double)b->pos[1],
+                    (double)b->pos[2], (double)b->rot[0], (double)b->rot[1], (double)b->rot[2], (double)b->rot[3],
+                    (double)b->half[0], (double)b->half[1], (double)b->half[2]);
+        }
+        if (sc->terrain == RC_SCN_TERRAIN_SLOPE) {
+            float th = sc->terrain_angle_deg * DEG;
+            fprintf(f, "plane %.5f %.5f %.5f 0\n", (double)(-sinf(th) * t.u[0]), (double)cosf(th), (double)(-sinf(th) * t.u[2]));
+        }
+        for (int i = 0; i <= 300; ++i) {
+            float z = -3.0f + 0.02f * (float)i, g = ground_below(w, 0.0f, 5.0f, z);
+            if (g > NO_GROUND) fprintf(f, "profile %.3f %.4f\n", (double)z, (double)g);
+        }
+    }
+    rc_world_destroy(w);
+    return r;
+}
+
 int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* out, rc_scn_frame_fn fn, void* user)
 {
     memset(out, 0, sizeof *out);
@@ -281,9 +656,16 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     rc_world_def wd = rc_default_world_def();
     if (env->substep > 0.0f) wd.substep = env->substep;
     if (env->solver_iterations > 0) wd.solver_iterations = env->solver_iterations;
+    if (sc->terrain) terrain_world_def(sc, &wd);
     rc_world_id w;
     int32_t r = rc_world_create(&wd, &w);
     if (r != RC_OK) return out->error = r;
+    terrain tw;
+    memset(&tw, 0, sizeof tw);
+    if (sc->terrain && (r = build_terrain(w, sc, &tw)) != RC_OK) {
+        rc_world_destroy(w);
+        return out->error = r;
+    }
     rc_character_def cd = rc_default_character_def();
     cd.height = height;
     cd.mass = mass;
@@ -297,8 +679,38 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             return out->error = r;
         }
     }
-    rc_character_id c;
+    rc_character_id c, other = {0, 0};
+    cd.position[1] = tw.level;
     r = rc_character_create(w, &cd, &c);
+    if (r == RC_OK && sc->terrain && sc->terrain != RC_SCN_TERRAIN_SLOPE) {
+        /* stand the soles on the terrain: lift the character by the most the ground under any sole
+         * corner is above def.position's y (bumps); a slope is stood on at the feet's centre. (The
+         * bodies are placed at the first step: only their x and z are used here.) */
+        rc_transform ft[RC_BODY_COUNT];
+        float ext[3 * RC_BODY_COUNT], lift = 0.0f;
+        int32_t n;
+        rc_character_get_body_transforms(c, ft, RC_BODY_COUNT, &n);
+        rc_character_get_body_sizes(c, ext, RC_BODY_COUNT, &n);
+        for (int leg = 0; leg < 2; ++leg) {
+            rc_transform foot = ft[leg ? RC_BODY_R_FOOT : RC_BODY_L_FOOT];
+            foot.position[1] = cd.position[1] + ext[3 * RC_BODY_L_FOOT + 1];
+            float g = -sole_gap(w, &tw, &foot, &ext[3 * RC_BODY_L_FOOT]);
+            if (g > lift && g < 1.0f) lift = g;
+        }
+        if (lift > 0.001f) {
+            rc_character_destroy(c);
+            cd.position[1] += lift;
+            r = rc_character_create(w, &cd, &c);
+        }
+    }
+    if (r == RC_OK && sc->terrain == RC_SCN_TERRAIN_TWO) {
+        /* the second character faces the first, terrain_dist_m away toward terrain_dir_deg */
+        rc_character_def od = cd;
+        od.position[0] = sc->terrain_dist_m * tw.u[0], od.position[2] = sc->terrain_dist_m * tw.u[2];
+        od.heading = sc->terrain_dir_deg * DEG + 3.14159265f;
+        od.user_data = 1;
+        r = rc_character_create(w, &od, &other);
+    }
     if (r != RC_OK) {
         rc_world_destroy(w);
         if (clip.index1) rc_motion_destroy(clip);
@@ -341,6 +753,19 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
 
     rc_pose target;
     rc_character_get_pose(c, &target);
+    rc_pose platform_base = target;
+    float ext_all[3 * RC_BODY_COUNT];
+    {
+        int32_t n;
+        rc_character_get_body_sizes(c, ext_all, RC_BODY_COUNT, &n);
+    }
+    rc_transform prev_tr[RC_BODY_COUNT];
+    int have_prev = 0, other_done = 0;
+    float drift_from[3] = {0.0f, 0.0f, 0.0f};
+    if (sc->terrain) {
+        out->max_interpenetration_m = 0.0f;
+        out->max_shape_depth_m = -1.0f;
+    }
     int pushed[RC_SCN_MAX_PUSHES] = {0};
     int activated = 0;
     float heading_onset = 0;
@@ -361,6 +786,16 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
          * target (what the bodies show), then the frame goes on with the new one */
         int activating = sc->activate && !activated && t + 1e-9 >= onset;
         rc_pose next = target;
+        if (tw.platform.index1) {
+            /* the platform moves on; the game carries the character's animation with it */
+            float pp[3], q[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+            for (int k = 0; k < 3; ++k) pp[k] = tw.platform_start[k] + tw.platform_vel[k] * (float)t;
+            if ((r = rc_shape_set_transform(w, tw.platform, pp, q, tw.platform_vel, NULL)) != RC_OK) break;
+            next = platform_base;
+            for (int k = 0; k < 3; ++k) next.root_position[k] += tw.platform_vel[k] * (float)(t + dt);
+            if ((r = rc_character_set_target_pose(c, &next)) != RC_OK) break;
+            target = next;
+        }
         if (clip.index1) {
             r = rc_motion_sample_pose(clip, t + clip_offset + dt, RC_LOOP_ADVANCE, &next, NULL);
             if (r == RC_OK && !activating) r = rc_character_set_target_pose(c, &next), target = next;
@@ -471,8 +906,88 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 float pl = tr[RC_BODY_L_FOOT].position[0] * l[0] + tr[RC_BODY_L_FOOT].position[2] * l[1];
                 float pr = tr[RC_BODY_R_FOOT].position[0] * l[0] + tr[RC_BODY_R_FOOT].position[2] * l[1];
                 if (pl - pr < 0.0f) out->leg_cross += 1, out->crossed_plants += 1;
+                if (sc->terrain == RC_SCN_TERRAIN_STEP && out->landing_count < RC_SCN_MAX_LANDINGS) {
+                    float od = 0.0f;
+                    int32_t land = classify_landing(w, &tr[leg ? RC_BODY_R_FOOT : RC_BODY_L_FOOT], foot_ext, tw.level,
+                                                    sc->terrain_rise_m, &od);
+                    out->landing_over_drop[out->landing_count] = od;
+                    out->landings[out->landing_count++] = land;
+                    out->landings_edge += land == RC_SCN_LAND_EDGE;
+                }
             }
             if (ev[i].type == RC_EVENT_ABSORBED && ev[i].value == 1) absorbed = 1, out->absorbed += 1;
+        }
+        if (sc->terrain) {
+            /* the world's measures: the fastest body, bodies in the boxes, the wall's face, the crate
+             * touched, the second character */
+            for (int i = 0; i < RC_BODY_COUNT && have_prev; ++i) {
+                float d2 = 0.0f;
+                for (int k = 0; k < 3; ++k) d2 += (tr[i].position[k] - prev_tr[i].position[k]) * (tr[i].position[k] - prev_tr[i].position[k]);
+                if (sqrtf(d2) / dt > out->max_body_speed) out->max_body_speed = sqrtf(d2) / dt;
+            }
+            memcpy(prev_tr, tr, sizeof prev_tr);
+            have_prev = 1;
+            for (int bx = 0; bx < tw.box_count; ++bx) {
+                terrain_box box = tw.boxes[bx];
+                if (tw.platform.index1 && tw.box_ids[bx].index1 == tw.platform.index1) {
+                    rc_transform pt;
+                    if (rc_shape_get_transform(w, tw.platform, &pt) == RC_OK) memcpy(box.pos, pt.position, sizeof box.pos);
+                }
+                for (int i = 0; i < RC_BODY_COUNT; ++i) {
+                    float d = body_box_depth(&tr[i], &ext_all[3 * i], i, &box);
+                    if (d > out->max_shape_depth_m) out->max_shape_depth_m = d;
+                }
+            }
+            if (sc->terrain == RC_SCN_TERRAIN_WALL)
+                for (int i = 0; i < RC_BODY_COUNT; ++i)
+                    if (tr[i].position[0] * tw.u[0] + tr[i].position[2] * tw.u[2] > tw.wall_face) out->passed_through = 1;
+            if (sc->terrain == RC_SCN_TERRAIN_CRATE) {
+                rc_contact_event cev[64];
+                int32_t nc = 0;
+                if (rc_world_get_contact_events(w, cev, 64, &nc) == RC_OK)
+                    for (int i = 0; i < nc; ++i)
+                        if (cev[i].other_shape.index1 == tw.box_ids[0].index1 && cev[i].other_shape.generation == tw.box_ids[0].generation)
+                            out->shape_touched = 1;
+            }
+            if (now <= onset + 1e-9 || st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_FALLEN) {
+                float worst = 0.0f;
+                for (int leg = 0; leg < 2; ++leg) {
+                    float g = sole_gap(w, &tw, &tr[leg ? RC_BODY_R_FOOT : RC_BODY_L_FOOT], foot_ext);
+                    if (g > 1e8f) continue;
+                    if (fabsf(g) > fabsf(worst)) worst = g;
+                    if (now > onset + 1e-9 && g < out->min_sim_feet_gap_m) out->min_sim_feet_gap_m = g;
+                }
+                if (now <= onset + 1e-9) out->onset_feet_gap_m = worst;
+            }
+            if (tw.platform.index1 && now <= onset + 1e-9) {
+                rc_transform pt;
+                rc_shape_get_transform(w, tw.platform, &pt);
+                for (int k = 0; k < 3; ++k) drift_from[k] = tr[RC_BODY_PELVIS].position[k] - pt.position[k];
+            }
+            if (other.index1) {
+                rc_character_state so;
+                rc_character_get_state(other, &so);
+                rc_event oe[64];
+                int32_t one = 0;
+                rc_character_poll_events(other, oe, 64, &one);
+                for (int i = 0; i < one; ++i) {
+                    if (oe[i].type == RC_EVENT_REACT) out->other_reacted = 1;
+                    if (oe[i].type == RC_EVENT_FELL) out->other_fell = 1;
+                }
+                if (so.phase == RC_PHASE_FALLEN || (so.ground_contacts & ~((1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT))))
+                    out->other_fell = 1;
+                other_done = out->other_fell || (so.phase == RC_PHASE_KINEMATIC && now + 1e-9 >= last_end);
+                if (now >= onset + 0.1 - 1e-9) {
+                    rc_transform to[RC_BODY_COUNT];
+                    rc_character_get_body_transforms(other, to, RC_BODY_COUNT, &n);
+                    for (int i = 0; i < RC_BODY_COUNT; ++i)
+                        for (int j = 0; j < RC_BODY_COUNT; ++j) {
+                            float d = body_pair_depth(&tr[i], &ext_all[3 * i], i, &to[j], &ext_all[3 * j], j);
+                            if (d > out->max_interpenetration_m) out->max_interpenetration_m = d;
+                        }
+                }
+                if (fn) fn(user, now, other, &so);
+            }
         }
         /* the episode is over when every push has been given and ended and the character is back
          * on its animation: handed back (after a reaction) or settled (after a sway) */
@@ -497,6 +1012,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         for (int leg = 0; leg < 2; ++leg) {
             int32_t b = leg == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT;
             float hgt = tr[b].position[1] - heel_half;
+            if (sc->terrain) hgt -= ground_below(w, tr[b].position[0], tr[b].position[1] + 0.3f, tr[b].position[2]);
             foot_track* ft = &feet[leg];
             /* first lift: the stepping foot above 1 cm after its LIFT event */
             if (ft->lifting && !ft->lifted_1cm && hgt > 0.01f) {
@@ -534,7 +1050,9 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 memcpy(q, tr[b].rotation, sizeof q);
                 rotate(q, v);
                 for (int k = 0; k < 3; ++k) v[k] += tr[b].position[k];
-                int on = i < 8 ? v[1] - wd.ground_height < 0.005f : sole_down == 4;
+                float under = wd.ground_height;
+                if (sc->terrain && i < 8) under = ground_below(w, v[0], v[1] + 0.3f, v[2]);
+                int on = i < 8 ? v[1] - under < 0.005f : sole_down == 4;
                 if (i < 8 && !(i & 2) && on) sole_down++;
                 if (on && !ft->corner_on[i]) memcpy(ft->corner_at[i], v, sizeof v);
                 ft->corner_on[i] = on;
@@ -583,12 +1101,33 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
             }
         }
         if (fn) fn(user, now, c, &st);
-        if (out->recovered && out->return_err_deg >= 0) break; /* all measured */
+        if (out->recovered && out->return_err_deg >= 0 && (!other.index1 || other_done)) break; /* all measured */
     }
     if (!out->recovered) {
         rc_character_state st;
         rc_character_get_state(c, &st);
         out->yaw_deg = wrap_pi(st.heading - heading_onset) / DEG;
+    }
+    if (sc->terrain) {
+        rc_transform tr[RC_BODY_COUNT];
+        int32_t n;
+        rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
+        for (int leg = 0; leg < 2; ++leg) {
+            float g = sole_gap(w, &tw, &tr[leg ? RC_BODY_R_FOOT : RC_BODY_L_FOOT], foot_ext);
+            if (g < 1e8f && fabsf(g) > fabsf(out->feet_ground_gap_m)) out->feet_ground_gap_m = g;
+        }
+        if (tw.platform.index1) {
+            rc_transform pt;
+            rc_shape_get_transform(w, tw.platform, &pt);
+            float dx = tr[RC_BODY_PELVIS].position[0] - pt.position[0] - drift_from[0];
+            float dz = tr[RC_BODY_PELVIS].position[2] - pt.position[2] - drift_from[2];
+            out->platform_drift_m = sqrtf(dx * dx + dz * dz);
+        }
+        if (other.index1) {
+            rc_character_state so;
+            rc_character_get_state(other, &so);
+            out->other_recovered = !out->other_fell && so.phase == RC_PHASE_KINEMATIC;
+        }
     }
     if (out->fell) out->recovered = 0;
     out->small_push_fall = out->fell && out->max_push_ns < 20.0f;
@@ -653,6 +1192,26 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
     fprintf(f, ", \"recover_time_s\": ");
     if (r->recover_time_s >= 0) fprintf(f, "%.2f", (double)r->recover_time_s);
     else fprintf(f, "null");
+    if (sc->terrain) {
+        fprintf(f, ", \"terrain\": {\"kind\": \"%s\", \"dir_deg\": %.1f, \"angle_deg\": %.1f, \"dist_m\": %.3f, "
+                   "\"rise_m\": %.3f, \"levels\": %d, \"down\": %d, \"speed\": %.2f, \"seed\": %u}",
+                rc_scn_terrain_name(sc->terrain), (double)sc->terrain_dir_deg, (double)sc->terrain_angle_deg,
+                (double)sc->terrain_dist_m, (double)sc->terrain_rise_m, (int)sc->terrain_levels, (int)sc->terrain_down,
+                (double)sc->terrain_speed, (unsigned)sc->seed);
+        fprintf(f, ", \"landings\": [");
+        for (int i = 0; i < r->landing_count; ++i)
+            fprintf(f, "%s[\"%s\", %.2f]", i ? ", " : "", rc_scn_landing_name(r->landings[i]), (double)r->landing_over_drop[i]);
+        fprintf(f, "], \"landings_edge\": %d, \"max_shape_depth_m\": %.4f, \"passed_through\": %s, \"max_body_speed\": %.2f, "
+                   "\"shape_touched\": %s, \"feet_ground_gap_m\": %.4f, \"onset_feet_gap_m\": %.4f, \"min_sim_feet_gap_m\": %.4f",
+                (int)r->landings_edge, (double)r->max_shape_depth_m, r->passed_through ? "true" : "false",
+                (double)r->max_body_speed, r->shape_touched ? "true" : "false", (double)r->feet_ground_gap_m,
+                (double)r->onset_feet_gap_m, (double)r->min_sim_feet_gap_m);
+        if (sc->terrain == RC_SCN_TERRAIN_TWO)
+            fprintf(f, ", \"max_interpenetration_m\": %.4f, \"other_reacted\": %s, \"other_recovered\": %s, \"other_fell\": %s",
+                    (double)r->max_interpenetration_m, r->other_reacted ? "true" : "false", r->other_recovered ? "true" : "false",
+                    r->other_fell ? "true" : "false");
+        if (sc->terrain == RC_SCN_TERRAIN_PLATFORM) fprintf(f, ", \"platform_drift_m\": %.3f", (double)r->platform_drift_m);
+    }
     if (timings) fprintf(f, ", \"cpu_us_per_step\": %.2f", (double)r->cpu_us_per_step);
     fprintf(f, ", \"error\": %d}", (int)r->error);
 }

@@ -43,7 +43,39 @@ typedef struct rc_scn_case {
     char clip[256];         /* RC_SCN_CLIP: the BVH file's path */
     char map[256];          /* RC_SCN_CLIP: a skeleton map file ("" = the detected convention) */
     uint32_t seed;          /* random sequences: the seed the case was drawn with */
+    /* the game's world (family "terrain"): RC_SCN_TERRAIN_NONE (0) is the flat plane y = 0, run
+     * exactly as before; anything else is built with the shape API before the character */
+    int32_t terrain;        /* rc_scn_terrain */
+    float terrain_dir_deg;  /* where the feature is, in the heading frame (0 = ahead, 90 = left):
+                               slope: uphill; step/stair: the edge; wall, crate, the other character:
+                               its direction; platform: the way it moves */
+    float terrain_angle_deg; /* slope: the angle of the fall line */
+    float terrain_dist_m;   /* step/stair: the feet's centre to the (first) edge; wall: to its face;
+                               crate: to its near face; two characters: between their roots */
+    float terrain_rise_m;   /* step/stair: the rise of a step (> 0); crate: its edge length;
+                               heightfield: the largest bump */
+    int32_t terrain_levels; /* step/stair: steps (1: a kerb) */
+    int32_t terrain_down;   /* step/stair: 1 = the character stands on the upper level, the drop ahead */
+    float terrain_speed;    /* platform: m/s */
 } rc_scn_case;
+
+typedef enum {
+    RC_SCN_TERRAIN_NONE = 0,
+    RC_SCN_TERRAIN_SLOPE = 1,       /* a plane through the feet, rising toward terrain_dir_deg */
+    RC_SCN_TERRAIN_STEP = 2,        /* stairs (terrain_levels steps of 0.30 m tread) or a kerb (1 level) */
+    RC_SCN_TERRAIN_WALL = 3,        /* a box wall 2.5 m high, 0.2 m thick, 6 m long */
+    RC_SCN_TERRAIN_CRATE = 4,       /* a box on the ground in the stepping path */
+    RC_SCN_TERRAIN_HEIGHTFIELD = 5, /* 4 x 4 m of random bumps (seed), 5 cm cells */
+    RC_SCN_TERRAIN_PLATFORM = 6,    /* a kinematic box 4 x 0.25 x 4 m moving at terrain_speed */
+    RC_SCN_TERRAIN_TWO = 7          /* a second character (standing, facing the first) */
+} rc_scn_terrain;
+
+#define RC_SCN_MAX_LANDINGS 16
+/* where a planted foot landed on a step or stair (rc_scn_result.landings) */
+#define RC_SCN_LAND_SAME 0  /* on the level it stood on (in front of the step, or back from the drop) */
+#define RC_SCN_LAND_UP 1    /* on a higher level (on the step) */
+#define RC_SCN_LAND_DOWN 2  /* on a lower level (down the drop) */
+#define RC_SCN_LAND_EDGE 3  /* straddling an edge: more than a third of the sole over the drop */
 
 typedef struct rc_scn_result {
     int32_t recovered, fell, steps;
@@ -74,9 +106,29 @@ typedef struct rc_scn_result {
     float cpu_us_per_step;
     int32_t substeps;
     int32_t error;           /* RC_OK, or the first failing call's code */
+    /* terrain cases (all 0 / -1 on the flat plane) */
+    int32_t landing_count;   /* steps: plants classified */
+    int32_t landings[RC_SCN_MAX_LANDINGS]; /* RC_SCN_LAND_* of each plant */
+    float landing_over_drop[RC_SCN_MAX_LANDINGS]; /* fraction of the sole over the drop at each plant */
+    int32_t landings_edge;   /* plants on an edge */
+    float max_shape_depth_m; /* deepest point of any body inside a box shape (wall, crate, step) */
+    int32_t passed_through;  /* wall: a body's centre crossed the wall's face */
+    float max_body_speed;    /* the fastest body over the episode (m/s, frame to frame) */
+    int32_t shape_touched;   /* crate: a body touched it (a contact event) */
+    float max_interpenetration_m; /* two characters: deepest overlap of their bodies 0.1 s after the push */
+    int32_t other_reacted, other_recovered, other_fell; /* two characters: the second one */
+    float platform_drift_m;  /* platform: the pelvis's horizontal drift relative to the platform */
+    float feet_ground_gap_m; /* terrain: of the two feet's lowest sole corners above the ground under
+                                them at the end of the episode, the one farther from 0 (m; < 0: sunk) */
+    float onset_feet_gap_m;  /* the same in the frame before the first push (KINEMATIC: the animation
+                                stood on the terrain) */
+    float min_sim_feet_gap_m; /* the most sunk sole corner (m) over the frames the bodies are simulated
+                                 (REACTING, FALLEN); 0 if never below the ground */
 } rc_scn_result;
 
-/* Per-frame callback (Nullable) for pictures and BVH recordings: called after every frame. */
+/* Per-frame callback (Nullable) for pictures and BVH recordings: called after every frame. A
+ * two-character terrain case calls it for the second character as well, first (its user_data is 1;
+ * the pushed one's is 0). */
 typedef void (*rc_scn_frame_fn)(void* user, double t, rc_character_id c, const rc_character_state* st);
 
 typedef struct rc_scn_env {
@@ -104,6 +156,11 @@ rc_scn_case rc_scn_random(rc_scn_motion motion, uint32_t seed, int32_t small, in
 /* A bare activation (no force) at clip time clip_s. */
 rc_scn_case rc_scn_activation(rc_scn_motion motion, double clip_s, int32_t placement);
 
+/* A terrain case: stand, a chest push of impulse_ns at dir_deg (heading frame), on terrain kind t. */
+rc_scn_case rc_scn_terrain_case(int32_t t, float dir_deg, float impulse_ns);
+const char* rc_scn_terrain_name(int32_t t);
+const char* rc_scn_landing_name(int32_t landing);
+
 /* The clip of a motion, loaded as the cases load it (Nullable: map, a skeleton map file). */
 int32_t rc_scn_load_clip(const rc_scn_env* env, rc_scn_motion motion, const char* clip, const char* map, float height,
                          rc_motion_id* out);
@@ -111,6 +168,11 @@ int32_t rc_scn_load_clip(const rc_scn_env* env, rc_scn_motion motion, const char
  * (to the next left heel strike, or the clip's duration if there is none), the wrap time (the
  * clip's duration) and the duration. Returns 0 if the clip has no contacts to go by. */
 int32_t rc_scn_gait_cycle(rc_motion_id clip, double* left_strike, double* cycle, double* duration);
+
+/* The terrain of a case as text, for pictures: lines "box px py pz qx qy qz qw hx hy hz" (every box
+ * shape, the platform at its start), "plane nx ny nz offset" and "profile z y" (the ground's height
+ * along the character's forward axis x = 0, every 2 cm over z in [-3, 3]). Returns RC_OK or a code. */
+int32_t rc_scn_write_terrain(const rc_scn_case* sc, FILE* f);
 
 /* Runs one case; returns RC_OK or an error code (result->error too). */
 int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* out, rc_scn_frame_fn fn, void* user);

@@ -22,6 +22,7 @@ endforeach()
 # the scenario suite runs cases through the shared scenario runner
 target_link_libraries(test_scenarios PRIVATE rc_scenarios)
 target_link_libraries(test_wild PRIVATE rc_scenarios)
+target_link_libraries(test_terrain PRIVATE rc_scenarios)
 
 # Internal tests: linked with the library's objects and ODE themselves (they call ODE and hidden
 # functions directly).

@@ -203,7 +203,7 @@ static void write_core_tables(FILE* f, const suite* s, const rc_scn_result* res,
         }
     }
     for (int k = 0; k < s->count; ++k) {
-        if (!s->cases[k].name[0] || s->cases[k].placement != placement) continue;
+        if (!s->cases[k].name[0] || !is_core(&s->cases[k]) || s->cases[k].placement != placement) continue;
         fprintf(f, "\n%s (placement %s): %c, %d steps, max tilt %.1f deg\n", s->cases[k].name, pname, cell(&res[k]),
                 (int)res[k].steps, (double)res[k].max_tilt_deg);
     }
@@ -287,15 +287,264 @@ static void write_wild_tables(FILE* f, const suite* s, const rc_scn_result* res,
         }
 }
 
+/* The game's world (family "terrain", --suite world): standing on slopes, before stairs and
+ * kerbs and on top of them, against walls, before a crate, on bumps, on a moving platform, and
+ * two characters; chest pushes (30 N*s unless said). */
+static rc_scn_case terrain_case(const char* name, int32_t kind, float push_dir, float impulse)
+{
+    rc_scn_case c = rc_scn_terrain_case(kind, push_dir, impulse);
+    snprintf(c.name, sizeof c.name, "%s", name);
+    return c;
+}
+
+static void build_terrain_suite(suite* s, int placement)
+{
+    static const float angles[] = {5, 10, 15, 20};
+    for (int a = 0; a < 4; ++a)
+        for (int d = 0; d < N_DIR; ++d) {
+            /* uphill ahead: 0 = pushed uphill, 180 = downhill, 90/270 = across the fall line */
+            char name[48];
+            snprintf(name, sizeof name, "slope_%.0f", (double)angles[a]);
+            rc_scn_case c = terrain_case(name, RC_SCN_TERRAIN_SLOPE, 45.0f * (float)d, 30.0f);
+            c.terrain_angle_deg = angles[a];
+            c.placement = placement;
+            add(s, c);
+        }
+    /* stairs (3 steps of 0.15 m, 0.30 m tread) and a kerb (0.10 m), up and down: the edge ahead or
+     * behind at two distances, pushed toward it and 45 deg either side */
+    static const struct { const char* name; int levels; float rise; int down; } steps[] = {
+        {"stair_up", 3, 0.15f, 0}, {"stair_down", 3, 0.15f, 1}, {"kerb_up", 1, 0.10f, 0}, {"kerb_down", 1, 0.10f, 1}};
+    static const float dists[] = {0.3f, 0.5f};
+    for (int k = 0; k < 4; ++k)
+        for (int side = 0; side < 2; ++side)
+            for (int di = 0; di < 2; ++di)
+                for (int off = -1; off <= 1; ++off) {
+                    float edge = side ? 180.0f : 0.0f;
+                    rc_scn_case c = terrain_case(steps[k].name, RC_SCN_TERRAIN_STEP, fmodf(edge + 45.0f * (float)off + 360.0f, 360.0f), 30.0f);
+                    c.terrain_dir_deg = edge;
+                    c.terrain_dist_m = dists[di];
+                    c.terrain_levels = steps[k].levels;
+                    c.terrain_rise_m = steps[k].rise;
+                    c.terrain_down = steps[k].down;
+                    c.placement = placement;
+                    add(s, c);
+                }
+    /* walls 0.3 m behind, left and right, pushed toward them at 30 and 60 N*s */
+    static const float walls[] = {180.0f, 90.0f, 270.0f};
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 2; ++i) {
+            rc_scn_case c = terrain_case(k ? "wall_side" : "wall_behind", RC_SCN_TERRAIN_WALL, walls[k], i ? 60.0f : 30.0f);
+            c.terrain_dir_deg = walls[k];
+            c.terrain_dist_m = 0.3f;
+            c.placement = placement;
+            add(s, c);
+        }
+    /* a 0.4 m crate 0.35 m ahead, in the path of the first step */
+    static const struct { float dir, imp; } crates[] = {{0, 30}, {-30, 30}, {30, 30}, {0, 50}};
+    for (int k = 0; k < 4; ++k) {
+        rc_scn_case c = terrain_case("crate", RC_SCN_TERRAIN_CRATE, fmodf(crates[k].dir + 360.0f, 360.0f), crates[k].imp);
+        c.terrain_dist_m = 0.35f;
+        c.terrain_rise_m = 0.4f;
+        c.placement = placement;
+        add(s, c);
+    }
+    /* random bumps up to 4 cm (seeded), 8 directions */
+    for (int k = 0; k < 8; ++k) {
+        rc_scn_case c = terrain_case("heightfield", RC_SCN_TERRAIN_HEIGHTFIELD, 45.0f * (float)k, 30.0f);
+        c.terrain_rise_m = 0.04f;
+        c.seed = (uint32_t)(k + 1);
+        c.placement = placement;
+        add(s, c);
+    }
+    /* a platform moving to the character's left at 0.5 m/s, pushes in 4 directions */
+    for (int k = 0; k < 4; ++k) {
+        rc_scn_case c = terrain_case("platform", RC_SCN_TERRAIN_PLATFORM, 90.0f * (float)k, 30.0f);
+        c.terrain_dir_deg = 90.0f;
+        c.terrain_speed = 0.5f;
+        c.placement = placement;
+        add(s, c);
+    }
+    /* two characters 0.8 m apart (ahead, left, behind), the first pushed into the second, 40 N*s */
+    for (int k = 0; k < 3; ++k) {
+        rc_scn_case c = terrain_case("two_characters", RC_SCN_TERRAIN_TWO, 90.0f * (float)k, 40.0f);
+        c.terrain_dir_deg = 90.0f * (float)k;
+        c.terrain_dist_m = 0.8f;
+        c.placement = placement;
+        add(s, c);
+    }
+}
+
+/* A trace's --terrain SPEC onto a case: slope:ANGLE[:UPHILL_DIR], stair_up|stair_down|kerb_up|
+ * kerb_down[:DIST[:EDGE_DIR]], wall[:DIR[:DIST]], crate[:DIST], heightfield[:SEED], platform[:SPEED],
+ * two[:DIR] (DIR in the heading frame, deg). Returns 0 if SPEC is unknown. */
+static int parse_terrain(const char* spec, rc_scn_case* c)
+{
+    char kind[32] = {0};
+    float v1 = NAN, v2 = NAN;
+    const char* colon = strchr(spec, ':');
+    size_t n = colon ? (size_t)(colon - spec) : strlen(spec);
+    if (n >= sizeof kind) return 0;
+    memcpy(kind, spec, n);
+    if (colon) sscanf(colon + 1, "%f:%f", &v1, &v2);
+    snprintf(c->family, sizeof c->family, "terrain");
+    snprintf(c->name, sizeof c->name, "%s", kind);
+    if (!strcmp(kind, "slope")) {
+        c->terrain = RC_SCN_TERRAIN_SLOPE;
+        c->terrain_angle_deg = isnan(v1) ? 10.0f : v1;
+        c->terrain_dir_deg = isnan(v2) ? 0.0f : v2;
+        snprintf(c->name, sizeof c->name, "slope_%.0f", (double)c->terrain_angle_deg);
+    } else if (!strcmp(kind, "stair_up") || !strcmp(kind, "stair_down") || !strcmp(kind, "kerb_up") || !strcmp(kind, "kerb_down")) {
+        c->terrain = RC_SCN_TERRAIN_STEP;
+        int stair = kind[0] == 's';
+        c->terrain_levels = stair ? 3 : 1;
+        c->terrain_rise_m = stair ? 0.15f : 0.10f;
+        c->terrain_down = strstr(kind, "down") != NULL;
+        c->terrain_dist_m = isnan(v1) ? 0.3f : v1;
+        c->terrain_dir_deg = isnan(v2) ? 0.0f : v2;
+    } else if (!strcmp(kind, "wall")) {
+        c->terrain = RC_SCN_TERRAIN_WALL;
+        c->terrain_dir_deg = isnan(v1) ? 180.0f : v1;
+        c->terrain_dist_m = isnan(v2) ? 0.3f : v2;
+        snprintf(c->name, sizeof c->name, "%s", c->terrain_dir_deg == 180.0f ? "wall_behind" : "wall_side");
+    } else if (!strcmp(kind, "crate")) {
+        c->terrain = RC_SCN_TERRAIN_CRATE;
+        c->terrain_dist_m = isnan(v1) ? 0.35f : v1;
+        c->terrain_rise_m = 0.4f;
+    } else if (!strcmp(kind, "heightfield")) {
+        c->terrain = RC_SCN_TERRAIN_HEIGHTFIELD;
+        c->terrain_rise_m = 0.04f;
+        c->seed = isnan(v1) ? 1u : (uint32_t)v1;
+    } else if (!strcmp(kind, "platform")) {
+        c->terrain = RC_SCN_TERRAIN_PLATFORM;
+        c->terrain_speed = isnan(v1) ? 0.5f : v1;
+        c->terrain_dir_deg = 90.0f;
+    } else if (!strcmp(kind, "two")) {
+        c->terrain = RC_SCN_TERRAIN_TWO;
+        c->terrain_dir_deg = isnan(v1) ? 0.0f : v1;
+        c->terrain_dist_m = 0.8f;
+        snprintf(c->name, sizeof c->name, "two_characters");
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+static int is_terrain(const rc_scn_case* c) { return c->terrain != RC_SCN_TERRAIN_NONE; }
+
+/* The terrain tables: one block per family of the world, the measures of its targets. */
+static void write_terrain_tables(FILE* f, const suite* s, const rc_scn_result* res, int placement)
+{
+    const char* pname = placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper";
+    int any = 0;
+    for (int k = 0; k < s->count; ++k) any |= is_terrain(&s->cases[k]) && s->cases[k].placement == placement;
+    if (!any) return;
+    fprintf(f, "\nthe game's world (family terrain), placement %s: R = recovered, F = fell, ? = still reacting\n", pname);
+    static const char* families[] = {"slope_5", "slope_10", "slope_15", "slope_20", "stair_up", "stair_down", "kerb_up",
+                                     "kerb_down", "wall_behind", "wall_side", "crate", "heightfield", "platform",
+                                     "two_characters"};
+    fprintf(f, "  %-15s %4s %4s %4s %5s %8s %9s %10s  %s\n", "family", "n", "rec", "fell", "slide", "speed", "depth_cm",
+            "landings", "notes");
+    for (int fi = 0; fi < (int)(sizeof families / sizeof families[0]); ++fi) {
+        int n = 0, rec = 0, fell = 0, slide = 0, land[4] = {0, 0, 0, 0}, passed = 0, touched = 0, b_ok = 0;
+        float speed = 0.0f, depth = -1.0f, pen = 0.0f, drift = 0.0f, gap = 0.0f;
+        char cells[64] = {0};
+        int nc = 0;
+        for (int k = 0; k < s->count; ++k) {
+            const rc_scn_case* c = &s->cases[k];
+            if (!is_terrain(c) || c->placement != placement || strcmp(c->name, families[fi])) continue;
+            const rc_scn_result* r = &res[k];
+            n++, rec += r->recovered, fell += r->fell, slide += r->recovered && r->foot_slide_m > 0.02f;
+            if (nc < 63) cells[nc++] = cell(r);
+            for (int i = 0; i < r->landing_count; ++i) land[r->landings[i]]++;
+            passed += r->passed_through, touched += r->shape_touched;
+            b_ok += r->other_recovered || r->other_fell;
+            speed = fmaxf(speed, r->max_body_speed), depth = fmaxf(depth, r->max_shape_depth_m);
+            pen = fmaxf(pen, r->max_interpenetration_m), drift = fmaxf(drift, r->platform_drift_m);
+            if (fabsf(r->feet_ground_gap_m) > fabsf(gap)) gap = r->feet_ground_gap_m;
+        }
+        if (!n) continue;
+        char lands[32] = "-";
+        if (land[0] + land[1] + land[2] + land[3])
+            snprintf(lands, sizeof lands, "%d/%d/%d/%d", land[RC_SCN_LAND_UP], land[RC_SCN_LAND_SAME], land[RC_SCN_LAND_DOWN],
+                     land[RC_SCN_LAND_EDGE]);
+        fprintf(f, "  %-15s %4d %4d %4d %5d %8.2f %9.1f %10s  %s", families[fi], n, rec, fell, slide, (double)speed,
+                depth > -1.0f ? (double)(100.0f * depth) : 0.0, lands, cells);
+        if (!strncmp(families[fi], "wall", 4)) fprintf(f, "; passed through: %d", passed);
+        if (!strcmp(families[fi], "crate")) fprintf(f, "; touched in %d of %d", touched, n);
+        if (!strcmp(families[fi], "platform")) fprintf(f, "; largest drift on the platform %.2f m", (double)drift);
+        if (!strcmp(families[fi], "two_characters"))
+            fprintf(f, "; the other recovered or fell in %d of %d; interpenetration after 0.1 s %.1f cm", b_ok, n, (double)(100.0f * pen));
+        fprintf(f, "; feet-ground gap at the end %.1f cm\n", (double)(100.0f * gap));
+    }
+    fprintf(f, "  (slide: recovered with a planted foot sliding > 2 cm; speed: the fastest body, m/s; depth: the deepest\n"
+               "   body point in a box shape; landings: steps planted up/same level/down/on an edge)\n");
+    /* the slopes as angle x direction (0 = pushed uphill, 180 = downhill) */
+    fprintf(f, "\n  slopes, chest 30 N*s, placement %s (columns: push direction from uphill, deg)\n  %8s", pname, "angle");
+    for (int d = 0; d < N_DIR; ++d) fprintf(f, "%5d", 45 * d);
+    fprintf(f, "\n");
+    for (int a = 5; a <= 20; a += 5) {
+        int shown = 0;
+        for (int d = 0; d < N_DIR; ++d)
+            for (int k = 0; k < s->count; ++k) {
+                const rc_scn_case* c = &s->cases[k];
+                if (c->terrain != RC_SCN_TERRAIN_SLOPE || c->placement != placement || (int)c->terrain_angle_deg != a ||
+                    (int)c->pushes[0].dir_deg != 45 * d)
+                    continue;
+                if (!shown) fprintf(f, "  %8d", a), shown = 1;
+                fprintf(f, "%4c%d", cell(&res[k]), res[k].steps > 9 ? 9 : (int)res[k].steps);
+            }
+        if (shown) fprintf(f, "\n");
+    }
+    /* steps: each case */
+    fprintf(f, "\n  stairs and kerbs (edge: where the step is; dist: feet to the first edge; dir: the push)\n");
+    for (int k = 0; k < s->count; ++k) {
+        const rc_scn_case* c = &s->cases[k];
+        if (c->terrain != RC_SCN_TERRAIN_STEP || c->placement != placement) continue;
+        fprintf(f, "  %-10s edge %3.0f dist %.2f dir %3.0f: %c, %d steps, landings", c->name, (double)c->terrain_dir_deg,
+                (double)c->terrain_dist_m, (double)c->pushes[0].dir_deg, cell(&res[k]), (int)res[k].steps);
+        for (int i = 0; i < res[k].landing_count; ++i) fprintf(f, " %s", rc_scn_landing_name(res[k].landings[i]));
+        fprintf(f, "%s\n", res[k].landing_count ? "" : " -");
+    }
+    fprintf(f, "\n  walls, crate, platform, two characters\n");
+    for (int k = 0; k < s->count; ++k) {
+        const rc_scn_case* c = &s->cases[k];
+        if (c->placement != placement || (c->terrain != RC_SCN_TERRAIN_WALL && c->terrain != RC_SCN_TERRAIN_CRATE &&
+                                          c->terrain != RC_SCN_TERRAIN_PLATFORM && c->terrain != RC_SCN_TERRAIN_TWO))
+            continue;
+        const rc_scn_result* r = &res[k];
+        fprintf(f, "  %-15s at %3.0f, push %3.0f deg %3.0f N*s: %c, %d steps, fastest body %.2f m/s", c->name,
+                (double)c->terrain_dir_deg, (double)c->pushes[0].dir_deg, (double)c->impulse_ns, cell(r), (int)r->steps,
+                (double)r->max_body_speed);
+        if (c->terrain == RC_SCN_TERRAIN_WALL)
+            fprintf(f, ", deepest in the wall %.1f cm, passed through: %s", (double)(100.0f * r->max_shape_depth_m),
+                    r->passed_through ? "yes" : "no");
+        if (c->terrain == RC_SCN_TERRAIN_CRATE)
+            fprintf(f, ", crate touched: %s, deepest in it %.1f cm", r->shape_touched ? "yes" : "no", (double)(100.0f * r->max_shape_depth_m));
+        if (c->terrain == RC_SCN_TERRAIN_PLATFORM) fprintf(f, ", drift on the platform %.2f m", (double)r->platform_drift_m);
+        if (c->terrain == RC_SCN_TERRAIN_TWO)
+            fprintf(f, ", the other %s, interpenetration after 0.1 s %.1f cm",
+                    r->other_fell ? "fell" : r->other_recovered ? (r->other_reacted ? "recovered" : "stood") : "still reacting",
+                    (double)(100.0f * r->max_interpenetration_m));
+        fprintf(f, "\n");
+    }
+}
+
 typedef struct trace_ctx {
     FILE* f;
     float ext[3 * RC_BODY_COUNT];
     int header;
+    struct trace_ctx* other; /* two characters: the second one's trace (user_data 1) */
 } trace_ctx;
 
 static void trace_frame(void* user, double t, rc_character_id c, const rc_character_state* st)
 {
     trace_ctx* tc = user;
+    uint32_t ud = 0;
+    rc_character_get_user_data(c, &ud);
+    if (ud == 1) {
+        if (!tc->other) return;
+        tc = tc->other;
+    }
     rc_transform tr[RC_BODY_COUNT];
     int32_t n;
     if (!tc->header) {
@@ -353,6 +602,7 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     double onset_clip = -1.0;
     int random = -1, small = 0, activate = 0;
     const char* map = NULL;
+    const char* terrain_spec = NULL;
     int k = i + 2;
     const char* part = "chest";
     float dir = 0.0f, imp = 0.0f;
@@ -369,6 +619,7 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
         else if (!strcmp(argv[k], "--random-small") && k + 1 < argc) random = atoi(argv[++k]), small = 1;
         else if (!strcmp(argv[k], "--activate") && k + 1 < argc) activate = 1, onset_clip = atof(argv[++k]);
         else if (!strcmp(argv[k], "--map") && k + 1 < argc) map = argv[++k];
+        else if (!strcmp(argv[k], "--terrain") && k + 1 < argc) terrain_spec = argv[++k];
         else onset = atoi(argv[k]);
     }
     rc_scn_case sc;
@@ -390,12 +641,33 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     sc.height = height, sc.mass = mass;
     if (m == RC_SCN_CLIP) snprintf(sc.clip, sizeof sc.clip, "%s", motion + 5);
     if (map) snprintf(sc.map, sizeof sc.map, "%s", map);
-    trace_ctx tc = {0};
+    trace_ctx tc = {0}, tb = {0};
+    char side_path[1100];
+    if (terrain_spec) {
+        if (m != RC_SCN_STAND || !parse_terrain(terrain_spec, &sc)) {
+            fprintf(stderr, "rc_eval: --terrain '%s': unknown, or not with MOTION stand\n", terrain_spec);
+            return 2;
+        }
+        /* the terrain beside the trace, for the pictures; two characters: the second one's trace too */
+        snprintf(side_path, sizeof side_path, "%s.terrain", out);
+        FILE* tf = fopen(side_path, "w");
+        if (!tf || rc_scn_write_terrain(&sc, tf) != RC_OK) {
+            if (tf) fclose(tf);
+            return 1;
+        }
+        fclose(tf);
+        if (sc.terrain == RC_SCN_TERRAIN_TWO) {
+            snprintf(side_path, sizeof side_path, "%s.other.csv", out);
+            if (!(tb.f = fopen(side_path, "w"))) return 1;
+            tc.other = &tb;
+        }
+    }
     tc.f = fopen(out, "w");
     if (!tc.f) return 1;
     rc_scn_result r;
     int32_t e = rc_scn_run(env, &sc, &r, trace_frame, &tc);
     fclose(tc.f);
+    if (tb.f) fclose(tb.f);
     rc_scn_write_json(stdout, &sc, &r, 1);
     printf("\n");
     return e == RC_OK ? 0 : 1;
@@ -409,9 +681,12 @@ static void usage(FILE* f)
             "\n"
             "suite options:\n"
             "  --suite NAME         default (core + wild), core (the reaction-controller matrix), wild (sweeps,\n"
-            "                       random sequences, activations), quick (a small core), stand (the stand matrix)\n"
+            "                       random sequences, activations), world (the game's world: family terrain),\n"
+            "                       quick (a small core), stand (the stand matrix)\n"
             "  --family LIST        only these families, comma-separated: matrix, sweep, random, random_small,\n"
-            "                       activation (the sequences 'successive' and 'sustained' belong to matrix)\n"
+            "                       activation (the sequences 'successive' and 'sustained' belong to matrix),\n"
+            "                       terrain (slopes, stairs, kerbs, walls, a crate, bumps, a moving platform,\n"
+            "                       two characters; selected with any suite)\n"
             "  --placement P        paper, capture_point or both (default both)\n"
             "  --randoms N          random sequences per motion and family (default 200)\n"
             "  --sweep-onsets N     gait-phase sweep onsets per cycle (default 16)\n"
@@ -430,7 +705,14 @@ static void usage(FILE* f)
             "\n"
             "trace options: --out FILE.csv, --placement P, --height M, --mass KG, --onset-clip S (clip time at\n"
             "  the onset), --random SEED / --random-small SEED (a random sequence), --activate CLIP_S (a bare\n"
-            "  activation), --map FILE. MOTION: stand, walk, run, successive, sustained, clip:FILE.bvh\n");
+            "  activation), --map FILE. MOTION: stand, walk, run, successive, sustained, clip:FILE.bvh\n"
+            "  --terrain SPEC (MOTION stand): the case on terrain, SPEC one of slope:ANGLE[:UPHILL_DIR],\n"
+            "  stair_up, stair_down, kerb_up, kerb_down [:DIST[:EDGE_DIR]] (feet to the first edge, m; where the\n"
+            "  edge is), wall[:DIR[:DIST]] (default 180 = behind, 0.3 m), crate[:DIST], heightfield[:SEED],\n"
+            "  platform[:SPEED] (moving left), two[:DIR] (a second character 0.8 m away); directions in degrees\n"
+            "  in the heading frame (0 = ahead, 90 = left). Also writes FILE.csv.terrain (the shapes and the\n"
+            "  ground's profile along z at x = 0) and, for two, FILE.csv.other.csv (the second character).\n"
+            "  e.g. rc_eval --trace stand chest 0 30 --terrain stair_up:0.3 --out t.csv\n");
 }
 
 static double now_s(void)
@@ -456,9 +738,9 @@ static void progress(const options* o, int done, int total, double t0, int final
 /* One line per family, motion and placement: the counts a reader looks for first. */
 static void summary(FILE* f, const suite* s, const rc_scn_result* res)
 {
-    const char* fams[] = {"matrix", "sweep", "random_small", "random", "activation"};
+    const char* fams[] = {"matrix", "sweep", "random_small", "random", "activation", "terrain"};
     for (int pl = 0; pl < 2; ++pl)
-        for (int fi = 0; fi < 5; ++fi)
+        for (int fi = 0; fi < 6; ++fi)
             for (int m = 0; m <= RC_SCN_CLIP; ++m) {
                 int n = 0, rec = 0, fell = 0, slide = 0, contact = 0;
                 for (int k = 0; k < s->count; ++k) {
@@ -521,10 +803,11 @@ int main(int argc, char** argv)
             return 2;
         }
     }
-    int core = strcmp(o.suite, "wild") != 0;
+    int core = strcmp(o.suite, "wild") != 0 && strcmp(o.suite, "world") != 0;
     int wild = !strcmp(o.suite, "default") || !strcmp(o.suite, "wild");
+    int world = !strcmp(o.suite, "world") || (o.families && family_wanted(&o, "terrain"));
     if (strcmp(o.suite, "default") && strcmp(o.suite, "core") && strcmp(o.suite, "wild") && strcmp(o.suite, "quick") &&
-        strcmp(o.suite, "stand")) {
+        strcmp(o.suite, "stand") && strcmp(o.suite, "world")) {
         fprintf(stderr, "rc_eval: unknown suite '%s'\n", o.suite);
         return 2;
     }
@@ -533,6 +816,7 @@ int main(int argc, char** argv)
         if (!strcmp(o.placement, pl ? "paper" : "capture_point")) continue;
         if (core) build_core(&all, !strcmp(o.suite, "default") ? "core" : o.suite, pl);
         if (wild) build_wild(&all, &o, &env, pl);
+        if (world) build_terrain_suite(&all, pl);
     }
     for (int k = 0; k < all.count; ++k) {
         all.cases[k].height = o.height, all.cases[k].mass = o.mass;
@@ -618,6 +902,7 @@ int main(int argc, char** argv)
     for (int pl = 0; pl < 2; ++pl) {
         write_core_tables(tf, &s, res, pl);
         write_wild_tables(tf, &s, res, pl);
+        write_terrain_tables(tf, &s, res, pl);
     }
     if (tf != stdout) fclose(tf);
     if (!o.quiet) {

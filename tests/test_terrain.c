@@ -1,0 +1,155 @@
+/* The game's world (issue 12, items 6 and 7): one case per terrain family of rc_eval's `terrain`
+ * family, through the same scenario runner, each asserting the family's physical property: the
+ * terrain holds the bodies (nothing sinks in or passes through), nothing explodes, the bodies meet
+ * what is in their way, a moving platform carries what stands on it. The controller does not query
+ * the ground yet (it stands and steps on the plane y = 0): whether the character recovers is
+ * printed, not asserted (docs/eval's terrain table has the full sweep). */
+#include "scenario.h"
+#include "test_util.h"
+
+static rc_scn_env g_env = {RC_SHARED_DIR, 1.0f / 60.0f, 6.0f, 0.0f, 0};
+
+static rc_scn_result run(rc_scn_case c, const char* what)
+{
+    rc_scn_result r;
+    int32_t e = rc_scn_run(&g_env, &c, &r, NULL, NULL);
+    CHECK_MSG(e == RC_OK, "%s: %s", what, rc_result_string(e));
+    printf("%-40s %s, %d steps, fastest body %.2f m/s, deepest in a box %.1f cm, feet-ground gap at the push %.1f cm, "
+           "at the end %.1f cm, most sunk while simulated %.1f cm\n", what,
+           r.recovered ? "recovered" : r.fell ? "fell" : "still reacting", (int)r.steps, (double)r.max_body_speed,
+           (double)(100.0f * r.max_shape_depth_m), (double)(100.0f * r.onset_feet_gap_m), (double)(100.0f * r.feet_ground_gap_m),
+           (double)(100.0f * r.min_sim_feet_gap_m));
+    CHECK_MSG(r.max_body_speed < 20.0f, "%s: a body at %.1f m/s", what, (double)r.max_body_speed);
+    return r;
+}
+
+/* Standing on a 10 deg slope (the plane through the feet, the world's plane off) and pushed a
+ * little: in KINEMATIC, before the push, the feet are on the slope (no sole corner floating or sunk
+ * by more than 4 cm: a flat foot on 10 deg lifts its heel or toe 2-3 cm), and while the bodies are
+ * simulated no foot sinks into it by more than 2 cm. */
+static void test_slope(void)
+{
+    for (int d = 0; d < 360; d += 90) {
+        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_SLOPE, (float)d, 10.0f);
+        c.terrain_angle_deg = 10.0f;
+        char what[64];
+        snprintf(what, sizeof what, "slope 10 deg, 10 N*s at %d deg", d);
+        rc_scn_result r = run(c, what);
+        CHECK_MSG(fabsf(r.onset_feet_gap_m) <= 0.04f, "%s: a foot %.1f cm off the slope before the push", what,
+                  (double)(100.0f * r.onset_feet_gap_m));
+        CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the slope", what, (double)(100.0f * r.min_sim_feet_gap_m));
+    }
+}
+
+/* A kerb (0.10 m) 0.3 m ahead, and the top of a stair (3 x 0.15 m) with its drop 0.3 m ahead,
+ * pushed toward them at 30 and 50 N*s: no body inside a step's box by more than 2 cm (a foot is
+ * stopped by the riser or stands on the step) and no simulated foot sinks 2 cm into the ground.
+ * (On a kerb, pushed toward its drop, today's controller stands the animation on y = 0, inside
+ * the kerb: printed, not asserted.) */
+static void test_steps(void)
+{
+    static const struct { const char* what; int levels; float rise; int down; float imp; int assert_it; } cases[] = {
+        {"kerb ahead, 30 N*s toward it", 1, 0.10f, 0, 30.0f, 1},
+        {"kerb ahead, 50 N*s toward it", 1, 0.10f, 0, 50.0f, 1},
+        {"stair top, 50 N*s toward the drop", 3, 0.15f, 1, 50.0f, 1},
+        {"on a kerb, 30 N*s toward the drop", 1, 0.10f, 1, 30.0f, 0}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_STEP, 0.0f, cases[k].imp);
+        c.terrain_levels = cases[k].levels, c.terrain_rise_m = cases[k].rise, c.terrain_dist_m = 0.3f;
+        c.terrain_down = cases[k].down;
+        rc_scn_result r = run(c, cases[k].what);
+        printf("  landings:");
+        for (int i = 0; i < r.landing_count; ++i) printf(" %s", rc_scn_landing_name(r.landings[i]));
+        printf("\n");
+        if (!cases[k].assert_it) continue;
+        CHECK_MSG(r.max_shape_depth_m <= 0.02f, "%s: a body %.1f cm inside a step", cases[k].what, (double)(100.0f * r.max_shape_depth_m));
+        CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the ground", cases[k].what,
+                  (double)(100.0f * r.min_sim_feet_gap_m));
+    }
+}
+
+/* A wall 0.3 m behind and beside, pushed toward it hard: no body passes through, none explodes
+ * (run() checks 20 m/s), and no body is deeper than 3 cm in it. */
+static void test_wall(void)
+{
+    static const float dirs[] = {180.0f, 90.0f};
+    for (int k = 0; k < 2; ++k)
+        for (int imp = 30; imp <= 60; imp += 30) {
+            rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_WALL, dirs[k], (float)imp);
+            c.terrain_dir_deg = dirs[k], c.terrain_dist_m = 0.3f;
+            char what[64];
+            snprintf(what, sizeof what, "wall %s, %d N*s toward it", k ? "beside" : "behind", imp);
+            rc_scn_result r = run(c, what);
+            CHECK_MSG(!r.passed_through, "%s: a body passed through the wall", what);
+            CHECK_MSG(r.max_shape_depth_m <= 0.03f, "%s: a body %.1f cm in the wall", what, (double)(100.0f * r.max_shape_depth_m));
+        }
+}
+
+/* A 0.4 m crate 0.35 m ahead, pushed toward it at 50 N*s: the bodies meet it (a contact event) and
+ * do not pass into it. */
+static void test_crate(void)
+{
+    rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_CRATE, 0.0f, 50.0f);
+    c.terrain_dist_m = 0.35f, c.terrain_rise_m = 0.4f;
+    rc_scn_result r = run(c, "crate ahead, 50 N*s toward it");
+    CHECK_MSG(r.shape_touched, "the crate was not touched");
+    CHECK_MSG(r.max_shape_depth_m <= 0.03f, "a body %.1f cm in the crate", (double)(100.0f * r.max_shape_depth_m));
+}
+
+/* Random bumps up to 4 cm: the heightfield holds the character (no simulated foot more than 2 cm
+ * into it; the animation stood on y = 0 by today's controller sinks into the bumps: printed). */
+static void test_heightfield(void)
+{
+    for (uint32_t seed = 1; seed <= 2; ++seed) {
+        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_HEIGHTFIELD, 45.0f * (float)seed, 30.0f);
+        c.terrain_rise_m = 0.04f, c.seed = seed;
+        char what[64];
+        snprintf(what, sizeof what, "bumps (seed %u), 30 N*s", (unsigned)seed);
+        rc_scn_result r = run(c, what);
+        CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the bumps", what, (double)(100.0f * r.min_sim_feet_gap_m));
+    }
+}
+
+/* A platform moving at 0.5 m/s (3 m over the episode): a character on it, activated (physics
+ * takes over, no push), moves with it: it drifts less than 0.3 m relative to the platform. */
+static void test_platform(void)
+{
+    rc_scn_case c = rc_scn_activation(RC_SCN_STAND, 0.0, RC_PLACEMENT_PAPER);
+    snprintf(c.family, sizeof c.family, "terrain");
+    c.terrain = RC_SCN_TERRAIN_PLATFORM, c.terrain_dir_deg = 90.0f, c.terrain_speed = 0.5f;
+    rc_scn_result r = run(c, "platform at 0.5 m/s, activated");
+    printf("  drift on the platform %.3f m\n", (double)r.platform_drift_m);
+    CHECK_MSG(r.reacted, "the physics never took over");
+    CHECK_MSG(r.platform_drift_m < 0.3f, "the ragdoll drifted %.2f m off the platform's motion", (double)r.platform_drift_m);
+}
+
+/* Two characters 0.8 m apart, one pushed into the other: they meet (the other reacts) and do not
+ * interpenetrate deeper than 2 cm after 0.1 s; each ends recovered or fallen. */
+static void test_two_characters(void)
+{
+    static const float imps[] = {40.0f, 80.0f};
+    for (int k = 0; k < 2; ++k) {
+        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_TWO, 0.0f, imps[k]);
+        c.terrain_dist_m = 0.8f;
+        char what[64];
+        snprintf(what, sizeof what, "two characters, %.0f N*s into the other", (double)imps[k]);
+        rc_scn_result r = run(c, what);
+        printf("  the other: %s; interpenetration after 0.1 s %.2f cm\n",
+               r.other_fell ? "fell" : r.other_recovered ? (r.other_reacted ? "recovered" : "stood") : "still reacting",
+               (double)(100.0f * r.max_interpenetration_m));
+        CHECK_MSG(r.max_interpenetration_m <= 0.02f, "%s: %.1f cm deep", what, (double)(100.0f * r.max_interpenetration_m));
+        if (k == 1) CHECK_MSG(r.other_reacted, "%s: the other was never touched", what);
+    }
+}
+
+int main(void)
+{
+    test_slope();
+    test_steps();
+    test_wall();
+    test_crate();
+    test_heightfield();
+    test_platform();
+    test_two_characters();
+    return test_finish("test_terrain");
+}
