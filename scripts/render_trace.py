@@ -3,6 +3,10 @@
 from the side and from above at evenly spaced times, with the COM path and the foot targets.
 
     render_trace.py TRACE.csv OUT.png [--frames N] [--title TEXT] [--every SECONDS]
+
+A terrain trace (rc_eval --trace ... --terrain SPEC) has TRACE.csv.terrain beside it: the ground's
+profile is drawn in the side view and the box shapes' footprints in the top view; a two-character
+trace's TRACE.csv.other.csv is drawn too (lighter).
 """
 import argparse
 import csv
@@ -55,6 +59,34 @@ def segment(r, name):
     return (p[0] + a[0], p[1] + a[1], p[2] + a[2]), (p[0] + b[0], p[1] + b[1], p[2] + b[2]), r[name + "_hx"]
 
 
+def load_terrain(path):
+    """The lines of rc_scn_write_terrain: boxes (centre, rotation, half extents) and the profile."""
+    boxes, profile = [], []
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if w and w[0] == "box":
+                v = [float(x) for x in w[1:]]
+                boxes.append((v[0:3], v[3:7], v[7:10]))
+            elif w and w[0] == "profile":
+                profile.append((float(w[1]), float(w[2])))
+    return {"boxes": boxes, "profile": profile}
+
+
+def draw_terrain(ax, terrain, view):
+    if view == "side":
+        prof = terrain["profile"]
+        if prof:
+            zs, ys = [p[0] for p in prof], [min(p[1], 3.0) for p in prof]
+            ax.fill_between(zs, ys, [-2.0] * len(zs), color="#bbbbbb", lw=0, zorder=0)
+            ax.plot(zs, ys, color="#777777", lw=1, zorder=0)
+        return
+    for pos, q, h in terrain["boxes"]:
+        corners = [rotate(q, (sx * h[0], -h[1], sz * h[2])) for sx, sz in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+        ax.fill([-(pos[0] + c[0]) for c in corners], [pos[2] + c[2] for c in corners], color="#bbbbbb", alpha=0.6,
+                lw=0.5, ec="#777777", zorder=0)
+
+
 def side(name):
     return "left" if name.startswith("left") else "right" if name.startswith("right") else ""
 
@@ -80,8 +112,9 @@ def draw(ax, r, view, alpha=1.0):
                     alpha=0.55 * alpha, lw=0)
 
 
-def draw_strip(axes_rows, rows, n, title=""):
-    """One filmstrip into two rows of axes (side, top): n frames evenly spaced over rows."""
+def draw_strip(axes_rows, rows, n, title="", terrain=None, others=None):
+    """One filmstrip into two rows of axes (side, top): n frames evenly spaced over rows. Nullable:
+    terrain (load_terrain), others (the second character's rows, frame for frame)."""
     n = max(2, n)
     idx = [round(i * (len(rows) - 1) / (n - 1)) for i in range(n)]
     zs = [r["com_z"] for r in rows] + [r["target_z"] for r in rows if int(r["step_phase"]) > 0]
@@ -92,11 +125,20 @@ def draw_strip(axes_rows, rows, n, title=""):
         r = rows[i]
         for row, view in enumerate(("side", "top")):
             ax = axes_rows[row][k]
+            if terrain is not None:
+                draw_terrain(ax, terrain, view)
+            if others:
+                draw(ax, others[min(i, len(others) - 1)], view, alpha=0.45)
             draw(ax, r, view)
             if view == "side":
-                ax.axhline(0, color="#888", lw=1)
+                lo = -0.05
+                if terrain is None:
+                    ax.axhline(0, color="#888", lw=1)
+                else:
+                    seen = [p[1] for p in terrain["profile"] if zmid - half <= p[0] <= zmid + half]
+                    lo = min([0.0] + seen) - 0.05
                 ax.set_xlim(zmid - half, zmid + half)
-                ax.set_ylim(-0.05, 1.95)
+                ax.set_ylim(lo, lo + 2.0)
                 ax.set_title("%.2f s\n%s, %d steps" % (r["t"], PHASES[int(r["phase"])], int(r["steps"])), fontsize=8)
             else:
                 ax.plot([-q["com_x"] for q in rows[: i + 1]], [q["com_z"] for q in rows[: i + 1]], color="#2ca02c",
