@@ -3,7 +3,8 @@
 the measured numbers. First the reaction controller's 13 (the paper's stepping method), on the
 core matrix and its sequences; then those of the reactions in the wild (gait-phase sweeps, random
 push sequences, bare activations, slide and leg contact over whole episodes), when the report has
-those families.
+those families; then those of the game's world (family terrain: slopes, stairs and kerbs, walls,
+two characters; rc_eval --suite world), when the report has it.
 
     check_targets.py docs/eval/report.json [placement]      (placement: paper | capture_point)
 """
@@ -14,7 +15,8 @@ import sys
 def main():
     rep = json.load(open(sys.argv[1]))
     pl = sys.argv[2] if len(sys.argv) > 2 else "paper"
-    every = [c for c in rep["cases"] if c["placement"] == pl]
+    every = [c for c in rep["cases"] if c["placement"] == pl and c.get("family") != "terrain"]
+    world = [c for c in rep["cases"] if c["placement"] == pl and c.get("family") == "terrain"]
     cs = [c for c in every if c.get("family", "matrix") == "matrix"]  # the core matrix and its sequences
     stand = [c for c in cs if c["motion"] == "stand" and not c["name"]]
     out = []
@@ -22,6 +24,15 @@ def main():
     def line(name, ok, detail):
         out.append("%-4s %s: %s" % ("MET" if ok else "NOT", name, detail))
 
+    if cs:
+        core_targets(cs, stand, line, out)
+    wild_targets(every, line, out)
+    terrain_targets(world, line, out)
+    print("targets, placement %s" % pl)
+    print("\n".join(out))
+
+
+def core_targets(cs, stand, line, out):
     bc = [c for c in stand if c["part"] in ("belly", "chest")]
     t1 = [c for c in bc if c["impulse_ns"] <= 40]
     miss = [(c["part"], int(c["dir_deg"]), c["impulse_ns"]) for c in t1 if not c["recovered"]]
@@ -88,9 +99,6 @@ def main():
     hp_all = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in allc if c["assist"]["head_upright"]["peak_fraction_of_weight"] is not None] or [0])
     out.append("info head-upright force peak: %.1f%% of body weight in recovered cases (%.1f%% over all cases)" % (
         100 * hp, 100 * hp_all))
-    wild_targets(every, line, out)
-    print("targets, placement %s" % pl)
-    print("\n".join(out))
 
 
 def wild_targets(every, line, out):
@@ -142,6 +150,69 @@ def wild_targets(every, line, out):
     lc = [c for c in rec if c["leg_contact_frames"] > 0]
     line("leg contact in <= 1% of recovered cases (whole suite)", len(lc) <= 0.01 * len(rec),
          "%d of %d (%.1f%%)" % (len(lc), len(rec), 100.0 * len(lc) / max(1, len(rec))))
+
+
+def terrain_targets(world, line, out):
+    """The game's world (issue 12): the family terrain of rc_eval (--suite world)."""
+    if not world:
+        return
+    by = lambda name: [c for c in world if c["name"] == name]
+    cell = lambda c: "R" if c["recovered"] else "F" if c["fell"] else "?"
+    low = [c for a in (5, 10, 15) for c in by("slope_%d" % a)]
+    if low:
+        miss = [(c["terrain"]["angle_deg"], int(c["dir_deg"])) for c in low if not c["recovered"]]
+        line("slopes up to 15 deg: standing, chest 30 N*s in 8 directions all recover", not miss,
+             "%d of %d; not (angle, push dir from uphill): %s" % (len(low) - len(miss), len(low), miss[:12] or "-"))
+    s20 = by("slope_20")
+    if s20:
+        r = sum(c["recovered"] for c in s20)
+        line("slope 20 deg: standing, chest 30 N*s in 8 directions: >= 80% recover", r >= 0.8 * len(s20),
+             "%d of %d" % (r, len(s20)))
+    steps = [c for n in ("stair_up", "stair_down", "kerb_up", "kerb_down") for c in by(n)]
+    if steps:
+        r = sum(c["recovered"] for c in steps)
+        edge = sum(c.get("landings_edge", 0) for c in steps)
+        lands = [l[0] for c in steps for l in c.get("landings", [])]
+        per = ", ".join("%s %d of %d" % (n, sum(c["recovered"] for c in by(n)), len(by(n)))
+                        for n in ("stair_up", "stair_down", "kerb_up", "kerb_down") if by(n))
+        line("stairs and kerbs: 30 N*s toward the step (or the drop) recover in >= 90% of directions x distances",
+             r >= 0.9 * len(steps), "%d of %d (%s)" % (r, len(steps), per))
+        line("stairs and kerbs: no step lands on an edge (> 1/3 of the sole over the drop)", edge == 0,
+             "%d of %d steps on an edge; up %d, same level %d, down %d" % (
+                 edge, len(lands), lands.count("up"), lands.count("same"), lands.count("down")))
+    walls = by("wall_behind") + by("wall_side")
+    if walls:
+        passed = [(c["terrain"]["dir_deg"], c["impulse_ns"]) for c in walls if c.get("passed_through")]
+        fast = [c for c in walls if c.get("max_body_speed", 0) > 20]
+        open_ = [c for c in walls if cell(c) == "?"]
+        line("wall behind or beside, pushed toward it: no body passes through, recovered or fallen, no body > 20 m/s",
+             not passed and not fast and not open_,
+             "%d recovered, %d fell, %d neither of %d; passed through: %s; fastest body %.2f m/s; deepest in the wall %.1f cm" % (
+                 sum(c["recovered"] for c in walls), sum(c["fell"] for c in walls), len(open_), len(walls), passed or "none",
+                 max(c.get("max_body_speed", 0) for c in walls), 100 * max(c.get("max_shape_depth_m", 0) for c in walls)))
+    two = by("two_characters")
+    if two:
+        deep = max(c.get("max_interpenetration_m", 0) for c in two)
+        ends = [c for c in two if (c["recovered"] or c["fell"]) and (c.get("other_recovered") or c.get("other_fell"))]
+        line("two characters, one pushed into the other at 40 N*s: both end recovered or fallen, interpenetration <= 2 cm after 0.1 s",
+             len(ends) == len(two) and deep <= 0.02,
+             "%d of %d end so (the other reacted in %d); deepest %.2f cm" % (
+                 len(ends), len(two), sum(bool(c.get("other_reacted")) for c in two), 100 * deep))
+    fast = [c for c in world if c.get("max_body_speed", 0) > 20]
+    out.append("info the whole world family: %d of %d recovered, %d fell; bodies faster than 20 m/s in %d cases (max %.2f m/s)" % (
+        sum(c["recovered"] for c in world), len(world), sum(c["fell"] for c in world), len(fast),
+        max(c.get("max_body_speed", 0) for c in world)))
+    for name in ("crate", "heightfield", "platform"):
+        cs = by(name)
+        if not cs:
+            continue
+        extra = ""
+        if name == "crate":
+            extra = "; touched in %d" % sum(bool(c.get("shape_touched")) for c in cs)
+        if name == "platform":
+            extra = "; largest drift on the platform %.2f m" % max(c.get("platform_drift_m", 0) for c in cs)
+        out.append("info %s: %d of %d recovered, %d fell%s" % (name, sum(c["recovered"] for c in cs), len(cs),
+                                                              sum(c["fell"] for c in cs), extra))
 
 
 if __name__ == "__main__":

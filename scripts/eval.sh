@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the evaluation report (docs/eval/report.json, report.txt) and the push-matrix
-# picture (docs/eval/push_matrix.png) with the default suite of rc_eval, both placements.
+# picture (docs/eval/push_matrix.png) with the default suite of rc_eval, both placements, and
+# the game's world report (docs/eval/world.json, world.txt, world_targets.txt: --suite world).
 #   bash scripts/eval.sh [BUILD_DIR]      (default: build; builds it first)
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,4 +15,9 @@ mkdir -p docs/eval
 python3 scripts/plot_eval.py docs/eval/report.json docs/eval/push_matrix.png
 { python3 scripts/check_targets.py docs/eval/report.json paper; python3 scripts/check_targets.py docs/eval/report.json capture_point; } > docs/eval/targets.txt
 python3 scripts/readme_targets.py README.md docs/eval/targets.txt docs/eval/report.json
-echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt"
+# the game's world (family terrain: slopes, stairs, kerbs, walls, a crate, bumps, a moving platform,
+# two characters), its tables and its targets
+"$build/tools/rc_eval" --suite world --placement both --jobs "$(nproc)" \
+  --json docs/eval/world.json --txt docs/eval/world.txt > /dev/null
+{ python3 scripts/check_targets.py docs/eval/world.json paper; python3 scripts/check_targets.py docs/eval/world.json capture_point; } > docs/eval/world_targets.txt
+echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt"
