@@ -5,7 +5,10 @@
  * Suites: "core" is the reaction-controller matrix (stand: 6 parts x 8 directions x 9 impulses;
  * walk and run at 3 gait phases; the successive and sustained sequences); "wild" is what a game
  * does (gait-phase sweeps over a whole cycle, random push sequences, bare activations at many
- * clip times); "default" is both. Adding cases: append to build_core() / build_wild(). */
+ * clip times); "default" is both; "world" is the game's world (family terrain: slopes, stairs,
+ * kerbs, walls, a crate, bumps, a moving platform, two characters; build_terrain_suite()), also
+ * added to any suite by --family terrain. Adding cases: append to build_core() / build_wild() /
+ * build_terrain_suite(). */
 #define _DEFAULT_SOURCE
 #include <math.h>
 #include <stdio.h>
