@@ -3,7 +3,14 @@
  * terrain holds the bodies (nothing sinks in or passes through), nothing explodes, the bodies meet
  * what is in their way, a moving platform carries what stands on it. The controller does not query
  * the ground yet (it stands and steps on the plane y = 0): whether the character recovers is
- * printed, not asserted (docs/eval's terrain table has the full sweep). */
+ * printed, not asserted (docs/eval's terrain table has the full sweep).
+ *
+ * Once the controller stands and steps on the ground under its feet, these recovery assertions
+ * belong here as well: the slope cases recover and their feet are within 1 cm of the slope before
+ * the push; the kerb and stair cases recover with no landing on an edge, and on a kerb the
+ * animation is stood on it (no body inside it before the push); the bumps recover with the feet
+ * within 1 cm of them at the end; a pushed character on the platform recovers; a wall push
+ * recovers or falls (it falls today the moment an arm touches the wall); both characters recover. */
 #include "scenario.h"
 #include "test_util.h"
 
