@@ -22,4 +22,25 @@ float rc_ground_under(const rc_character* c, const float p[3], float normal[3]);
  * hip level of the same set of transforms. */
 float rc_ground_sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot);
 
+/* Where a foot can stand (the foothold rule). A foot placed with its centre at (x, z) at the
+ * given heading can stand there when:
+ *  - there is ground under every point of its sole (3 x 3 points over the foot box's length and
+ *    width): no hole;
+ *  - the sole lies on one surface: each point's ground is within RC_FOOTHOLD_FLAT (scaled with
+ *    the character's height) of the plane the centre's ground and normal give: not across an
+ *    edge or a step;
+ *  - that surface is no steeper than RC_FOOTHOLD_SLOPE;
+ *  - it is at most RC_FOOTHOLD_RISE above and RC_FOOTHOLD_DROP below ref_y (the stance foot's
+ *    ground): not a step too high, not a drop too deep.
+ * rc_ground_foothold leaves target where a foot can stand, and otherwise moves it to the nearest
+ * place that can (rings 3 cm apart up to RC_FOOTHOLD_SEARCH, 16 directions each; the nearest ring
+ * wins, then the direction closest to the way back toward the stance foot), with target[1] its
+ * ground height. Nowhere near: target stays (returns -1). Returns 1 if it moved the target. */
+#define RC_FOOTHOLD_FLAT 0.02f    /* m, for 1.75 m */
+#define RC_FOOTHOLD_SLOPE 0.61f   /* rad (35 deg) */
+#define RC_FOOTHOLD_RISE 0.30f    /* m, for 1.75 m */
+#define RC_FOOTHOLD_DROP 0.40f    /* m, for 1.75 m */
+#define RC_FOOTHOLD_SEARCH 0.30f  /* m, for 1.75 m */
+int32_t rc_ground_foothold(const rc_character* c, int32_t foot, float heading, float ref_y, const float toward[3], float target[3]);
+
 #endif

@@ -258,6 +258,8 @@ static void plan_target(rc_character* c, int leg)
                           1.0f * c->desc.dims.hip_width, &tau);
     s->tau = tau * (c->def.mass / 70.0f) * (c->def.height / 1.75f);
     s->target[1] = ground_at(c, s->target[0], s->target[2]);
+    /* onto ground a foot can stand on (not over a hole or an edge, not up a step too high) */
+    rc_ground_foothold(c, k_foot[leg], rc_character_heading(c), stance[1], stance, s->target);
     memcpy(c->state.foot_target, s->target, sizeof s->target);
 }
 
@@ -564,6 +566,12 @@ void rc_stepping_apply(rc_character* c, float h)
                     rc_character_com(c, cm, cv);
                     float fv = cv[0] * sinf(hh) + cv[2] * cosf(hh), sp = sqrtf(cv[0] * cv[0] + cv[2] * cv[2]);
                     float cap = fv < -0.7f * sp ? 0.25f : 0.8f;
+                    /* a step down (ground lower at the target than under the support foot) needs
+                     * that much more, backward too */
+                    float st_ground[3];
+                    foot_ground(c, st, st_ground);
+                    float down = st_ground[1] - s->target[1];
+                    if (down > 0.0f) cap = fmaxf(cap, fminf(0.8f, 2.0f * sqrtf(down / L) + 0.25f));
                     float bend = fminf(cap, 2.0f * sqrtf(drop / L));
                     c->hold[k_knee[st]][0] = fmaxf(c->hold[k_knee[st]][0], bend);
                 }
@@ -707,6 +715,9 @@ static void recovery_guard(rc_character* c)
     for (int k = 0; k < 3; k += 2) vel[k] -= c->kin_com_vel[k];
     lateral_guard(c, c->step.leg, com, vel, c->step.target);
     c->step.target[1] = ground_at(c, c->step.target[0], c->step.target[2]);
+    float stance[3];
+    foot_ground(c, 1 - c->step.leg, stance);
+    rc_ground_foothold(c, k_foot[c->step.leg], rc_character_heading(c), stance[1], stance, c->step.target);
     memcpy(c->state.foot_target, c->step.target, sizeof c->step.target);
 }
 
