@@ -555,8 +555,10 @@ static float body_pair_depth(const rc_transform* ta, const float* ea, int ba, co
     return best;
 }
 
-/* Where a planted foot landed: the ground under 21 points of its sole; the highest is what it
- * stands on, and the points more than half a rise below it are over the drop. */
+/* Where a planted foot landed: the ground under 21 points of its sole, each looked for from half
+ * a rise above the point (a sole point can stand on nothing higher: a heel pressed against a
+ * riser is in front of the step, not on it); the highest is what it stands on, and the points
+ * more than half a rise below it are over the drop. */
 static int32_t classify_landing(rc_world_id w, const rc_transform* foot, const float ext[3], float start_level, float rise,
                                 float* over_drop)
 {
@@ -567,7 +569,7 @@ static int32_t classify_landing(rc_world_id w, const rc_transform* foot, const f
             float v[3] = {0.8f * ext[0] * (float)(i - 1), -ext[1], ext[2] * (-1.0f + (float)j / 3.0f)};
             rotate(foot->rotation, v);
             for (int k = 0; k < 3; ++k) v[k] += foot->position[k];
-            h[n] = ground_below(w, v[0], v[1] + 0.3f, v[2]);
+            h[n] = ground_below(w, v[0], v[1] + 0.5f * rise, v[2]);
             if (h[n] > support) support = h[n];
             n++;
         }
