@@ -213,10 +213,16 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
         return;
     }
 
-    /* Bookkeeping first: ground contacts (the plane or any shape) and kinematic characters touched
-     * by dynamic bodies or by moving kinematic shapes. */
-    if (ta && !tb) ta->owner->ground_contacts |= 1u << ta->body;
-    if (tb && !ta) tb->owner->ground_contacts |= 1u << tb->body;
+    /* Bookkeeping first: ground contacts (the plane or any shape, where a contact's normal is
+     * within RC_GROUND_NORMAL_MIN_Y of vertical: a wall or a crate's side is not ground, and a body
+     * that leans on one has not fallen) and kinematic characters touched by dynamic bodies or by
+     * moving kinematic shapes. */
+    if (!ta != !tb) {
+        int ground_like = 0;
+        for (int i = 0; i < n; ++i) ground_like |= fabs(contact[i].geom.normal[1]) >= RC_GROUND_NORMAL_MIN_Y;
+        rc_geom_tag* t = ta ? ta : tb;
+        if (ground_like) t->owner->ground_contacts |= 1u << t->body;
+    }
     if (ta && tb && ta->owner != tb->owner) {
         for (int i = 0; i < n; ++i) {
             float depth = (float)contact[i].geom.depth;

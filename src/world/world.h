@@ -8,6 +8,9 @@
 #include "react_c.h"
 
 #define RC_MAX_CONTACTS_PER_PAIR 4
+/* A contact with the world counts as standing on ground when its normal's vertical part is at
+ * least this (cos 50 deg); steeper is a wall. */
+#define RC_GROUND_NORMAL_MIN_Y 0.643f
 #define RC_MAX_CONTACT_EVENTS 1024   /* per step */
 #define RC_MAX_EVENT_FEEDBACK 4096   /* contact joints watched per substep */
 
