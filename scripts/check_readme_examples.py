@@ -136,7 +136,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     files = args.files or [REPO / f for f in DEFAULT_FILES]
     passed = failed = 0
     with tempfile.TemporaryDirectory(prefix="readme-examples-") as tmp:
-        for f in files:
+        for n, f in enumerate(files):
             exs = examples(f)
             name = os.path.relpath(f, REPO)
             if f.resolve() == (REPO / "README.md").resolve():
@@ -149,7 +149,8 @@ def main(argv: Optional[List[str]] = None) -> int:
                 if ex.skip:
                     print(f"check_readme_examples: skipped: {where}: {ex.skip}")
                     continue
-                problem = check(ex, Path(tmp) / f"{f.stem}-{k}-{ex.lang}", build)
+                # the file's index too: README.md and bindings/python/README.md share a stem
+                problem = check(ex, Path(tmp) / f"{n}-{f.stem}-{k}-{ex.lang}", build)
                 if problem:
                     failed += 1
                     print(f"check_readme_examples: FAILED: {where} {problem}")
