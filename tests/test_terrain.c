@@ -1,16 +1,12 @@
 /* The game's world (issue 12, items 6 and 7): one case per terrain family of rc_eval's `terrain`
- * family, through the same scenario runner, each asserting the family's physical property: the
- * terrain holds the bodies (nothing sinks in or passes through), nothing explodes, the bodies meet
- * what is in their way, a moving platform carries what stands on it. The controller does not query
- * the ground yet (it stands and steps on the plane y = 0): whether the character recovers is
- * printed, not asserted (docs/eval's terrain table has the full sweep).
- *
- * Once the controller stands and steps on the ground under its feet, these recovery assertions
- * belong here as well: the slope cases recover and their feet are within 1 cm of the slope before
- * the push; the kerb and stair cases recover with no landing on an edge, and on a kerb the
- * animation is stood on it (no body inside it before the push); the bumps recover with the feet
- * within 1 cm of them at the end; a pushed character on the platform recovers; a wall push
- * recovers or falls (it falls today the moment an arm touches the wall); both characters recover. */
+ * family, through the same scenario runner, each asserting the family's physical property (the
+ * terrain holds the bodies, nothing sinks in or passes through, nothing explodes, the bodies meet
+ * what is in their way, a moving platform carries what stands on it) and, since the controller
+ * asks the world where the ground is (src/reaction/ground.c), that the character stands and
+ * recovers on it. On ee991b7, whose controller stood and stepped on the plane y = 0, these failed:
+ * the 0.5 m box (targets at -1e9, fell), the four slope pushes (fell), on a kerb (the animation
+ * 10 cm inside it, fell), the four wall pushes (an arm on the wall counted as a fall), the bumps
+ * (feet 2.6-2.7 cm in them before the push). docs/eval/world.txt has the full sweep. */
 #include "scenario.h"
 #include "test_util.h"
 
@@ -45,6 +41,7 @@ static void test_slope(void)
         CHECK_MSG(fabsf(r.onset_feet_gap_m) <= 0.04f, "%s: a foot %.1f cm off the slope before the push", what,
                   (double)(100.0f * r.onset_feet_gap_m));
         CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the slope", what, (double)(100.0f * r.min_sim_feet_gap_m));
+        CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
     }
 }
 
@@ -59,7 +56,7 @@ static void test_steps(void)
         {"kerb ahead, 30 N*s toward it", 1, 0.10f, 0, 30.0f, 1},
         {"kerb ahead, 50 N*s toward it", 1, 0.10f, 0, 50.0f, 1},
         {"stair top, 50 N*s toward the drop", 3, 0.15f, 1, 50.0f, 1},
-        {"on a kerb, 30 N*s toward the drop", 1, 0.10f, 1, 30.0f, 0}};
+        {"on a kerb, 30 N*s toward the drop", 1, 0.10f, 1, 30.0f, 1}};
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
         rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_STEP, 0.0f, cases[k].imp);
         c.terrain_levels = cases[k].levels, c.terrain_rise_m = cases[k].rise, c.terrain_dist_m = 0.3f;
@@ -72,6 +69,12 @@ static void test_steps(void)
         CHECK_MSG(r.max_shape_depth_m <= 0.02f, "%s: a body %.1f cm inside a step", cases[k].what, (double)(100.0f * r.max_shape_depth_m));
         CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the ground", cases[k].what,
                   (double)(100.0f * r.min_sim_feet_gap_m));
+        /* the animation stands on the step it is on (the feet on its top, not inside it) */
+        CHECK_MSG(fabsf(r.onset_feet_gap_m) <= 0.01f, "%s: the feet %.1f cm off the ground before the push", cases[k].what,
+                  (double)(100.0f * r.onset_feet_gap_m));
+        if (cases[k].imp > 40.0f && cases[k].down) continue; /* 50 N*s toward a stair's drop: printed (a limit) */
+        CHECK_MSG(r.recovered, "%s: %s", cases[k].what, r.fell ? "fell" : "still reacting");
+        CHECK_MSG(r.landings_edge == 0, "%s: %d steps landed on an edge", cases[k].what, (int)r.landings_edge);
     }
 }
 
@@ -89,6 +92,8 @@ static void test_wall(void)
             rc_scn_result r = run(c, what);
             CHECK_MSG(!r.passed_through, "%s: a body passed through the wall", what);
             CHECK_MSG(r.max_shape_depth_m <= 0.03f, "%s: a body %.1f cm in the wall", what, (double)(100.0f * r.max_shape_depth_m));
+            /* a body against the wall is not on the ground: leaning on it is not a fall */
+            CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
         }
 }
 
@@ -114,6 +119,9 @@ static void test_heightfield(void)
         snprintf(what, sizeof what, "bumps (seed %u), 30 N*s", (unsigned)seed);
         rc_scn_result r = run(c, what);
         CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the bumps", what, (double)(100.0f * r.min_sim_feet_gap_m));
+        CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
+        CHECK_MSG(fabsf(r.onset_feet_gap_m) <= 0.01f, "%s: the feet %.1f cm off the bumps before the push", what,
+                  (double)(100.0f * r.onset_feet_gap_m));
     }
 }
 
@@ -146,11 +154,59 @@ static void test_two_characters(void)
                (double)(100.0f * r.max_interpenetration_m));
         CHECK_MSG(r.max_interpenetration_m <= 0.02f, "%s: %.1f cm deep", what, (double)(100.0f * r.max_interpenetration_m));
         if (k == 1) CHECK_MSG(r.other_reacted, "%s: the other was never touched", what);
+        CHECK_MSG(r.recovered && (r.other_recovered || r.other_fell), "%s: %s, the other %s", what, r.recovered ? "recovered" : "did not recover",
+                  r.other_recovered ? "recovered" : r.other_fell ? "fell" : "still reacting");
     }
+}
+
+/* The controller's ground comes from the world's query: on a 0.5 m box, with no ground plane, the
+ * character stands on the box (KINEMATIC feet on its top) and a push from behind steps onto it,
+ * each step's target at the box's height (on 2101ae2 the targets were at -1e9, the plane's
+ * height without a plane, and the character fell). */
+static void test_ground_from_the_query(void)
+{
+    rc_world_def wd = rc_default_world_def();
+    wd.ground_enabled = 0;
+    rc_world_id w;
+    CHECK_RC(RC_OK, rc_world_create(&wd, &w));
+    rc_shape_def sd = rc_default_shape_def();
+    sd.type = RC_SHAPE_BOX;
+    sd.half_extents[0] = 3.0f, sd.half_extents[1] = 0.25f, sd.half_extents[2] = 3.0f;
+    sd.position[1] = 0.25f;
+    rc_shape_id box;
+    CHECK_RC(RC_OK, rc_world_add_shape(w, &sd, &box));
+    rc_character_def cd = rc_default_character_def();
+    cd.position[1] = 0.5f;
+    rc_character_id c;
+    CHECK_RC(RC_OK, rc_character_create(w, &cd, &c));
+    for (int i = 0; i < 30; ++i) rc_world_step(w, 1.0f / 60.0f, NULL);
+    rc_character_state st;
+    rc_character_get_state(c, &st);
+    const uint32_t feet = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
+    CHECK_MSG(st.ground_contacts == feet, "KINEMATIC: bodies on the box 0x%x (the feet only: 0x%x)", (unsigned)st.ground_contacts,
+              (unsigned)feet);
+    float f[3] = {0.0f, 0.0f, 400.0f}, at[3] = {0.0f, 0.0f, 0.0f};
+    CHECK_RC(RC_OK, rc_character_apply_force(c, RC_BODY_CHEST, f, at, RC_SPACE_LOCAL, 0.1f));
+    int stepped = 0, targets_on_box = 0, fell = 0;
+    for (int i = 0; i < 360; ++i) {
+        rc_world_step(w, 1.0f / 60.0f, NULL);
+        rc_character_get_state(c, &st);
+        if (st.step_phase != RC_STEP_NONE) {
+            stepped++;
+            targets_on_box += fabsf(st.foot_target[1] - 0.5f) < 0.005f;
+        }
+        fell |= st.phase == RC_PHASE_FALLEN;
+    }
+    printf("on a 0.5 m box: %d substeps stepping, %d with the target on the box, %s\n", stepped, targets_on_box,
+           fell ? "fell" : rc_phase_name(st.phase));
+    CHECK_MSG(stepped > 0 && targets_on_box == stepped, "step targets off the box: %d of %d", stepped - targets_on_box, stepped);
+    CHECK_MSG(!fell && st.phase == RC_PHASE_KINEMATIC, "on the box: %s", rc_phase_name(st.phase));
+    rc_world_destroy(w);
 }
 
 int main(void)
 {
+    test_ground_from_the_query();
     test_slope();
     test_steps();
     test_wall();
