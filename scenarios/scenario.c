@@ -1043,6 +1043,13 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
              * its toes or its heel turns about corners that stay; a foot that slides moves them all. */
             float slip = -1.0f;
             int sole_down = 0;
+            /* on a moving platform the slip is against the platform: its motion is taken out */
+            float carry[3] = {0.0f, 0.0f, 0.0f};
+            if (tw.platform.index1) {
+                rc_transform pt;
+                if (rc_shape_get_transform(w, tw.platform, &pt) == RC_OK)
+                    for (int k = 0; k < 3; ++k) carry[k] = pt.position[k] - tw.platform_start[k];
+            }
             for (int i = 0; i < 9; ++i) {
                 /* the corners, then the centre of the sole, which bears weight when the foot is flat
                  * (its four sole corners down): a foot that turns on the spot turns about it */
@@ -1056,10 +1063,11 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 if (sc->terrain && i < 8) under = ground_below(w, v[0], v[1] + 0.3f, v[2]);
                 int on = i < 8 ? v[1] - under < 0.005f : sole_down == 4;
                 if (i < 8 && !(i & 2) && on) sole_down++;
-                if (on && !ft->corner_on[i]) memcpy(ft->corner_at[i], v, sizeof v);
+                float rel[3] = {v[0] - carry[0], v[1] - carry[1], v[2] - carry[2]};
+                if (on && !ft->corner_on[i]) memcpy(ft->corner_at[i], rel, sizeof rel);
                 ft->corner_on[i] = on;
                 if (!on) continue;
-                float dx = v[0] - ft->corner_at[i][0], dz = v[2] - ft->corner_at[i][2];
+                float dx = rel[0] - ft->corner_at[i][0], dz = rel[2] - ft->corner_at[i][2];
                 float d = sqrtf(dx * dx + dz * dz);
                 if (slip < 0.0f || d < slip) slip = d;
             }

@@ -93,6 +93,10 @@ void rc_foot_locks_update(rc_character* c, const rc_pose* anim, const rc_pose* o
         int planted = anim_planted(c, anim, a, leg);
         const rc_transform* af = &a[k_foot[leg]];
         if (L->mode[leg] == RC_FOOT_LOCKED) {
+            /* a foot on moving ground (a platform) is carried with it */
+            float vg[3];
+            rc_ground_velocity_under(c, L->at[leg].position, vg);
+            for (int k = 0; k < 3; k += 2) L->at[leg].position[k] += vg[k] * dt;
             /* the animation lifts the foot, or stands it somewhere else: it goes there through the air */
             float dx = af->position[0] - L->at[leg].position[0], dz = af->position[2] - L->at[leg].position[2];
             int far = sqrtf(dx * dx + dz * dz) > RC_LOCK_REACH * leg_len;

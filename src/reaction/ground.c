@@ -23,6 +23,13 @@ float rc_ground_under(const rc_character* c, const float p[3], float normal[3])
     return rc_ground_y_from(c, p[0], p[2], hip[1] > p[1] ? hip[1] : p[1], normal);
 }
 
+void rc_ground_velocity_under(const rc_character* c, const float p[3], float v[3])
+{
+    float hip[3];
+    rc_body_pos(c, RC_BODY_PELVIS, hip);
+    rc_world_ground_velocity(c->world, p[0], p[2], hip[1] > p[1] ? hip[1] : p[1], v);
+}
+
 float rc_ground_sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
 {
     const float* p = t[foot].position;

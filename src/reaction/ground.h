@@ -18,6 +18,9 @@ float rc_ground_gravity(const rc_character* c);
 float rc_ground_y_from(const rc_character* c, float x, float z, float y_from, float normal[3]);
 /* The same, asked from the character's hip level (its pelvis body, or higher if p is higher). */
 float rc_ground_under(const rc_character* c, const float p[3], float normal[3]);
+/* The velocity of the ground under p (a moving platform's there; zero for still ground), asked
+ * from the hip level as rc_ground_under. */
+void rc_ground_velocity_under(const rc_character* c, const float p[3], float v[3]);
 /* The lowest point of a foot's box at transform t above the ground under it (m), asked from the
  * hip level of the same set of transforms. */
 float rc_ground_sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot);

@@ -650,9 +650,13 @@ void rc_stepping_apply(rc_character* c, float h)
             foot_ground(c, leg, s->pin[leg]);
             s->pinned[leg] = 1;
         }
-        float foot[3], v[3];
+        float foot[3], v[3], vg[3];
         rc_body_pos(c, k_foot[leg], foot);
         rc_body_vel(c, k_foot[leg], v);
+        /* on moving ground (a platform) the anchor goes with it and the foot is damped against it */
+        rc_ground_velocity_under(c, foot, vg);
+        s->pin[leg][0] += vg[0] * h, s->pin[leg][2] += vg[2] * h;
+        v[0] -= vg[0], v[2] -= vg[2];
         const float k = 75000.0f * scale, d = 600.0f * scale;
         /* The pin acts like static friction: beyond its cap the foot slips, and the anchor slips
          * with it (to where the spring pulls at the cap), so a foot that did slip is not yanked

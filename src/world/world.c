@@ -635,3 +635,21 @@ int32_t rc_world_ground_at(const rc_world* cw, float x, float z, float y_from, f
     if (out_normal) memcpy(out_normal, n, sizeof n);
     return found;
 }
+
+int32_t rc_world_ground_velocity(const rc_world* cw, float x, float z, float y_from, float out_vel[3])
+{
+    rc_world* w = (rc_world*)cw;
+    out_vel[0] = out_vel[1] = out_vel[2] = 0.0f;
+    if (w->shape_count == 0) return 0;
+    const float origin[3] = {x, y_from, z}, down[3] = {0.0f, -1.0f, 0.0f};
+    float pos[3], normal[3], dist;
+    rc_shape* s;
+    rc_character* c;
+    int32_t body;
+    if (!cast(w, origin, down, 2e5f, 0u, RAY_GROUND, pos, normal, &dist, &s, &c, &body) || !s || !s->body) return 0;
+    if (w->ground && (w->def.character_collide_mask & RC_LAYER_DEFAULT) && pos[1] <= rc_world_ground_y(w)) return 0;
+    dVector3 v;
+    dBodyGetPointVel(s->body, pos[0], pos[1], pos[2], v);
+    for (int k = 0; k < 3; ++k) out_vel[k] = (float)v[k];
+    return 1;
+}

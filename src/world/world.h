@@ -101,6 +101,11 @@ float rc_world_ground_y(const rc_world* w);
  * out_normal. Allocation-free and deterministic; the ray is never in the world's space. */
 int32_t rc_world_ground_at(const rc_world* w, float x, float z, float y_from, float* out_y, float out_normal[3]);
 
+/* The velocity of the ground under (x, z) seen from y_from down (what rc_world_ground_at finds):
+ * a moving (kinematic) shape's velocity at the point; zero for the plane and static shapes (and
+ * returns 0). */
+int32_t rc_world_ground_velocity(const rc_world* w, float x, float z, float y_from, float out_vel[3]);
+
 /* Shapes (validated defs only; see api.c). add writes a message on failure. */
 int32_t rc_world_add_shape_internal(rc_world* w, const rc_shape_def* def, rc_shape* s);
 void rc_world_remove_shape_internal(rc_world* w, rc_shape* s);
