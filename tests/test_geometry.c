@@ -101,9 +101,29 @@ static void test_each_shape_holds_a_ragdoll(void)
                             st.com_velocity[2] * st.com_velocity[2]);
         printf("%-11s lowest body centre y = %.3f, pelvis y = %.3f, COM speed %.3f m/s, ground contacts 0x%x\n",
                k_type_names[type], (double)lo, (double)pelvis, (double)speed, (unsigned)st.ground_contacts);
-        /* the bodies lie on the top surface: centres above it (limbs are about 0.05 m thick; the
-         * sphere and capsule tops fall away by a few cm off centre), none far above, at rest */
-        CHECK_MSG(lo > -0.08f && lo < 0.2f, "%s: lowest body centre at y = %g", k_type_names[type], (double)lo);
+        /* the bodies lie on the top surface: centres above it (limbs are about 0.05 m thick), none
+         * far above, at rest. The sphere's and the capsule's tops fall away from the middle (the
+         * capsule's by 13 cm 1 m off its axis's top, across it), so there the test is that no body
+         * centre is inside the shape by more than a limb's half thickness, whichever way the
+         * ragdoll fell. */
+        if (type == RC_SHAPE_SPHERE || type == RC_SHAPE_CAPSULE) {
+            rc_transform t[RC_BODY_COUNT];
+            int32_t nb;
+            CHECK_OK(rc_character_get_body_transforms(c, t, RC_BODY_COUNT, &nb));
+            float deepest = -1e9f;
+            for (int i = 0; i < RC_BODY_COUNT; ++i) {
+                const float* p = t[i].position;
+                /* distance to the sphere's centre, or to the capsule's axis (along x, |x| <= 2) */
+                float ax = type == RC_SHAPE_CAPSULE ? fmaxf(0.0f, fabsf(p[0]) - d.half_height) : p[0] - d.position[0];
+                float dy = p[1] - d.position[1], dz = p[2] - d.position[2];
+                float depth = d.radius - sqrtf(ax * ax + dy * dy + dz * dz);
+                deepest = fmaxf(deepest, depth);
+            }
+            CHECK_MSG(deepest < 0.03f && lo < 0.2f, "%s: a body centre %.3f m inside the shape (lowest at y = %g)", k_type_names[type],
+                      (double)deepest, (double)lo);
+        } else {
+            CHECK_MSG(lo > -0.08f && lo < 0.2f, "%s: lowest body centre at y = %g", k_type_names[type], (double)lo);
+        }
         CHECK_MSG(pelvis > 0.0f && pelvis < 0.5f, "%s: pelvis at y = %g", k_type_names[type], (double)pelvis);
         CHECK_MSG(speed < 0.3f, "%s: still moving at %g m/s", k_type_names[type], (double)speed);
         CHECK_MSG(st.ground_contacts != 0, "%s: no body counts the shape as ground", k_type_names[type]);
