@@ -39,8 +39,18 @@ def test_each_shape_holds_a_ragdoll(kind):
         ch.activate(go_limp=True)
         for _ in range(150):
             w.step(1 / 60)
-        ys = [float(p[1]) for p in ch.body_transforms().positions]
-        assert min(ys) > -0.08, ys
+        ps = [[float(v) for v in p] for p in ch.body_transforms().positions]
+        ys = [p[1] for p in ps]
+        if kind in (rc.SHAPE_SPHERE, rc.SHAPE_CAPSULE):
+            # their tops fall away from the middle: no body centre inside the shape by more than a
+            # limb's half thickness, whichever way the ragdoll fell (the capsule lies along x)
+            kw = shape_kwargs(kind)
+            for p in ps:
+                ax = max(0.0, abs(p[0]) - kw["half_height"]) if kind == rc.SHAPE_CAPSULE else p[0]
+                dist = math.sqrt(ax * ax + (p[1] - kw["position"][1]) ** 2 + p[2] ** 2)
+                assert kw["radius"] - dist < 0.03, ps
+        else:
+            assert min(ys) > -0.08, ys
         assert max(ys) < 0.6, ys
         assert ch.state.ground_contacts != 0
     assert not shape.valid  # closing the world frees its shapes
