@@ -85,6 +85,10 @@ struct rc_character {
                                         planted feet on the ground (m) */
     float foot_lift[2];              /* then each foot raised (or lowered) by leg IK: a planted foot onto
                                         the ground, a swinging one above it (m) */
+    struct { float x, z, from, y, n[3]; } ground_memo[8]; /* this substep's ground queries (reaction/ground.c) */
+    int32_t ground_memo_count;
+    int64_t ground_memo_substep;
+    uint64_t ground_memo_version;
     float foot_tilt[2][4];           /* and a planted foot turned onto the ground under it where that is not
                                         level (the shortest rotation from +Y to its normal; 0 or identity: none) */
     rc_pose target_cache;            /* rc_controller_target_pose(), while target_cache_valid */

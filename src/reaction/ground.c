@@ -7,12 +7,28 @@
 
 float rc_ground_y_from(const rc_character* c, float x, float z, float y_from, float normal[3])
 {
+    /* the controller asks about the same points several times a substep (a foot, a target): the
+     * answers of this substep are kept (the world does not move within one; a shape added, removed or moved starts them again) */
+    rc_character* m = (rc_character*)c;
+    if (m->ground_memo_substep != c->world->substeps || m->ground_memo_version != c->world->geometry_version) {
+        m->ground_memo_substep = c->world->substeps, m->ground_memo_version = c->world->geometry_version;
+        m->ground_memo_count = 0;
+    }
+    for (int32_t i = 0; i < m->ground_memo_count; ++i) {
+        if (m->ground_memo[i].x == x && m->ground_memo[i].z == z && m->ground_memo[i].from == y_from) {
+            if (normal) memcpy(normal, m->ground_memo[i].n, sizeof m->ground_memo[i].n);
+            return m->ground_memo[i].y;
+        }
+    }
     float y, n[3];
     if (!rc_world_ground_at(c->world, x, z, y_from, &y, n)) {
         y = RC_GROUND_NONE;
         n[0] = 0.0f, n[1] = 1.0f, n[2] = 0.0f;
     }
     if (normal) memcpy(normal, n, sizeof n);
+    int32_t slot = m->ground_memo_count < 8 ? m->ground_memo_count++ : (int32_t)(c->world->substeps & 7);
+    m->ground_memo[slot].x = x, m->ground_memo[slot].z = z, m->ground_memo[slot].from = y_from, m->ground_memo[slot].y = y;
+    memcpy(m->ground_memo[slot].n, n, sizeof n);
     return y;
 }
 

@@ -422,6 +422,7 @@ static void quat_mul(const float a[4], const float b[4], float out[4])
 
 void rc_shape_place(rc_shape* s, const float position[3], const float rotation[4], const float* lin, const float* ang)
 {
+    s->world->geometry_version += 1;
     memcpy(s->def.position, position, sizeof s->def.position);
     memcpy(s->def.rotation, rotation, sizeof s->def.rotation);
     if (s->def.type == RC_SHAPE_PLANE) return;
@@ -447,6 +448,7 @@ void rc_shape_place(rc_shape* s, const float position[3], const float rotation[4
 
 int32_t rc_world_add_shape_internal(rc_world* w, const rc_shape_def* def, rc_shape* s)
 {
+    w->geometry_version += 1;
     if (w->shape_count == w->shape_capacity) {
         int32_t cap = w->shape_capacity ? 2 * w->shape_capacity : 16;
         rc_shape** p = realloc(w->shapes, (size_t)cap * sizeof *p);
@@ -518,6 +520,7 @@ void rc_shape_discard(rc_shape* s) { shape_free(s); }
 
 void rc_world_remove_shape_internal(rc_world* w, rc_shape* s)
 {
+    w->geometry_version += 1;
     for (int32_t i = 0; i < w->shape_count; ++i) {
         if (w->shapes[i] == s) {
             memmove(&w->shapes[i], &w->shapes[i + 1], (size_t)(w->shape_count - i - 1) * sizeof *w->shapes);

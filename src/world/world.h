@@ -73,6 +73,7 @@ struct rc_world {
     int32_t inject_ode_debug; /* internal tests only: the next substep calls ODE's dDebug once */
     rc_shape** shapes;    /* in the order they were added (queries visit them in this order) */
     int32_t shape_count, shape_capacity;
+    uint64_t geometry_version; /* bumped when a shape is added, removed or moved (ground query memos) */
     dGeomID ray;          /* for queries; never in the space */
     rc_event_feedback* feedback; /* contact events: the joints watched this substep */
     int32_t feedback_count;
