@@ -572,7 +572,18 @@ void rc_stepping_apply(rc_character* c, float h)
                     foot_ground(c, st, st_ground);
                     float down = st_ground[1] - s->target[1];
                     if (down > 0.0f) cap = fmaxf(cap, fminf(0.8f, 2.0f * sqrtf(down / L) + 0.25f));
-                    float bend = fminf(cap, 2.0f * sqrtf(drop / L));
+                    /* stepping down, drop is what is still missing after the knee's bend now
+                     * (which has lowered the hip by ~L k^2 / 4 already): it bends to the angle
+                     * that lowers it by both. (On level ground the bend is taken from straight:
+                     * measured, the cumulative bend there cost four of the flat report's
+                     * targets: slides, leg contact, step counts, return error.) */
+                    float kb = 0.0f;
+                    if (down > 0.0f) {
+                        float k_now[2], k_rate[2];
+                        rc_character_joint_angles(c, k_knee[st], k_now, k_rate);
+                        kb = fmaxf(k_now[0], 0.0f);
+                    }
+                    float bend = fminf(cap, kb > 0.0f ? sqrtf(kb * kb + 4.0f * drop / L) : 2.0f * sqrtf(drop / L));
                     c->hold[k_knee[st]][0] = fmaxf(c->hold[k_knee[st]][0], bend);
                 }
             }
