@@ -1,11 +1,11 @@
 #define _POSIX_C_SOURCE 199309L
 /* Cost of a triangle-mesh ground: 10 characters standing and pushed (a 40 N*s push every 2 s,
  * alternating sides; reset when fallen) on a 10,082-triangle mesh ground (a 71 x 71 grid of 0.2 m
- * quads, flat at y = 0; the world's plane 5 mm below it), against the same world on the plane alone. Both
+ * quads, flat at y = 0; the world's plane off), against the same world on the plane alone. Both
  * worlds run the same simulated time, alternately, `rounds` times; the fastest round of each is
  * compared. Usage: bench_terrain [simulated_seconds_per_round] [rounds] [bumps_m] [plane_below_m]
  * (bumps_m > 0: the mesh is gently bumpy, heights within +-bumps_m; plane_below_m: see
- * g_plane_below, default 0.005, -1 turns the mesh world's plane off). Wall-clock, one thread. */
+ * g_plane_below, default -1: the mesh world has no plane; e.g. 0.005 keeps it 5 mm below). Wall-clock, one thread. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,10 +33,10 @@ static void place(int i, float p[3])
 }
 
 /* Returns the wall time (s) of `seconds` of simulation; *out_substeps, *out_falls counted. */
-/* The mesh world keeps the world's plane this far below the mesh (m), under the feet where it never
- * touches them: today's controller takes its ground height from the plane (a world without one
- * has no ground for it, and its characters fall on any shape); < 0: the plane is off. */
-static float g_plane_below = 0.005f;
+/* The mesh world's plane: this far below the mesh (m), where it never touches the feet, or < 0:
+ * off (the default: the mesh is the only ground; the controller asks the world's ground query,
+ * so it stands on the mesh). */
+static float g_plane_below = -1.0f;
 
 static double run(int mesh, float bumps, double seconds, long* out_substeps, int* out_falls)
 {

@@ -31,7 +31,7 @@ import render_trace as rt  # noqa: E402
 
 # (file tag, label, --terrain SPEC, part, push direction (deg, heading frame), impulse N*s)
 CASES = [
-    ("slope15_uphill", "slope 15 deg (uphill ahead), chest 30 N*s pushed uphill", "slope:15", "chest", 0, 30),
+    ("slope15_across", "slope 15 deg (uphill ahead), chest 30 N*s pushed across it, to the left", "slope:15", "chest", 90, 30),
     ("stair_up_behind", "3 steps of 0.15 m, the first edge 0.3 m behind, chest 30 N*s toward it", "stair_up:0.3:180",
      "chest", 180, 30),
     ("wall_behind", "wall 0.3 m behind, chest 60 N*s toward it", "wall:180:0.3", "chest", 180, 60),
@@ -101,7 +101,7 @@ def main():
         other_shown = others[: len(shown)] if others else None
         rt.draw_strip([axes[2 * t], axes[2 * t + 1]], shown, n, case[1] + "\n(" + verdict(result) + ")", terrain,
                       other_shown)
-    f.suptitle("The game's world: terrain cases of rc_eval --suite world (today's controller stands on y = 0)",
+    f.suptitle("The game's world: terrain cases of rc_eval --suite world (the controller stands and steps on the ground the world's query finds)",
                fontsize=12)
     f.tight_layout()
     f.savefig(out / "terrain.png", dpi=80)

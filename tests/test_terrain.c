@@ -47,9 +47,9 @@ static void test_slope(void)
 
 /* A kerb (0.10 m) 0.3 m ahead, and the top of a stair (3 x 0.15 m) with its drop 0.3 m ahead,
  * pushed toward them at 30 and 50 N*s: no body inside a step's box by more than 2 cm (a foot is
- * stopped by the riser or stands on the step) and no simulated foot sinks 2 cm into the ground.
- * (On a kerb, pushed toward its drop, today's controller stands the animation on y = 0, inside
- * the kerb: printed, not asserted.) */
+ * stopped by the riser or stands on the step) and no simulated foot sinks 2 cm into the ground;
+ * the animation stands on the step it is on, and (but for 50 N*s toward a stair's drop, printed)
+ * the push is recovered with no step on an edge. */
 static void test_steps(void)
 {
     static const struct { const char* what; int levels; float rise; int down; float imp; int assert_it; } cases[] = {
@@ -109,7 +109,7 @@ static void test_crate(void)
 }
 
 /* Random bumps up to 4 cm: the heightfield holds the character (no simulated foot more than 2 cm
- * into it; the animation stood on y = 0 by today's controller sinks into the bumps: printed). */
+ * into it), the animation stands on the bumps (within 1 cm) and the push is recovered. */
 static void test_heightfield(void)
 {
     for (uint32_t seed = 1; seed <= 2; ++seed) {
