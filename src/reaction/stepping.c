@@ -567,11 +567,12 @@ void rc_stepping_apply(rc_character* c, float h)
                     float fv = cv[0] * sinf(hh) + cv[2] * cosf(hh), sp = sqrtf(cv[0] * cv[0] + cv[2] * cv[2]);
                     float cap = fv < -0.7f * sp ? 0.25f : 0.8f;
                     /* a step down (ground lower at the target than under the support foot) needs
-                     * that much more, backward too */
+                     * the bend for its depth on top of a level step's, backward too (up to 1.1
+                     * rad) */
                     float st_ground[3];
                     foot_ground(c, st, st_ground);
                     float down = st_ground[1] - s->target[1];
-                    if (down > 0.0f) cap = fmaxf(cap, fminf(0.8f, 2.0f * sqrtf(down / L) + 0.25f));
+                    if (down > 0.0f) cap = fmaxf(cap, fminf(1.1f, 2.0f * sqrtf(down / L) + 0.8f));
                     /* stepping down, drop is what is still missing after the knee's bend now
                      * (which has lowered the hip by ~L k^2 / 4 already): it bends to the angle
                      * that lowers it by both. (On level ground the bend is taken from straight:
