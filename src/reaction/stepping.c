@@ -543,7 +543,16 @@ void rc_stepping_apply(rc_character* c, float h)
              * swing slows onto the target instead of overshooting it */
             float fvel[3];
             rc_body_vel(c, k_foot[leg], fvel);
-            ankle_goal(c, leg, s->target[0], s->target[1] + c->desc.dims.ankle_height + clearance, s->target[2], goal);
+            /* over ground that is higher on the way than at the target (a step back down a
+             * slope, off a kerb) the clearance is over the ground under the foot, fading into the
+             * target's as the foot arrives: the swing does not scuff the ground short of it */
+            float base = s->target[1];
+            {
+                float over = ground_at(c, foot[0], foot[2]) - s->target[1];
+                float fade = glm_clamp(remaining / (0.15f * hs), 0.0f, 1.0f);
+                if (over > 0.0f) base += over * fade * fade * (3.0f - 2.0f * fade);
+            }
+            ankle_goal(c, leg, s->target[0], base + c->desc.dims.ankle_height + clearance, s->target[2], goal);
             goal[0] -= RC_SWING_LEAD * fvel[0], goal[2] -= RC_SWING_LEAD * fvel[2];
             clear_of_stance(c, leg, goal);
             swing_leg_ik(c, leg, goal);
