@@ -43,6 +43,18 @@ static void test_slope(void)
         CHECK_MSG(r.min_sim_feet_gap_m >= -0.02f, "%s: a foot %.1f cm into the slope", what, (double)(100.0f * r.min_sim_feet_gap_m));
         CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
     }
+    /* steeper, harder: 30 N*s across a 20 deg slope and down it at 45 deg (the stepping foot goes
+     * down the slope: the support knee bends for the depth, the swing clears the slope above the
+     * target; on ee991b7 all fell, and with the ground queries alone too) */
+    static const float dirs[] = {90.0f, 135.0f, 225.0f, 270.0f};
+    for (size_t k = 0; k < sizeof dirs / sizeof dirs[0]; ++k) {
+        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_SLOPE, dirs[k], 30.0f);
+        c.terrain_angle_deg = 20.0f;
+        char what[64];
+        snprintf(what, sizeof what, "slope 20 deg, 30 N*s at %.0f deg", (double)dirs[k]);
+        rc_scn_result r = run(c, what);
+        CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
+    }
 }
 
 /* A kerb (0.10 m) 0.3 m ahead, and the top of a stair (3 x 0.15 m) with its drop 0.3 m ahead,
