@@ -46,14 +46,24 @@ static void test_slope(void)
     /* steeper, harder: 30 N*s across a 20 deg slope and down it at 45 deg (the stepping foot goes
      * down the slope: the support knee bends for the depth, the swing clears the slope above the
      * target; on ee991b7 all fell, and with the ground queries alone too) */
-    static const float dirs[] = {90.0f, 135.0f, 225.0f, 270.0f};
-    for (size_t k = 0; k < sizeof dirs / sizeof dirs[0]; ++k) {
-        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_SLOPE, dirs[k], 30.0f);
-        c.terrain_angle_deg = 20.0f;
+    /* straight downhill on 15 and 20 deg: on 02c7d11 the 15 deg one kept walking back down the
+     * slope for the whole episode (eq. 4's steps kept pace with the drift; the step now lands at
+     * least at the capture point on a slope), and the 20 deg one, walking off the slope's end
+     * with that guard but without a ground under the animation's foot, was thrown 1e9 m up at
+     * the hand-back (run() checks every body's speed) */
+    static const struct { float angle, dir; } cases[] = {{20.0f, 90.0f}, {20.0f, 135.0f}, {20.0f, 225.0f}, {20.0f, 270.0f},
+                                                         {15.0f, 180.0f}, {20.0f, 180.0f}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+        rc_scn_case c = rc_scn_terrain_case(RC_SCN_TERRAIN_SLOPE, cases[k].dir, 30.0f);
+        c.terrain_angle_deg = cases[k].angle;
         char what[64];
-        snprintf(what, sizeof what, "slope 20 deg, 30 N*s at %.0f deg", (double)dirs[k]);
+        snprintf(what, sizeof what, "slope %.0f deg, 30 N*s at %.0f deg", (double)cases[k].angle, (double)cases[k].dir);
         rc_scn_result r = run(c, what);
         CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
+        /* handed back where it stands, down the slope: the animation on the slope, not floating
+         * where the ground was under the animation's own foot */
+        CHECK_MSG(fabsf(r.feet_ground_gap_m) < 0.1f, "%s: the feet %.1f cm off the slope at the end", what,
+                  (double)(100.0f * r.feet_ground_gap_m));
     }
 }
 

@@ -249,6 +249,19 @@ static void plan_target(rc_character* c, int leg)
      * COM + v sqrt(h / g) (plus a margin), measured across the heading; eq. 3/4 do not see
      * sideways speed that builds up during the swing. */
     lateral_guard(c, leg, com, vel, s->target);
+    /* On a slope eq. 3/4 (made for level ground) can settle into steps that keep pace with a
+     * body drifting down it instead of stopping it: there the step lands at least at the capture
+     * point, plus capture_margin, along the way the body moves. */
+    {
+        float n[3];
+        rc_ground_under(c, com, n);
+        float sp = sqrtf(vel[0] * vel[0] + vel[2] * vel[2]);
+        if ((n[0] != 0.0f || n[2] != 0.0f) && sp > 1e-3f) {
+            float t = capture_time(c, com), d[2] = {vel[0] / sp, vel[2] / sp};
+            float need = (com[0] - s->target[0]) * d[0] + (com[2] - s->target[2]) * d[1] + t * sp + p->capture_margin;
+            if (need > 0.0f) s->target[0] += need * d[0], s->target[2] += need * d[1];
+        }
+    }
     /* A step no longer than the legs allow. */
     float reach = 0.9f * (c->desc.dims.thigh + c->desc.dims.shin);
     float dx = s->target[0] - stance[0], dz = s->target[2] - stance[2], dn = sqrtf(dx * dx + dz * dz);
@@ -781,7 +794,10 @@ static void try_recover(rc_character* c, int may_hand_back)
         /* raised by the ground's rise from under the animation's stance foot to under ours (a
          * step up a stair; 0 on level ground) */
         const float* kf = tb[k_foot[stance]].position;
-        float rise = actual[1] - ground_at(c, kf[0], kf[2]);
+        /* (the animation's ground is looked for from above its own foot: the character may have
+         * stepped far down a slope from it; no ground under either foot: no rise) */
+        float anim_ground = rc_ground_y_from(c, kf[0], kf[2], kf[1] + RC_FOOTHOLD_RISE * hs, NULL), rise = 0.0f;
+        if (actual[1] > RC_GROUND_NONE && anim_ground > RC_GROUND_NONE) rise = actual[1] - anim_ground;
         c->align_pos[0] = t[0], c->align_pos[1] = rise, c->align_pos[2] = t[2];
         rc_character_bodies_to_pose(c, &s->blend_from);
         rc_character_push_event(c, RC_EVENT_RECOVERED, 0, c->state.com);
