@@ -226,8 +226,44 @@ static void test_ground_from_the_query(void)
     rc_world_destroy(w);
 }
 
+/* A falling ragdoll lands on another character and pushes it: A, 0.6 m behind B, goes limp with a
+ * shove toward B; its bodies strike B, which starts reacting (a dynamic body in contact with a
+ * kinematic character) and is moved by the blow. */
+static void test_ragdoll_falls_onto_another(void)
+{
+    rc_world_def wd = rc_default_world_def();
+    rc_world_id w;
+    CHECK_RC(RC_OK, rc_world_create(&wd, &w));
+    rc_character_def cd = rc_default_character_def();
+    rc_character_id a, b;
+    cd.position[2] = -0.6f;
+    CHECK_RC(RC_OK, rc_character_create(w, &cd, &a));
+    cd.position[2] = 0.0f;
+    CHECK_RC(RC_OK, rc_character_create(w, &cd, &b));
+    for (int i = 0; i < 10; ++i) rc_world_step(w, 1.0f / 60.0f, NULL);
+    rc_character_state sb0, sb;
+    rc_character_get_state(b, &sb0);
+    const float f[3] = {0.0f, 0.0f, 600.0f}, at[3] = {0.0f, 0.0f, 0.0f};
+    CHECK_RC(RC_OK, rc_character_activate(a, 1));
+    CHECK_RC(RC_OK, rc_character_apply_force(a, RC_BODY_CHEST, f, at, RC_SPACE_LOCAL, 0.1f));
+    int reacted_at = -1;
+    float moved = 0.0f; /* the farthest B's COM went from where it stood */
+    for (int i = 0; i < 180; ++i) {
+        rc_world_step(w, 1.0f / 60.0f, NULL);
+        rc_character_get_state(b, &sb);
+        if (reacted_at < 0 && sb.phase != RC_PHASE_KINEMATIC) reacted_at = i;
+        float dx = sb.com[0] - sb0.com[0], dz = sb.com[2] - sb0.com[2];
+        moved = fmaxf(moved, sqrtf(dx * dx + dz * dz));
+    }
+    printf("ragdoll onto another: B reacted at frame %d, its COM moved up to %.2f m, now %s\n", reacted_at, (double)moved, rc_phase_name(sb.phase));
+    CHECK_MSG(reacted_at >= 0, "the other character never reacted to the falling ragdoll");
+    CHECK_MSG(moved > 0.05f, "the other character was not pushed (%.3f m)", (double)moved);
+    rc_world_destroy(w);
+}
+
 int main(void)
 {
+    test_ragdoll_falls_onto_another();
     test_ground_from_the_query();
     test_slope();
     test_steps();
