@@ -67,25 +67,18 @@ static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUN
     for (int k = 0; k < 3; ++k) out[k] /= m;
 }
 
-/* The lowest point of a foot's box at a transform, above the ground (m). */
-static float sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
-{
-    return rc_ground_sole_height(c, t, foot);
-}
-
 static int tilted(const float q[4]) { return q[0] != 0.0f || q[1] != 0.0f || q[2] != 0.0f; }
 
 /* A planted foot's height above the ground under it, once turned onto that ground where it is
  * not level (tilt gets the turn, or zero): the lowest corner of the turned box, measured
- * vertically from the ground's plane there. Level ground: sole_height. */
+ * vertically from the ground's plane there. Level ground: rc_ground_sole_height. */
 static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot, float tilt[4])
 {
     float n[3];
     const float* p = t[foot].position;
-    float from = fmaxf(t[RC_BODY_PELVIS].position[1], p[1]);
-    float g = rc_ground_y_from(c, p[0], p[2], from, n);
+    float g = rc_ground_under_body(c, t, foot, n);
     memset(tilt, 0, 4 * sizeof(float));
-    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return sole_height(c, t, foot);
+    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return rc_ground_sole_height(c, t, foot);
     const float up[3] = {0.0f, 1.0f, 0.0f};
     float q[4];
     rc_quat_arc(up, n, tilt);
@@ -150,7 +143,7 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
         shifted_pose(c, &p);
         rc_character_pose_to_bodies(c, &p, t);
         for (int leg = 0; leg < 2; ++leg) {
-            float low = sole_height(c, t, feet[leg]);
+            float low = rc_ground_sole_height(c, t, feet[leg]);
             int32_t flag = p.foot_contact[leg];
             int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(low) < 0.3f * reach);
             if (planted) {
@@ -561,7 +554,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
             int moved = 0;
             float sole[2];
             for (int leg = 0; leg < 2; ++leg) {
-                sole[leg] = sole_height(c, shown, feet[leg]);
+                sole[leg] = rc_ground_sole_height(c, shown, feet[leg]);
                 if (sole[leg] > 0.02f * c->def.height / 1.75f) continue;
                 rc_leg_ik_joints(c, &held, leg, shown[feet[leg]].position, shown[feet[leg]].rotation);
                 moved = 1;

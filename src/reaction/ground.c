@@ -46,11 +46,16 @@ void rc_ground_velocity_under(const rc_character* c, const float p[3], float v[3
     rc_world_ground_velocity(c->world, p[0], p[2], hip[1] > p[1] ? hip[1] : p[1], v);
 }
 
+float rc_ground_under_body(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t b, float normal[3])
+{
+    const float* p = t[b].position;
+    float from = t[RC_BODY_PELVIS].position[1] > p[1] ? t[RC_BODY_PELVIS].position[1] : p[1];
+    return rc_ground_y_from(c, p[0], p[2], from, normal);
+}
+
 float rc_ground_sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot)
 {
-    const float* p = t[foot].position;
-    float from = t[RC_BODY_PELVIS].position[1] > p[1] ? t[RC_BODY_PELVIS].position[1] : p[1];
-    return rc_character_sole_y(c, &t[foot], foot) - rc_ground_y_from(c, p[0], p[2], from, NULL);
+    return rc_character_sole_y(c, &t[foot], foot) - rc_ground_under_body(c, t, foot, NULL);
 }
 
 float rc_ground_gravity(const rc_character* c) { return fabsf(c->world->def.gravity[1]); }

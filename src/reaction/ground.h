@@ -21,6 +21,9 @@ float rc_ground_under(const rc_character* c, const float p[3], float normal[3]);
 /* The velocity of the ground under p (a moving platform's there; zero for still ground), asked
  * from the hip level as rc_ground_under. */
 void rc_ground_velocity_under(const rc_character* c, const float p[3], float v[3]);
+/* The ground's height under body b of a set of transforms t, asked from the hip level of that
+ * set (its pelvis, or higher if the body is higher); normal (Nullable) as rc_ground_y_from. */
+float rc_ground_under_body(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t b, float normal[3]);
 /* The lowest point of a foot's box at transform t above the ground under it (m), asked from the
  * hip level of the same set of transforms. */
 float rc_ground_sole_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot);
