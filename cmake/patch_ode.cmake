@@ -16,6 +16,12 @@
 #  3. Never kill the host. With an error or debug handler installed, dError and dDebug return
 #     after calling it instead of calling exit() or abort(), and dICHECK no longer writes through
 #     a null pointer after reporting.
+#  4. No process-wide cache of geom position records. collision_kernel.cpp keeps one freed
+#     dxPosR in a global slot shared by every world and thread, handed over with OU's inline
+#     x86 assembler atomics. The hand-over is correct, but ThreadSanitizer cannot see assembler
+#     atomics and reports a race whenever characters are made in two worlds on two threads at
+#     once. Without the slot each record is one dAlloc/dFree (our allocator hooks); nothing else
+#     changes.
 
 function(_rc_ode_replace file old new)
   file(READ "${file}" text)
@@ -78,6 +84,16 @@ function(rc_patch_ode src out)
   _rc_ode_replace("${s}/error.h"
     "      \"assertion \\\"\" #a \"\\\" failed in %s:%u\",__FILE__,__LINE__); *(int *)0 = 0; } }"
     "      \"assertion \\\"\" #a \"\\\" failed in %s:%u\",__FILE__,__LINE__); } } /* react_c: reported, no null write */")
+
+  # 4. no global dxPosR slot (four guarded blocks: the slot, its take, its give, its clear)
+  file(READ "${s}/collision_kernel.cpp" text)
+  string(REGEX MATCHALL "#if dATOMICS_ENABLED" n "${text}")
+  list(LENGTH n count)
+  if(NOT count EQUAL 4)
+    message(FATAL_ERROR "patch_ode: collision_kernel.cpp's dxPosR cache not found as expected (${count} of 4)")
+  endif()
+  string(REPLACE "#if dATOMICS_ENABLED" "#if 0 /* react_c: no process-wide dxPosR slot */" text "${text}")
+  file(WRITE "${s}/collision_kernel.cpp" "${text}")
 
   file(WRITE "${stamp}" "${want}")
 endfunction()
