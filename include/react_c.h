@@ -225,6 +225,19 @@ RC_API int32_t rc_bind_pose(float height, rc_pose* out_pose);
  * World
  * ------------------------------------------------------------------------------------------- */
 
+/// Worker threads (rc_world_def.thread_count, enqueue_task, finish_task): the shape of Box2D
+/// v3's task callbacks, so an engine's job system can run a world's parallel work. A task covers
+/// items [start, end) of a range; worker_index is in [0, thread_count) and no two tasks that run
+/// at the same time get the same worker_index.
+typedef void rc_task_fn(int32_t start, int32_t end, uint32_t worker_index, void* task_context);
+/// Runs task over item_count items, split into ranges of at least min_range items, on the
+/// engine's workers; returns a handle finish_task waits for, or NULL when it ran the whole task
+/// before returning (then finish_task is not called).
+typedef void* rc_enqueue_task_fn(rc_task_fn* task, int32_t item_count, int32_t min_range, void* task_context,
+                                 void* user_task_context);
+/// Waits until the task enqueue_task returned has run over all of its items.
+typedef void rc_finish_task_fn(void* user_task, void* user_task_context);
+
 typedef struct rc_world_def {
     uint32_t struct_size;      ///< sizeof(rc_world_def), set by rc_default_world_def()
     float gravity[3];          ///< m/s^2; default (0, -9.81, 0)
@@ -241,7 +254,11 @@ typedef struct rc_world_def {
     float contact_erp;         ///< contact error reduction, in [0, 1]; default 0.2
     float contact_cfm;         ///< contact softness, in [0, 1]; default 1e-4
     uint32_t seed;             ///< seed of the solver's constraint order (determinism); default 1
-    int32_t thread_count;      ///< reserved; must be 1 (0 means 1)
+    int32_t thread_count;      ///< workers that step the world, the calling thread included, in
+                               ///  [1, 64] (0 means 1); default 1. Characters that do not touch
+                               ///  (and are not touched through a moving shape) step in parallel;
+                               ///  results are bit-identical for any count. Without enqueue_task a
+                               ///  built-in pool of thread_count - 1 threads is used
     /* appended in 0.2 */
     uint32_t character_collide_mask; ///< the layers (rc_shape_def.layer bits) the characters'
                                ///  bodies collide with; bit 0 (RC_LAYER_DEFAULT) also stands for
@@ -251,6 +268,11 @@ typedef struct rc_world_def {
                                ///  for contacts of a character body with a shape or with another
                                ///  character whose impulse over one rc_world_step exceeds it;
                                ///  0 = off; in [0, 1e5]; default 0 (off)
+    /* appended in 0.3 */
+    rc_enqueue_task_fn* enqueue_task; ///< nullable: the engine's job system runs the parallel work
+                               ///  (with finish_task; both or neither); NULL: the built-in pool
+    rc_finish_task_fn* finish_task;
+    void* user_task_context;   ///< passed to enqueue_task and finish_task
 } rc_world_def;
 
 RC_API rc_world_def rc_default_world_def(void);
