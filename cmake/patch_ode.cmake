@@ -22,6 +22,14 @@
 #     atomics and reports a race whenever characters are made in two worlds on two threads at
 #     once. Without the slot each record is one dAlloc/dFree (our allocator hooks); nothing else
 #     changes.
+#  5. Worlds that trade bodies. dBodyMoveToWorld and dJointMoveToWorld move an object from its
+#     world's list to another world's, keeping all of its state: react_c steps characters that do
+#     not touch in separate ODE worlds (on separate threads) and gathers the ones that touch into
+#     one world, the lowest-numbered one of the group. And a world can leave the geoms of the
+#     bodies it moves for later (dWorldSetDeferGeomMoved): dGeomMoved rewrites the lists of the
+#     collision space that every world shares, so worlds stepped at once on several threads must
+#     not call it; react_c calls it afterwards, on one thread, for the bodies in the order the
+#     step moved them (the body-moved callback records them), as the step itself would have.
 
 function(_rc_ode_replace file old new)
   file(READ "${file}" text)
@@ -94,6 +102,41 @@ function(rc_patch_ode src out)
   endif()
   string(REPLACE "#if dATOMICS_ENABLED" "#if 0 /* react_c: no process-wide dxPosR slot */" text "${text}")
   file(WRITE "${s}/collision_kernel.cpp" "${text}")
+
+  # 5. moving bodies and joints between worlds; geoms moved after the step
+  _rc_ode_replace("${s}/objects.h" "    duint32 rc_island_seed; // react_c: the seed of island 0 in this step (dWorldSetIslandSeed)\n"
+    "    duint32 rc_island_seed; // react_c: the seed of island 0 in this step (dWorldSetIslandSeed)\n    int rc_defer_moved; // react_c: the step leaves dGeomMoved to the caller (dWorldSetDeferGeomMoved)\n")
+  _rc_ode_replace("${s}/objects.cpp" "    rc_island_seed(0)\n{" "    rc_island_seed(0),\n    rc_defer_moved(0)\n{")
+  _rc_ode_replace("${s}/util.cpp" "    for (dxGeom *geom = b->geom; geom; geom = dGeomGetBodyNext (geom)) {\n        world_process_context->LockForStepbodySerialization();"
+    "    for (dxGeom *geom = b->world->rc_defer_moved ? NULL : b->geom; geom; geom = dGeomGetBodyNext (geom)) { // react_c: unless deferred\n        world_process_context->LockForStepbodySerialization();")
+  file(APPEND "${s}/ode.cpp" "
+// react_c: moves a body or a joint to another world's list; the object keeps all of its state.
+// The caller moves each body's joints along with it (a joint joins bodies of one world).
+extern \"C\" void dBodyMoveToWorld (dBodyID b, dWorldID w)
+{
+    if (b->world == w) return;
+    removeObjectFromList (b);
+    b->world->nb--;
+    addObjectToList (b,(dObject **) &w->firstbody);
+    w->nb++;
+    b->world = w;
+}
+
+extern \"C\" void dJointMoveToWorld (dJointID j, dWorldID w)
+{
+    if (j->world == w) return;
+    removeObjectFromList (j);
+    j->world->nj--;
+    addObjectToList (j,(dObject **) &w->firstjoint);
+    w->nj++;
+    j->world = w;
+}
+
+extern \"C\" void dWorldSetDeferGeomMoved (dWorldID w, int defer)
+{
+    w->rc_defer_moved = defer;
+}
+")
 
   file(WRITE "${stamp}" "${want}")
 endfunction()

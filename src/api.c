@@ -411,8 +411,10 @@ RC_API int32_t rc_world_create(const rc_world_def* def, rc_world_id* out_world)
     TRY(check_range(__func__, "def.contact_cfm", d.contact_cfm, 0.0f, 1.0f));
     TRY(check_range(__func__, "def.contact_event_impulse", d.contact_event_impulse, 0.0f, 1e5f));
     if (d.thread_count == 0) d.thread_count = 1;
-    if (d.thread_count != 1)
-        return rc_fail(RC_ERR_UNSUPPORTED, "%s: def.thread_count = %d; only 1 is supported", __func__, (int)d.thread_count);
+    if (d.thread_count < 1 || d.thread_count > 64)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.thread_count = %d is not in [1, 64]", __func__, (int)d.thread_count);
+    if (!d.enqueue_task != !d.finish_task)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: def.enqueue_task and def.finish_task go together (one is NULL)", __func__);
 
     rc_ode_init_once();
     rc_world* w = calloc(1, sizeof *w);
@@ -515,8 +517,7 @@ RC_API int32_t rc_world_set_gravity(rc_world_id world, const float gravity[3])
     for (int k = 0; k < 3; ++k)
         if (fabsf(gravity[k]) > 1000.0f)
             return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: gravity[%d] = %g is beyond 1000 m/s^2", __func__, k, (double)gravity[k]);
-    memcpy(w->def.gravity, gravity, sizeof w->def.gravity);
-    dWorldSetGravity(w->ode_world, gravity[0], gravity[1], gravity[2]);
+    rc_world_set_gravity_internal(w, gravity);
     return rc_ok();
 }
 

@@ -13,6 +13,13 @@ static rc_character_id g_char;
         CHECK_MSG(rc_last_error()[0] != '\0', "no message after %s", #call);      \
     } while (0)
 
+static void* bad_enqueue(rc_task_fn* task, int32_t n, int32_t min_range, void* ctx, void* user)
+{
+    (void)min_range, (void)user;
+    task(0, n, 0, ctx);
+    return NULL;
+}
+
 static void world_defs(void)
 {
     rc_world_id w;
@@ -50,8 +57,12 @@ static void world_defs(void)
     BAD(RC_ERR_INVALID_ARGUMENT, rc_world_create(&d, &w));
     d = rc_default_world_def(); d.ground_friction = -1;
     BAD(RC_ERR_INVALID_ARGUMENT, rc_world_create(&d, &w));
-    d = rc_default_world_def(); d.thread_count = 4;
-    BAD(RC_ERR_UNSUPPORTED, rc_world_create(&d, &w));
+    d = rc_default_world_def(); d.thread_count = 65;
+    BAD(RC_ERR_INVALID_ARGUMENT, rc_world_create(&d, &w));
+    d = rc_default_world_def(); d.thread_count = -2;
+    BAD(RC_ERR_INVALID_ARGUMENT, rc_world_create(&d, &w));
+    d = rc_default_world_def(); d.thread_count = 2; d.enqueue_task = bad_enqueue; /* no finish_task */
+    BAD(RC_ERR_INVALID_ARGUMENT, rc_world_create(&d, &w));
 }
 
 static void world_calls(void)

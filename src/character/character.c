@@ -419,6 +419,8 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
     c->world = w;
     c->def = *def;
     c->params = def->params;
+    c->home_slot = rc_world_acquire_slot(w, &c->ode_world);
+    if (c->home_slot < 0) return RC_ERR_OUT_OF_MEMORY;
     rc_proportions dims;
     rc_humanoid_resolve_proportions(def->height, &def->proportions, &dims);
     rc_humanoid_build(def->height, def->mass, &dims, &c->desc);
@@ -426,7 +428,7 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
 
     /* Bodies in the bind pose at the origin; joints attach there (their zero angles). */
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
-        c->body[i] = dBodyCreate(w->ode_world);
+        c->body[i] = dBodyCreate(c->ode_world);
         const float* p = c->desc.bodies[i].center;
         dBodySetPosition(c->body[i], p[0], p[1], p[2]);
         dBodySetData(c->body[i], &c->tag[i]);
@@ -441,12 +443,12 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
         const rc_joint_desc* jd = &c->desc.joints[j];
         dJointID jt;
         if (jd->dof == 1) {
-            jt = dJointCreateHinge(w->ode_world, 0);
+            jt = dJointCreateHinge(c->ode_world, 0);
             dJointAttach(jt, c->body[jd->parent], c->body[jd->child]);
             dJointSetHingeAnchor(jt, jd->anchor[0], jd->anchor[1], jd->anchor[2]);
             dJointSetHingeAxis(jt, jd->axis1[0], jd->axis1[1], jd->axis1[2]);
         } else {
-            jt = dJointCreateUniversal(w->ode_world, 0);
+            jt = dJointCreateUniversal(c->ode_world, 0);
             dJointAttach(jt, c->body[jd->parent], c->body[jd->child]);
             dJointSetUniversalAnchor(jt, jd->anchor[0], jd->anchor[1], jd->anchor[2]);
             dJointSetUniversalAxis1(jt, jd->axis1[0], jd->axis1[1], jd->axis1[2]);
@@ -455,7 +457,7 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
         c->joint[j] = jt;
         /* The drive (eq. 2): an angular motor on the joint's axes, attached child first so that
          * its velocity is the child's rate relative to the parent, as our angles are. */
-        dJointID m = dJointCreateAMotor(w->ode_world, 0);
+        dJointID m = dJointCreateAMotor(c->ode_world, 0);
         dJointAttach(m, c->body[jd->child], c->body[jd->parent]);
         dJointSetAMotorMode(m, dAMotorUser);
         dJointSetAMotorNumAxes(m, jd->dof);
@@ -515,6 +517,8 @@ void rc_character_teardown(rc_character* c)
     memset(c->motor, 0, sizeof c->motor);
     memset(c->geom, 0, sizeof c->geom);
     memset(c->body, 0, sizeof c->body);
+    if (c->home_slot >= 0 && c->world) rc_world_release_slot(c->world, c->home_slot);
+    c->home_slot = -1;
 }
 
 void rc_body_pos(const rc_character* c, int32_t body, float out[3])

@@ -44,6 +44,9 @@ struct rc_character {
     dGeomID leg_probe[6];           /* the leg shapes, unattached, for clearance queries */
     dJointID joint[RC_JOINT_COUNT];
     dJointID motor[RC_JOINT_COUNT]; /* eq. 2 drives */
+    int32_t home_slot;              /* the world's slot whose ODE world is its own (-1: none) */
+    dWorldID ode_world;             /* the ODE world its bodies and joints are in this substep */
+    int32_t node;                   /* this substep's node in the world's touch groups */
     rc_geom_tag tag[RC_BODY_COUNT];
     uint32_t no_collide[RC_BODY_COUNT]; /* bit b set: never collide with own body b */
     uint32_t start_overlap[RC_BODY_COUNT]; /* bit b set: overlapped own body b when physics took

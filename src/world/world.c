@@ -6,7 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/atomic.h"
 #include "core/error.h"
+#include "core/task_pool.h"
 #include "core/handles.h"
 #include "math/pose_math.h"
 #include "reaction/controller.h"
@@ -25,9 +27,10 @@ static void ode_message(int errnum, const char* msg, va_list ap, int32_t level, 
     vsnprintf(text, sizeof text, msg, ap);
     rc_log(level, "ODE %s %d: %s", kind, errnum, text);
     rc_world* w = t_stepping_world;
-    if (w && level == RC_LOG_ERROR && !w->ode_error) {
-        w->ode_error = 1;
+    /* the first error of the step keeps its message (the handlers may run on several workers) */
+    if (w && level == RC_LOG_ERROR && rc_atomic_add_i32(&w->ode_error_claim, 1) == 1) {
         snprintf(w->ode_message, sizeof w->ode_message, "ODE %s %d: %s", kind, errnum, text);
+        rc_atomic_store_i32(&w->ode_error, 1);
     }
 }
 static void ode_error_handler(int errnum, const char* msg, va_list ap) { ode_message(errnum, msg, ap, RC_LOG_ERROR, "error"); }
@@ -52,26 +55,99 @@ void rc_ode_init_once(void)
 
 float rc_world_ground_y(const rc_world* w) { return w->def.ground_enabled ? w->def.ground_height : -1e9f; }
 
+/* Records the bodies a step moved, in order, for their geoms to be moved after (patched ODE:
+ * the step itself must not touch the collision space all worlds share). */
+static void body_moved(dBodyID b)
+{
+    rc_ode_slot* slot = dWorldGetData(dBodyGetWorld(b));
+    if (slot->moved_count < slot->moved_capacity) slot->moved[slot->moved_count] = b;
+    slot->moved_count += 1; /* past the capacity: every body of the world is moved after */
+}
+
+/* An ODE world configured from the def, stepping with its own threading object: ODE's default
+ * one is process-wide, and its job list would be shared by worlds stepped on different threads. */
+static int32_t slot_init(rc_ode_slot* slot, const rc_world_def* def)
+{
+    slot->world = dWorldCreate();
+    slot->threading = dThreadingAllocateSelfThreadedImplementation();
+    if (!slot->world || !slot->threading) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
+    dWorldSetStepThreadingImplementation(slot->world, dThreadingImplementationGetFunctions(slot->threading), slot->threading);
+    dWorldSetGravity(slot->world, def->gravity[0], def->gravity[1], def->gravity[2]);
+    dWorldSetERP(slot->world, def->erp);
+    dWorldSetCFM(slot->world, def->cfm);
+    dWorldSetQuickStepNumIterations(slot->world, def->solver_iterations);
+    dWorldSetQuickStepW(slot->world, def->solver_sor);
+    dWorldSetContactSurfaceLayer(slot->world, 0.001);
+    dWorldSetContactMaxCorrectingVel(slot->world, 2.0);
+    dWorldSetAutoDisableFlag(slot->world, 0);
+    dWorldSetData(slot->world, slot);
+    dWorldSetDeferGeomMoved(slot->world, 1);
+    slot->ok = 1;
+    return RC_OK;
+}
+
+static void slot_free(rc_ode_slot* slot)
+{
+    if (slot->world) dWorldDestroy(slot->world);
+    if (slot->threading) dThreadingFreeImplementation(slot->threading); /* after the world that used it */
+    free(slot->moved);
+}
+
+int32_t rc_world_acquire_slot(rc_world* w, dWorldID* out_world)
+{
+    *out_world = NULL;
+    for (int32_t i = 0; i < w->slot_count; ++i) {
+        if (!w->slots[i]->used) {
+            w->slots[i]->used = 1;
+            *out_world = w->slots[i]->world;
+            return i;
+        }
+    }
+    if (w->slot_count == w->slot_capacity) {
+        int32_t cap = w->slot_capacity ? 2 * w->slot_capacity : 8;
+        rc_ode_slot** p = realloc(w->slots, (size_t)cap * sizeof *p);
+        if (!p) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's character slots"), -1;
+        w->slots = p;
+        w->slot_capacity = cap;
+    }
+    rc_ode_slot* slot = calloc(1, sizeof *slot);
+    if (!slot) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for a character slot"), -1;
+    if (slot_init(slot, &w->def) != RC_OK) {
+        slot_free(slot);
+        free(slot);
+        return -1;
+    }
+    slot->used = 1;
+    w->slots[w->slot_count] = slot;
+    *out_world = slot->world;
+    return w->slot_count++;
+}
+
+void rc_world_release_slot(rc_world* w, int32_t slot)
+{
+    if (slot >= 0 && slot < w->slot_count) w->slots[slot]->used = 0;
+}
+
+void rc_world_set_gravity_internal(rc_world* w, const float g[3])
+{
+    w->def.gravity[0] = g[0], w->def.gravity[1] = g[1], w->def.gravity[2] = g[2];
+    dWorldSetGravity(w->ode_world, g[0], g[1], g[2]);
+    for (int32_t i = 0; i < w->slot_count; ++i) dWorldSetGravity(w->slots[i]->world, g[0], g[1], g[2]);
+}
+
 int32_t rc_world_build(rc_world* w, const rc_world_def* def)
 {
     w->def = *def;
-    w->ode_world = dWorldCreate();
     w->space = dHashSpaceCreate(0);
     w->contact_group = dJointGroupCreate(0);
-    w->threading = dThreadingAllocateSelfThreadedImplementation();
-    if (!w->ode_world || !w->space || !w->contact_group || !w->threading)
-        return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
-    /* Every world steps with its own threading object: ODE's default one is process-wide, and its
-     * job list would be shared by worlds stepped on different threads. */
-    dWorldSetStepThreadingImplementation(w->ode_world, dThreadingImplementationGetFunctions(w->threading), w->threading);
-    dWorldSetGravity(w->ode_world, def->gravity[0], def->gravity[1], def->gravity[2]);
-    dWorldSetERP(w->ode_world, def->erp);
-    dWorldSetCFM(w->ode_world, def->cfm);
-    dWorldSetQuickStepNumIterations(w->ode_world, def->solver_iterations);
-    dWorldSetQuickStepW(w->ode_world, def->solver_sor);
-    dWorldSetContactSurfaceLayer(w->ode_world, 0.001);
-    dWorldSetContactMaxCorrectingVel(w->ode_world, 2.0);
-    dWorldSetAutoDisableFlag(w->ode_world, 0);
+    if (!w->space || !w->contact_group) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
+    if (slot_init(&w->main_slot, def) != RC_OK) return RC_ERR_OUT_OF_MEMORY;
+    w->ode_world = w->main_slot.world;
+    w->threading = w->main_slot.threading;
+    if (def->thread_count > 1 && !def->enqueue_task) {
+        w->pool = rc_task_pool_create(def->thread_count);
+        if (!w->pool) return rc_fail(RC_ERR_OUT_OF_MEMORY, "could not start %d worker threads", (int)def->thread_count - 1);
+    }
     if (def->ground_enabled) w->ground = dCreatePlane(w->space, 0, 1, 0, def->ground_height);
     /* the query ray: never in the space, so it takes no part in a step */
     w->ray = dCreateRay(0, 1.0);
@@ -115,8 +191,17 @@ void rc_world_teardown(rc_world* w)
     free(w->events);
     if (w->contact_group) dJointGroupDestroy(w->contact_group);
     if (w->space) dSpaceDestroy(w->space); /* destroys the ground and any geoms left */
-    if (w->ode_world) dWorldDestroy(w->ode_world);
-    if (w->threading) dThreadingFreeImplementation(w->threading); /* after the world that used it */
+    for (int32_t i = 0; i < w->slot_count; ++i) {
+        slot_free(w->slots[i]);
+        free(w->slots[i]);
+    }
+    free(w->slots);
+    slot_free(&w->main_slot);
+    rc_task_pool_destroy(w->pool);
+    free(w->step_list);
+    free(w->contacts);
+    free(w->node_parent);
+    free(w->node_slot);
     free(w->characters);
     memset(w, 0, sizeof *w);
 }
@@ -131,6 +216,7 @@ int32_t rc_world_add_character(rc_world* w, rc_character* c)
         w->character_capacity = cap;
     }
     w->characters[w->character_count++] = c;
+    for (int b = 0; b < RC_BODY_COUNT; ++b) dBodySetMovedCallback(c->body[b], body_moved);
     return RC_OK;
 }
 
@@ -181,6 +267,174 @@ static void watch_contact(rc_world* w, dJointID j, const dContactGeom* g, const 
     f->c_is_body1 = a_is_body1;
     for (int k = 0; k < 3; ++k) f->position[k] = (float)g->pos[k], f->normal[k] = sign * (float)g->normal[k];
     dJointSetFeedback(j, &f->fb);
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* touch groups: characters (and the moving shapes between them) that touch step in one ODE world */
+
+static int32_t group_find(rc_world* w, int32_t n)
+{
+    while (w->node_parent[n] != n) {
+        w->node_parent[n] = w->node_parent[w->node_parent[n]];
+        n = w->node_parent[n];
+    }
+    return n;
+}
+
+static void group_join(rc_world* w, int32_t a, int32_t b)
+{
+    a = group_find(w, a), b = group_find(w, b);
+    if (a == b) return;
+    if (a < b) w->node_parent[b] = a;
+    else w->node_parent[a] = b;
+}
+
+static int reserve_contacts(rc_world* w, int32_t more)
+{
+    if (w->contact_count + more <= w->contact_capacity) return 1;
+    int32_t cap = w->contact_capacity ? 2 * w->contact_capacity : 256;
+    while (cap < w->contact_count + more) cap *= 2;
+    rc_pending_contact* p = realloc(w->contacts, (size_t)cap * sizeof *p);
+    if (!p) return 0;
+    w->contacts = p;
+    w->contact_capacity = cap;
+    return 1;
+}
+
+static int reserve_moved(rc_ode_slot* slot, int32_t n)
+{
+    if (n <= slot->moved_capacity) return 1;
+    int32_t cap = slot->moved_capacity ? slot->moved_capacity : 32;
+    while (cap < n) cap *= 2;
+    dBodyID* p = realloc(slot->moved, (size_t)cap * sizeof *p);
+    if (!p) return 0;
+    slot->moved = p;
+    slot->moved_capacity = cap;
+    return 1;
+}
+
+/* Numbers this substep's nodes: characters, then the shapes. 0 when out of memory. */
+static int groups_begin(rc_world* w)
+{
+    int32_t n = w->character_count + w->shape_count;
+    if (n > w->node_capacity) {
+        int32_t cap = w->node_capacity ? w->node_capacity : 16;
+        while (cap < n) cap *= 2;
+        int32_t* p = realloc(w->node_parent, (size_t)cap * sizeof *p);
+        if (!p) return 0;
+        w->node_parent = p;
+        p = realloc(w->node_slot, (size_t)cap * sizeof *p);
+        if (!p) return 0;
+        w->node_slot = p;
+        w->node_capacity = cap;
+    }
+    for (int32_t i = 0; i < n; ++i) w->node_parent[i] = i, w->node_slot[i] = -1;
+    for (int32_t i = 0; i < w->character_count; ++i) w->characters[i]->node = i;
+    for (int32_t k = 0; k < w->shape_count; ++k) w->shapes[k]->node = w->character_count + k;
+    return 1;
+}
+
+/* Moves each character and moving shape into its group's ODE world (the lowest home slot among
+ * the group's characters; the main world for a shape no character touches), and lists the
+ * worlds to step in a fixed order: the main one, then the slots. Moving keeps each world's
+ * lists in creation order, so the result does not depend on how often things moved. */
+static int32_t groups_settle(rc_world* w)
+{
+    int32_t nc = w->character_count;
+    for (int32_t i = 0; i < nc; ++i) {
+        int32_t r = group_find(w, i), slot = w->characters[i]->home_slot;
+        if (w->node_slot[r] < 0 || slot < w->node_slot[r]) w->node_slot[r] = slot;
+    }
+    w->main_slot.bodies = 0;
+    for (int32_t k = 0; k < w->slot_count; ++k) w->slots[k]->bodies = 0;
+    for (int32_t i = 0; i < nc; ++i) {
+        rc_character* c = w->characters[i];
+        rc_ode_slot* t = w->slots[w->node_slot[group_find(w, i)]];
+        if (c->ode_world != t->world) {
+            for (int b = 0; b < RC_BODY_COUNT; ++b) dBodyMoveToWorld(c->body[b], t->world);
+            for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+                dJointMoveToWorld(c->joint[j], t->world);
+                dJointMoveToWorld(c->motor[j], t->world);
+            }
+            c->ode_world = t->world;
+        }
+        t->bodies += RC_BODY_COUNT;
+    }
+    for (int32_t k = 0; k < w->shape_count; ++k) {
+        rc_shape* s = w->shapes[k];
+        if (!s->body) continue;
+        int32_t slot = w->node_slot[group_find(w, nc + k)];
+        rc_ode_slot* t = slot >= 0 ? w->slots[slot] : &w->main_slot;
+        if (dBodyGetWorld(s->body) != t->world) dBodyMoveToWorld(s->body, t->world);
+        t->bodies += 1;
+    }
+    int32_t need = w->slot_count + 1;
+    if (need > w->step_capacity) {
+        rc_ode_slot** p = realloc(w->step_list, (size_t)need * sizeof *p);
+        if (!p) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's step list");
+        w->step_list = p;
+        w->step_capacity = need;
+    }
+    w->step_count = 0;
+    if (w->main_slot.bodies > 0) w->step_list[w->step_count++] = &w->main_slot;
+    for (int32_t k = 0; k < w->slot_count; ++k)
+        if (w->slots[k]->bodies > 0) w->step_list[w->step_count++] = w->slots[k];
+    for (int32_t k = 0; k < w->step_count; ++k) {
+        rc_ode_slot* t = w->step_list[k];
+        if (!reserve_moved(t, t->bodies)) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's step");
+        t->moved_count = 0;
+    }
+    return RC_OK;
+}
+
+typedef struct rc_step_task {
+    rc_world* w;
+    double h;
+} rc_step_task;
+
+/* Steps worlds [start, end) of the step list: they share no body or joint. */
+static void step_worlds(int32_t start, int32_t end, uint32_t worker_index, void* context)
+{
+    (void)worker_index;
+    rc_step_task* t = context;
+    rc_world* outer = t_stepping_world;
+    t_stepping_world = t->w; /* ODE's handlers report to it, on whichever thread */
+    rc_log_hold();
+    for (int32_t k = start; k < end; ++k) {
+        rc_ode_slot* slot = t->w->step_list[k];
+        slot->ok = dWorldQuickStep(slot->world, t->h) != 0;
+    }
+    rc_log_release();
+    t_stepping_world = outer;
+}
+
+/* Runs the step list on the world's workers: the engine's callbacks, the built-in pool, or the
+ * calling thread alone. */
+static void run_steps(rc_world* w, double h)
+{
+    rc_step_task t = {w, h};
+    int32_t n = w->step_count;
+    if (w->def.thread_count <= 1 || n <= 1) {
+        step_worlds(0, n, 0, &t);
+    } else if (w->def.enqueue_task) {
+        void* task = w->def.enqueue_task(step_worlds, n, 1, &t, w->def.user_task_context);
+        if (task) w->def.finish_task(task, w->def.user_task_context);
+    } else {
+        void* task = rc_task_pool_enqueue(step_worlds, n, 1, &t, w->pool);
+        rc_task_pool_finish(task, w->pool);
+    }
+    /* the geoms of the moved bodies, on this thread, world by world in the order each step moved them */
+    for (int32_t k = 0; k < n; ++k) {
+        rc_ode_slot* slot = w->step_list[k];
+        if (slot->moved_count <= slot->moved_capacity) {
+            for (int32_t i = 0; i < slot->moved_count; ++i)
+                for (dGeomID g = dBodyGetFirstGeom(slot->moved[i]); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
+        } else { /* (cannot happen: reserved for every body) */
+            for (int32_t i = 0; i < w->character_count; ++i)
+                if (w->characters[i]->ode_world == slot->world)
+                    for (int b = 0; b < RC_BODY_COUNT; ++b) dGeomMoved(w->characters[i]->geom[b]);
+        }
+    }
 }
 
 static void near_callback(void* data, dGeomID a, dGeomID b)
@@ -239,6 +493,12 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     }
     if (!dyn_a && !dyn_b) return; /* nothing to solve between kinematic/static geoms */
 
+    /* bodies joined by a contact step in one ODE world: their touch groups join */
+    if (ba && bb) {
+        int32_t na = ta ? ta->owner->node : sa->node, nb = tb ? tb->owner->node : sb->node;
+        group_join(w, na, nb);
+    }
+    if (!reserve_contacts(w, n)) return; /* out of memory: the pair is not solved this substep */
     float mu_a = ta ? geom_friction(ta) : sa ? sa->def.friction : w->def.ground_friction;
     float mu_b = tb ? geom_friction(tb) : sb ? sb->def.friction : w->def.ground_friction;
     float mu = sqrtf(mu_a * mu_b);
@@ -249,13 +509,34 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
         contact[i].surface.mu = mu;
         contact[i].surface.soft_erp = w->def.contact_erp;
         contact[i].surface.soft_cfm = w->def.contact_cfm;
-        dJointID j = dJointCreateContact(w->ode_world, w->contact_group, &contact[i]);
-        dJointAttach(j, ba, bb);
+        rc_pending_contact* pc = &w->contacts[w->contact_count++];
+        pc->contact = contact[i];
+        pc->a = ba, pc->b = bb;
+        pc->watch_tag = NULL;
         if (watch) { /* ODE's normal points toward geom a */
-            if (ta) watch_contact(w, j, &contact[i].geom, ta, sb, tb, 1, 1.0f);
-            else watch_contact(w, j, &contact[i].geom, tb, sa, NULL, 0, -1.0f);
+            pc->watch_tag = ta ? ta : tb;
+            pc->watch_shape = ta ? sb : sa;
+            pc->watch_other = ta ? tb : NULL;
+            pc->watch_is_body1 = ta ? 1 : 0;
+            pc->watch_sign = ta ? 1.0f : -1.0f;
         }
     }
+}
+
+/* Makes the substep's contacts into joints, each in the ODE world its bodies are in. */
+static void make_contact_joints(rc_world* w)
+{
+    for (int32_t i = 0; i < w->contact_count; ++i) {
+        rc_pending_contact* pc = &w->contacts[i];
+        dWorldID ow = dBodyGetWorld(pc->a ? pc->a : pc->b);
+        if (pc->a && pc->b && dBodyGetWorld(pc->b) != ow) continue; /* cannot happen: they were grouped */
+        dJointID j = dJointCreateContact(ow, w->contact_group, &pc->contact);
+        dJointAttach(j, pc->a, pc->b);
+        if (pc->watch_tag)
+            watch_contact(w, j, &pc->contact.geom, pc->watch_tag, pc->watch_shape, pc->watch_other, pc->watch_is_body1,
+                          pc->watch_sign);
+    }
+    w->contact_count = 0;
 }
 
 /* Sums this substep's watched contacts into the step's events. */
@@ -360,7 +641,18 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             memset(c->overlap_seen, 0, sizeof c->overlap_seen);
             rc_controller_pre_substep(c, s, n, (float)h);
         }
+        if (!groups_begin(w)) {
+            result = rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's touch groups");
+            break;
+        }
         dSpaceCollide(w->space, w, near_callback);
+        int32_t settled = groups_settle(w);
+        if (settled != RC_OK) {
+            w->contact_count = 0;
+            result = settled;
+            break;
+        }
+        make_contact_joints(w);
         for (int32_t i = 0; i < w->character_count; ++i) { /* pairs that parted are solved again */
             rc_character* c = w->characters[i];
             for (int b = 0; b < RC_BODY_COUNT; ++b) c->start_overlap[b] &= c->overlap_seen[b];
@@ -368,13 +660,16 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         for (int32_t i = 0; i < w->character_count; ++i) rc_controller_apply(w->characters[i], (float)h);
         /* The solver shuffles constraints from a seed per island (patched ODE): set per step for
          * replay, whichever thread steps the world. */
-        dWorldSetIslandSeed(w->ode_world, w->def.seed + (unsigned long)w->substeps);
+        for (int32_t k = 0; k < w->step_count; ++k) dWorldSetIslandSeed(w->step_list[k]->world, w->def.seed + (unsigned long)w->substeps);
         w->ode_error = 0;
+        w->ode_error_claim = 0;
         if (w->inject_ode_debug) { /* what an internal assertion of ODE's does, for the tests */
             w->inject_ode_debug = 0;
             dDebug(0, "injected internal error (test)");
         }
-        if (!dWorldQuickStep(w->ode_world, h)) result = rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE step ran out of memory");
+        run_steps(w, h);
+        for (int32_t k = 0; k < w->step_count; ++k)
+            if (!w->step_list[k]->ok) result = rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE step ran out of memory");
         if (w->feedback) gather_contact_events(w, (float)h);
         dJointGroupEmpty(w->contact_group);
         w->substeps += 1;
@@ -504,6 +799,7 @@ int32_t rc_world_add_shape_internal(rc_world* w, const rc_shape_def* def, rc_sha
         s->body = dBodyCreate(w->ode_world);
         if (!s->body) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE could not create the shape's body");
         dBodySetKinematic(s->body);
+        dBodySetMovedCallback(s->body, body_moved);
         dGeomSetBody(s->geom, s->body);
         if (def->type == RC_SHAPE_CAPSULE) {
             dQuaternion q = {k_capsule_offset[3], k_capsule_offset[0], k_capsule_offset[1], k_capsule_offset[2]};

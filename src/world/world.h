@@ -28,7 +28,31 @@ typedef struct rc_shape {
     float* vertices;       /* the mesh's copies */
     dTriIndex* indices;
     float lin[3], ang[3];  /* a kinematic shape's velocities */
+    int32_t node;          /* this substep's node in the touch groups (kinematic shapes) */
 } rc_shape;
+
+/* One ODE world of the world: the main one (kinematic shapes nothing touches) or a character
+ * slot's (the characters of one touch group step in the world of the group's lowest slot). */
+typedef struct rc_ode_slot {
+    dWorldID world;
+    dThreadingImplementationID threading; /* its own (ODE's default one is process-wide) */
+    int32_t used;          /* a character's home (slots only) */
+    int32_t bodies;        /* bodies in it this substep */
+    dBodyID* moved;        /* the bodies its step moved, in order (their geoms move after) */
+    int32_t moved_count, moved_capacity;
+    int32_t ok;            /* the last step did not run out of memory */
+} rc_ode_slot;
+
+/* A contact found by the collision pass, made into a joint once its bodies share a world. */
+typedef struct rc_pending_contact {
+    dContact contact;
+    dBodyID a, b;
+    const rc_geom_tag* watch_tag; /* contact events: the character body watched, else NULL */
+    rc_shape* watch_shape;
+    const rc_geom_tag* watch_other;
+    int32_t watch_is_body1;
+    float watch_sign;
+} rc_pending_contact;
 
 /* A contact joint watched for contact events in this substep. */
 typedef struct rc_event_feedback {
@@ -57,7 +81,19 @@ struct rc_world {
     int32_t index1;
     uint32_t generation;
     rc_world_def def;
-    dWorldID ode_world;
+    dWorldID ode_world;   /* the main ODE world (slot 0's), home of kinematic shapes */
+    rc_ode_slot main_slot;
+    rc_ode_slot** slots;  /* character slots (each character steps in its own unless it touches others) */
+    int32_t slot_count, slot_capacity;
+    rc_ode_slot** step_list; /* this substep's worlds to step, in order */
+    int32_t step_count, step_capacity;
+    rc_pending_contact* contacts; /* this substep's contacts */
+    int32_t contact_count, contact_capacity;
+    int32_t* node_parent; /* touch groups: union-find over characters then shapes */
+    int32_t* node_slot;   /* per group root: its lowest slot, or -1 */
+    int32_t node_capacity;
+    struct rc_task_pool* pool; /* the built-in workers (thread_count > 1, no callbacks) */
+    int32_t ode_error_claim;
     dSpaceID space;
     dGeomID ground;
     dJointGroupID contact_group;
@@ -87,6 +123,11 @@ int32_t rc_world_build(rc_world* w, const rc_world_def* def);
 /* Destroys the ODE objects and frees the characters (the world owns them). */
 void rc_world_teardown(rc_world* w);
 int32_t rc_world_add_character(rc_world* w, rc_character* c);
+/* A character's home: a slot with its own ODE world (-1 and a message when out of memory). */
+int32_t rc_world_acquire_slot(rc_world* w, dWorldID* out_world);
+void rc_world_release_slot(rc_world* w, int32_t slot);
+/* Every ODE world of the world gets the gravity. */
+void rc_world_set_gravity_internal(rc_world* w, const float gravity[3]);
 void rc_world_remove_character(rc_world* w, rc_character* c);
 /* Runs the accumulator loop; returns RC_OK or RC_ERR_SIMULATION (a character was reset). */
 int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps);
@@ -130,5 +171,10 @@ void rc_ode_init_once(void);
 /* Patched into ODE (cmake/patch_ode.cmake): the seed of the constraint shuffle of island 0 in the
  * next step (island i gets a seed derived from it and i). */
 void dWorldSetIslandSeed(dWorldID w, unsigned long seed);
+/* Patched into ODE: move a body or a joint (with all of its state) to another world's list. */
+void dBodyMoveToWorld(dBodyID b, dWorldID w);
+void dJointMoveToWorld(dJointID j, dWorldID w);
+/* Patched into ODE: with defer set, a step does not call dGeomMoved for the bodies it moves. */
+void dWorldSetDeferGeomMoved(dWorldID w, int defer);
 
 #endif
