@@ -166,9 +166,9 @@ if [ $do_tsan = 1 ]; then
   t0=$(date +%s)
   echo "== sanitizers: building build-tsan (ThreadSanitizer)"
   mkdir -p build-tsan
-  if configure_build build-tsan thread test_threads test_hostile; then
+  if configure_build build-tsan thread test_threads test_workers test_hostile; then
     echo "sanitizers: build-tsan built in $(since $t0) s"
-    for t in test_threads test_hostile; do
+    for t in test_threads test_workers test_hostile; do
       t0=$(date +%s)
       log="$repo/build-tsan/$t.tsan.log"
       ( cd build-tsan/tests && TSAN_OPTIONS="$tsan_opts" RC_TEST_WATCHDOG_SCALE=4 RC_TEST_THREAD_ROUNDS="${RC_TEST_THREAD_ROUNDS:-1}" "./$t" ) > "$log" 2>&1

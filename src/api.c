@@ -110,6 +110,10 @@ static rc_character* get_character(rc_character_id id, const char* fn)
 #define CHARACTER_OR_FAIL(var, id)                         \
     rc_character* var = get_character((id), __func__);     \
     if (!var) return RC_ERR_INVALID_HANDLE
+/* ...and its bodies and state up to date (an idle character's last step caught up) */
+#define CHARACTER_LIVE_OR_FAIL(var, id)                    \
+    CHARACTER_OR_FAIL(var, id);                            \
+    rc_world_catch_up(var)
 
 /* ------------------------------------------------------------------------------------------ */
 /* skeleton description                                                                        */
@@ -786,6 +790,7 @@ RC_API int32_t rc_world_raycast(rc_world_id world, const float origin[3], const 
     rc_character* c;
     int32_t body;
     float dist;
+    if (layer_mask & RC_LAYER_CHARACTERS) rc_world_catch_up_all(w);
     if (rc_world_ray(w, origin, dir, max_distance, layer_mask, out_hit->position, out_hit->normal, &dist, &s, &c, &body)) {
         out_hit->distance = dist;
         if (s) out_hit->shape.index1 = s->index1, out_hit->shape.generation = s->generation;
@@ -1036,7 +1041,7 @@ RC_API int32_t rc_character_get_body_transforms(rc_character_id character, rc_tr
 {
     int32_t q = body_buffer(__func__, out_transforms, capacity, out_count);
     if (q < 0) return q;
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     if (q == 1) return rc_ok();
     if (c->phase == RC_PHASE_KINEMATIC) {
         rc_pose p;
@@ -1111,7 +1116,7 @@ RC_API int32_t rc_character_apply_force(rc_character_id character, int32_t body,
                                         int32_t point_space, float duration)
 {
     REQUIRE_PTR(force);
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     TRY(check_body_point(__func__, body, point, point_space));
     TRY(check_finite_n(__func__, "force", force, 3));
     for (int k = 0; k < 3; ++k)
@@ -1127,7 +1132,7 @@ RC_API int32_t rc_character_apply_impulse(rc_character_id character, int32_t bod
                                           const float* point, int32_t point_space)
 {
     REQUIRE_PTR(impulse);
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     TRY(check_body_point(__func__, body, point, point_space));
     TRY(check_finite_n(__func__, "impulse", impulse, 3));
     for (int k = 0; k < 3; ++k)
@@ -1140,14 +1145,14 @@ RC_API int32_t rc_character_apply_impulse(rc_character_id character, int32_t bod
 
 RC_API int32_t rc_character_reset(rc_character_id character)
 {
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     rc_controller_reset(c, 0);
     return rc_ok();
 }
 
 RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp)
 {
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     if (go_limp != 0 && go_limp != 1) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: go_limp must be 0 or 1", __func__);
     if (c->phase == RC_PHASE_FALLEN)
         return rc_fail(RC_ERR_WRONG_STATE, "%s: the character has fallen; rc_character_reset it first", __func__);
@@ -1158,7 +1163,7 @@ RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp)
 RC_API int32_t rc_character_get_alignment(rc_character_id character, rc_transform* out_alignment)
 {
     REQUIRE_PTR(out_alignment);
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     const float up[3] = {0, 1, 0};
     memcpy(out_alignment->position, c->align_pos, sizeof out_alignment->position);
     rc_quat_axis_angle(up, c->align_yaw, out_alignment->rotation);
@@ -1168,7 +1173,7 @@ RC_API int32_t rc_character_get_alignment(rc_character_id character, rc_transfor
 RC_API int32_t rc_character_set_alignment(rc_character_id character, const rc_transform* alignment)
 {
     REQUIRE_PTR(alignment);
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     TRY(check_finite_n(__func__, "alignment.position", alignment->position, 3));
     TRY(check_finite_n(__func__, "alignment.rotation", alignment->rotation, 4));
     for (int k = 0; k < 3; ++k)
@@ -1207,7 +1212,7 @@ RC_API int32_t rc_character_set_params(rc_character_id character, const rc_param
 RC_API int32_t rc_character_get_state(rc_character_id character, rc_character_state* out_state)
 {
     REQUIRE_PTR(out_state);
-    CHARACTER_OR_FAIL(c, character);
+    CHARACTER_LIVE_OR_FAIL(c, character);
     *out_state = c->state;
     return rc_ok();
 }

@@ -47,6 +47,12 @@ struct rc_character {
     int32_t home_slot;              /* the world's slot whose ODE world is its own (-1: none) */
     dWorldID ode_world;             /* the ODE world its bodies and joints are in this substep */
     int32_t node;                   /* this substep's node in the world's touch groups */
+    int32_t idle;                   /* this step: KINEMATIC with nothing that moves near; not
+                                       simulated (rc_world_catch_up brings it up to date) */
+    int32_t stale;                  /* sat out the last step: bodies and state not yet updated */
+    int32_t stale_n;                /* that step's substeps */
+    int64_t stale_substep;          /* the world's index of that step's last substep */
+    int32_t geoms_off;              /* its geoms are disabled (idle) */
     rc_geom_tag tag[RC_BODY_COUNT];
     uint32_t no_collide[RC_BODY_COUNT]; /* bit b set: never collide with own body b */
     uint32_t start_overlap[RC_BODY_COUNT]; /* bit b set: overlapped own body b when physics took

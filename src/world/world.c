@@ -144,6 +144,7 @@ int32_t rc_world_build(rc_world* w, const rc_world_def* def)
     if (slot_init(&w->main_slot, def) != RC_OK) return RC_ERR_OUT_OF_MEMORY;
     w->ode_world = w->main_slot.world;
     w->threading = w->main_slot.threading;
+    w->idle_enabled = 1;
     if (def->thread_count > 1 && !def->enqueue_task) {
         w->pool = rc_task_pool_create(def->thread_count);
         if (!w->pool) return rc_fail(RC_ERR_OUT_OF_MEMORY, "could not start %d worker threads", (int)def->thread_count - 1);
@@ -313,6 +314,8 @@ static int reserve_moved(rc_ode_slot* slot, int32_t n)
     return 1;
 }
 
+static void move_character(rc_character* c, dWorldID to);
+
 /* Numbers this substep's nodes: characters, then the shapes. 0 when out of memory. */
 static int groups_begin(rc_world* w)
 {
@@ -342,6 +345,7 @@ static int32_t groups_settle(rc_world* w)
 {
     int32_t nc = w->character_count;
     for (int32_t i = 0; i < nc; ++i) {
+        if (w->characters[i]->idle) continue;
         int32_t r = group_find(w, i), slot = w->characters[i]->home_slot;
         if (w->node_slot[r] < 0 || slot < w->node_slot[r]) w->node_slot[r] = slot;
     }
@@ -349,15 +353,9 @@ static int32_t groups_settle(rc_world* w)
     for (int32_t k = 0; k < w->slot_count; ++k) w->slots[k]->bodies = 0;
     for (int32_t i = 0; i < nc; ++i) {
         rc_character* c = w->characters[i];
+        if (c->idle) continue; /* alone in its own world, not stepped */
         rc_ode_slot* t = w->slots[w->node_slot[group_find(w, i)]];
-        if (c->ode_world != t->world) {
-            for (int b = 0; b < RC_BODY_COUNT; ++b) dBodyMoveToWorld(c->body[b], t->world);
-            for (int j = 0; j < RC_JOINT_COUNT; ++j) {
-                dJointMoveToWorld(c->joint[j], t->world);
-                dJointMoveToWorld(c->motor[j], t->world);
-            }
-            c->ode_world = t->world;
-        }
+        move_character(c, t->world);
         t->bodies += RC_BODY_COUNT;
     }
     for (int32_t k = 0; k < w->shape_count; ++k) {
@@ -440,6 +438,7 @@ static void run_steps(rc_world* w, double h)
 static void near_callback(void* data, dGeomID a, dGeomID b)
 {
     rc_world* w = data;
+    if (a == b) return;
     rc_geom_tag* ga = dGeomGetData(a);
     rc_geom_tag* gb = dGeomGetData(b);
     /* a geom's data: a character's tag, a shape's tag (owner NULL), or none (the ground plane) */
@@ -492,6 +491,7 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
         }
     }
     if (!dyn_a && !dyn_b) return; /* nothing to solve between kinematic/static geoms */
+    if (w->bookkeeping_only) return;
 
     /* bodies joined by a contact step in one ODE world: their touch groups join */
     if (ba && bb) {
@@ -596,6 +596,177 @@ static void finish_contact_events(rc_world* w)
     w->pending_count = 0;
 }
 
+/* ------------------------------------------------------------------------------------------ */
+/* idle characters                                                                              */
+
+#define RC_IDLE_BODY_REACH 0.4f /* m: a body's farthest point from its centre (a thigh, scaled up) */
+#define RC_IDLE_MARGIN 0.5f     /* m: room beyond what the frame's motion reaches */
+
+typedef struct rc_box { float lo[3], hi[3]; } rc_box;
+
+static void box_empty(rc_box* b)
+{
+    for (int k = 0; k < 3; ++k) b->lo[k] = 1e30f, b->hi[k] = -1e30f;
+}
+static void box_add(rc_box* b, const float p[3])
+{
+    for (int k = 0; k < 3; ++k) b->lo[k] = fminf(b->lo[k], p[k]), b->hi[k] = fmaxf(b->hi[k], p[k]);
+}
+static void box_grow(rc_box* b, float r)
+{
+    for (int k = 0; k < 3; ++k) b->lo[k] -= r, b->hi[k] += r;
+}
+static int box_overlap(const rc_box* a, const rc_box* b)
+{
+    for (int k = 0; k < 3; ++k)
+        if (a->hi[k] < b->lo[k] || b->hi[k] < a->lo[k]) return 0;
+    return 1;
+}
+
+static int idle_candidate(const rc_character* c)
+{
+    return !c->dynamic && c->phase == RC_PHASE_KINEMATIC && c->force_count == 0 && !c->sway.active &&
+           !rc_foot_locks_any(c) && c->kinematic_push <= 0.0f;
+}
+
+static void set_geoms(rc_character* c, int on)
+{
+    if (c->geoms_off == !on) return;
+    for (int b = 0; b < RC_BODY_COUNT; ++b) {
+        if (on) dGeomEnable(c->geom[b]);
+        else dGeomDisable(c->geom[b]);
+    }
+    c->geoms_off = !on;
+}
+
+static void move_character(rc_character* c, dWorldID to)
+{
+    if (c->ode_world == to) return;
+    for (int b = 0; b < RC_BODY_COUNT; ++b) dBodyMoveToWorld(c->body[b], to);
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        dJointMoveToWorld(c->joint[j], to);
+        dJointMoveToWorld(c->motor[j], to);
+    }
+    c->ode_world = to;
+}
+
+/* Which kinematic characters sit out this step: nothing dynamic (another character's simulated
+ * bodies) or moving (a kinematic shape with a velocity) comes within reach of where the
+ * animation takes them over the frame (frame_time s). */
+static void decide_idle(rc_world* w, float frame_time)
+{
+    int32_t nc = w->character_count;
+    /* the boxes of what moves, found on the fly (few, in a crowd: the ones reacting) */
+    int any_candidate = 0;
+    for (int32_t i = 0; i < nc; ++i) {
+        rc_character* c = w->characters[i];
+        c->idle = w->idle_enabled && idle_candidate(c);
+        any_candidate |= c->idle;
+    }
+    if (!any_candidate) goto apply;
+    for (int32_t j = 0; j < nc; ++j) {
+        rc_character* d = w->characters[j];
+        if (!d->dynamic) continue;
+        rc_box db;
+        box_empty(&db);
+        float vmax = 0.0f;
+        for (int b = 0; b < RC_BODY_COUNT; ++b) {
+            float p[3], v[3];
+            rc_body_pos(d, b, p);
+            rc_body_vel(d, b, v);
+            box_add(&db, p);
+            vmax = fmaxf(vmax, sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+        }
+        box_grow(&db, RC_IDLE_BODY_REACH + vmax * frame_time + RC_IDLE_MARGIN);
+        for (int32_t i = 0; i < nc; ++i) {
+            rc_character* c = w->characters[i];
+            if (!c->idle) continue;
+            rc_box cb;
+            box_empty(&cb);
+            for (int b = 0; b < RC_BODY_COUNT; ++b) box_add(&cb, c->prev_bodies[b].position), box_add(&cb, c->target_bodies[b].position);
+            box_grow(&cb, RC_IDLE_BODY_REACH);
+            if (box_overlap(&cb, &db)) c->idle = 0;
+        }
+    }
+    for (int32_t k = 0; k < w->shape_count; ++k) {
+        rc_shape* s = w->shapes[k];
+        if (!shape_moving(s) || !shape_meets_characters(w, s)) continue;
+        dReal aabb[6];
+        dGeomGetAABB(s->geom, aabb);
+        float lin = sqrtf(s->lin[0] * s->lin[0] + s->lin[1] * s->lin[1] + s->lin[2] * s->lin[2]);
+        float ang = sqrtf(s->ang[0] * s->ang[0] + s->ang[1] * s->ang[1] + s->ang[2] * s->ang[2]);
+        float size = 0.0f;
+        for (int a = 0; a < 3; ++a) size = fmaxf(size, (float)(aabb[2 * a + 1] - aabb[2 * a]));
+        rc_box sbx = {{(float)aabb[0], (float)aabb[2], (float)aabb[4]}, {(float)aabb[1], (float)aabb[3], (float)aabb[5]}};
+        if (!(size < 1e6f)) size = 1e6f; /* an unbounded plane */
+        box_grow(&sbx, (lin + ang * size) * frame_time + RC_IDLE_MARGIN);
+        for (int32_t i = 0; i < nc; ++i) {
+            rc_character* c = w->characters[i];
+            if (!c->idle) continue;
+            rc_box cb;
+            box_empty(&cb);
+            for (int b = 0; b < RC_BODY_COUNT; ++b) box_add(&cb, c->prev_bodies[b].position), box_add(&cb, c->target_bodies[b].position);
+            box_grow(&cb, RC_IDLE_BODY_REACH);
+            if (box_overlap(&cb, &sbx)) c->idle = 0;
+        }
+    }
+apply:
+    for (int32_t i = 0; i < nc; ++i) {
+        rc_character* c = w->characters[i];
+        if (c->idle) {
+            /* alone in its own world (it may have been gathered with others before) */
+            move_character(c, w->slots[c->home_slot]->world);
+            set_geoms(c, 0);
+        } else {
+            set_geoms(c, 1);
+            c->stale = 0; /* this step places and steps it from its goal, as always */
+        }
+    }
+}
+
+void rc_world_catch_up(rc_character* c)
+{
+    if (!c || !c->stale) return;
+    rc_world* w = c->world;
+    c->stale = 0;
+    int32_t n = c->stale_n;
+    const double h = w->def.substep;
+    rc_world* outer = t_stepping_world;
+    t_stepping_world = w;
+    rc_log_hold();
+    /* the step's last substep, as the step would have run it for this character */
+    c->ground_contacts = 0;
+    c->legs_touching = 0;
+    c->kinematic_push = 0.0f;
+    memset(c->overlap_seen, 0, sizeof c->overlap_seen);
+    rc_controller_pre_substep(c, n - 1, n, (float)h);
+    int was_off = c->geoms_off;
+    set_geoms(c, 1);
+    w->bookkeeping_only = 1;
+    for (int b = 0; b < RC_BODY_COUNT; ++b) dSpaceCollide2(c->geom[b], (dGeomID)w->space, w, near_callback);
+    w->bookkeeping_only = 0;
+    for (int b = 0; b < RC_BODY_COUNT; ++b) c->start_overlap[b] &= c->overlap_seen[b];
+    rc_ode_slot* slot = w->slots[c->home_slot];
+    if (reserve_moved(slot, RC_BODY_COUNT)) {
+        slot->moved_count = 0;
+        dWorldSetIslandSeed(slot->world, w->def.seed + (unsigned long)c->stale_substep);
+        dWorldQuickStep(slot->world, h);
+        int32_t m = slot->moved_count < slot->moved_capacity ? slot->moved_count : slot->moved_capacity;
+        for (int32_t i = 0; i < m; ++i)
+            for (dGeomID g = dBodyGetFirstGeom(slot->moved[i]); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
+    }
+    rc_controller_update_state(c);
+    rc_controller_end_step(c);
+    if (was_off) set_geoms(c, 0);
+    rc_log_release();
+    t_stepping_world = outer;
+}
+
+void rc_world_catch_up_all(rc_world* w)
+{
+    for (int32_t i = 0; i < w->character_count; ++i) rc_world_catch_up(w->characters[i]);
+}
+
 static int32_t advance(rc_world* w, float dt, int32_t* out_substeps);
 
 int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps)
@@ -632,9 +803,11 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
      * substep must not turn a frame's displacement into a huge velocity. */
     float frame_time = fmaxf(dt, 0.5f * (float)(n * h));
     for (int32_t i = 0; i < w->character_count; ++i) rc_controller_begin_step(w->characters[i], n, frame_time);
+    if (n > 0) decide_idle(w, frame_time);
     for (int32_t s = 0; s < n; ++s) {
         for (int32_t i = 0; i < w->character_count; ++i) {
             rc_character* c = w->characters[i];
+            if (c->idle) continue;
             c->ground_contacts = 0;
             c->legs_touching = 0;
             c->kinematic_push = 0.0f;
@@ -655,9 +828,11 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         make_contact_joints(w);
         for (int32_t i = 0; i < w->character_count; ++i) { /* pairs that parted are solved again */
             rc_character* c = w->characters[i];
+            if (c->idle) continue;
             for (int b = 0; b < RC_BODY_COUNT; ++b) c->start_overlap[b] &= c->overlap_seen[b];
         }
-        for (int32_t i = 0; i < w->character_count; ++i) rc_controller_apply(w->characters[i], (float)h);
+        for (int32_t i = 0; i < w->character_count; ++i)
+            if (!w->characters[i]->idle) rc_controller_apply(w->characters[i], (float)h);
         /* The solver shuffles constraints from a seed per island (patched ODE): set per step for
          * replay, whichever thread steps the world. */
         for (int32_t k = 0; k < w->step_count; ++k) dWorldSetIslandSeed(w->step_list[k]->world, w->def.seed + (unsigned long)w->substeps);
@@ -678,6 +853,10 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         if (ode_failed) result = rc_fail(RC_ERR_INTERNAL, "%s (simulated characters were reset to their target pose)", w->ode_message);
         for (int32_t i = 0; i < w->character_count; ++i) {
             rc_character* c = w->characters[i];
+            if (c->idle) { /* what its post-substep would add up; the rest waits for rc_world_catch_up */
+                c->state.phase_time += (float)h;
+                continue;
+            }
             if (ode_failed && c->dynamic) {
                 rc_controller_reset(c, 1);
                 continue;
@@ -693,7 +872,17 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             rc_controller_post_substep(c, (float)h);
         }
     }
-    for (int32_t i = 0; i < w->character_count; ++i) rc_controller_end_step(w->characters[i]);
+    for (int32_t i = 0; i < w->character_count; ++i) {
+        rc_character* c = w->characters[i];
+        if (c->idle) {
+            c->idle = 0;
+            c->stale = 1;
+            c->stale_n = n;
+            c->stale_substep = w->substeps - 1;
+            continue;
+        }
+        rc_controller_end_step(c);
+    }
     if (w->feedback) finish_contact_events(w);
     if (out_substeps) *out_substeps = n;
     return result;

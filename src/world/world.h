@@ -94,6 +94,8 @@ struct rc_world {
     int32_t node_capacity;
     struct rc_task_pool* pool; /* the built-in workers (thread_count > 1, no callbacks) */
     int32_t ode_error_claim;
+    int32_t bookkeeping_only; /* the collision callback only records contacts' bookkeeping (catch-up) */
+    int32_t idle_enabled;  /* characters may sit out steps (rc_world_set_idle; internal tests) */
     dSpaceID space;
     dGeomID ground;
     dJointGroupID contact_group;
@@ -129,6 +131,14 @@ void rc_world_release_slot(rc_world* w, int32_t slot);
 /* Every ODE world of the world gets the gravity. */
 void rc_world_set_gravity_internal(rc_world* w, const float gravity[3]);
 void rc_world_remove_character(rc_world* w, rc_character* c);
+/* Idle characters (KINEMATIC, nothing that moves near them: a broad-phase check per step) are
+ * not simulated: no placement, collision or ODE step in the substeps. What the step would have
+ * left of them (the bodies, the state, the ground contacts) is worked out when something reads
+ * it: rc_world_catch_up runs that step's last substep for the character alone (the substeps of a
+ * kinematic character do not depend on the ones before), so the result is the same bit for bit.
+ * Every call that reads a character's bodies or state calls it first. */
+void rc_world_catch_up(rc_character* c);
+void rc_world_catch_up_all(rc_world* w);
 /* Runs the accumulator loop; returns RC_OK or RC_ERR_SIMULATION (a character was reset). */
 int32_t rc_world_advance(rc_world* w, float dt, int32_t* out_substeps);
 
