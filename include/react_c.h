@@ -611,6 +611,17 @@ RC_API int32_t rc_character_reset(rc_character_id character);
 /// Switches to physics now (REACTING) without a force, e.g. to let a character go limp with
 /// go_limp = 1 (FALLEN), or to start reacting with go_limp = 0.
 RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp);
+/// Level of detail, for crowds. 1 (the default) simulates the character every substep. k in
+/// [2, 8] simulates it every k-th substep with a k times longer step: about k times cheaper, and
+/// coarser (README: the recovery rates measured at those steps). 0 freezes it: not simulated at
+/// all (no controller, no step), its bodies stay where they are, target poses are kept for when
+/// it is unfrozen, and forces, impulses and rc_character_activate are refused
+/// (RC_ERR_WRONG_STATE). In the substeps a character sits out (frozen, or between its coarse
+/// steps) other bodies meet its bodies as static geometry, and a hit on a KINEMATIC one starts
+/// its reaction at its next step. A KINEMATIC character that nothing moving comes near is not
+/// simulated whatever its level (it costs next to nothing).
+RC_API int32_t rc_character_set_lod(rc_character_id character, int32_t lod);
+RC_API int32_t rc_character_get_lod(rc_character_id character, int32_t* out_lod);
 
 /// The re-alignment of the kinematic motion: after a recovery the character hands back to its
 /// animation re-aligned around the planted foot, and the output (and the kinematic bodies) are

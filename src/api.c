@@ -1043,7 +1043,7 @@ RC_API int32_t rc_character_get_body_transforms(rc_character_id character, rc_tr
     if (q < 0) return q;
     CHARACTER_LIVE_OR_FAIL(c, character);
     if (q == 1) return rc_ok();
-    if (c->phase == RC_PHASE_KINEMATIC) {
+    if (c->phase == RC_PHASE_KINEMATIC && c->lod > 0) { /* (a frozen one's bodies stay where they are) */
         rc_pose p;
         rc_controller_output_pose(c, &p);
         rc_character_pose_to_bodies(c, &p, out_transforms);
@@ -1092,6 +1092,8 @@ static int32_t check_body_point(const char* fn, int32_t body, const float* point
 static int32_t add_timed_force(rc_character* c, const char* fn, int32_t body, const float force[3], const float* point,
                                int32_t space, float duration)
 {
+    if (c->lod == 0)
+        return rc_fail(RC_ERR_WRONG_STATE, "%s: the character is frozen (level of detail 0); rc_character_set_lod it to 1 or more first", fn);
     if (c->force_count == RC_MAX_TIMED_FORCES)
         return rc_fail(RC_ERR_CAPACITY, "%s: %d forces are pending on this character already", fn, RC_MAX_TIMED_FORCES);
     rc_controller_new_force(c, force, duration);
@@ -1156,7 +1158,32 @@ RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp)
     if (go_limp != 0 && go_limp != 1) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: go_limp must be 0 or 1", __func__);
     if (c->phase == RC_PHASE_FALLEN)
         return rc_fail(RC_ERR_WRONG_STATE, "%s: the character has fallen; rc_character_reset it first", __func__);
+    if (c->lod == 0)
+        return rc_fail(RC_ERR_WRONG_STATE, "%s: the character is frozen (level of detail 0); rc_character_set_lod it to 1 or more first",
+                       __func__);
     rc_controller_activate(c, go_limp);
+    return rc_ok();
+}
+
+RC_API int32_t rc_character_set_lod(rc_character_id character, int32_t lod)
+{
+    CHARACTER_LIVE_OR_FAIL(c, character);
+    if (lod < 0 || lod > 8) return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: lod = %d is not in [0, 8]", __func__, (int)lod);
+    if (c->lod == 0 && lod > 0) {
+        /* back from frozen: the animation it missed is a jump, not a velocity */
+        c->kin_reference_valid = 0;
+        c->target_changed = 1;
+        c->ran_last = 1;
+    }
+    c->lod = lod;
+    return rc_ok();
+}
+
+RC_API int32_t rc_character_get_lod(rc_character_id character, int32_t* out_lod)
+{
+    REQUIRE_PTR(out_lod);
+    CHARACTER_OR_FAIL(c, character);
+    *out_lod = c->lod;
     return rc_ok();
 }
 

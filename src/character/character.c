@@ -419,6 +419,8 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
     c->world = w;
     c->def = *def;
     c->params = def->params;
+    c->lod = 1;
+    c->ran_last = 1;
     c->home_slot = rc_world_acquire_slot(w, &c->ode_world);
     if (c->home_slot < 0) return RC_ERR_OUT_OF_MEMORY;
     rc_proportions dims;

@@ -53,6 +53,9 @@ struct rc_character {
     int32_t stale_n;                /* that step's substeps */
     int64_t stale_substep;          /* the world's index of that step's last substep */
     int32_t geoms_off;              /* its geoms are disabled (idle) */
+    int32_t lod;                    /* rc_character_set_lod: 0 frozen, 1 every substep, k every k-th */
+    int32_t run;                    /* simulated in this substep */
+    int32_t ran_last;               /* was simulated in the last substep (its contact bookkeeping starts afresh) */
     rc_geom_tag tag[RC_BODY_COUNT];
     uint32_t no_collide[RC_BODY_COUNT]; /* bit b set: never collide with own body b */
     uint32_t start_overlap[RC_BODY_COUNT]; /* bit b set: overlapped own body b when physics took

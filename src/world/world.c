@@ -345,18 +345,23 @@ static int32_t groups_settle(rc_world* w)
 {
     int32_t nc = w->character_count;
     for (int32_t i = 0; i < nc; ++i) {
-        if (w->characters[i]->idle) continue;
+        if (!w->characters[i]->run) continue;
         int32_t r = group_find(w, i), slot = w->characters[i]->home_slot;
         if (w->node_slot[r] < 0 || slot < w->node_slot[r]) w->node_slot[r] = slot;
     }
     w->main_slot.bodies = 0;
-    for (int32_t k = 0; k < w->slot_count; ++k) w->slots[k]->bodies = 0;
+    w->main_slot.lod = 1;
+    for (int32_t k = 0; k < w->slot_count; ++k) w->slots[k]->bodies = 0, w->slots[k]->lod = 1;
     for (int32_t i = 0; i < nc; ++i) {
         rc_character* c = w->characters[i];
-        if (c->idle) continue; /* alone in its own world, not stepped */
+        if (!c->run) { /* alone in its own world, not stepped */
+            move_character(c, w->slots[c->home_slot]->world);
+            continue;
+        }
         rc_ode_slot* t = w->slots[w->node_slot[group_find(w, i)]];
         move_character(c, t->world);
         t->bodies += RC_BODY_COUNT;
+        t->lod = c->lod; /* one level for a world's characters (near_callback) */
     }
     for (int32_t k = 0; k < w->shape_count; ++k) {
         rc_shape* s = w->shapes[k];
@@ -400,7 +405,7 @@ static void step_worlds(int32_t start, int32_t end, uint32_t worker_index, void*
     rc_log_hold();
     for (int32_t k = start; k < end; ++k) {
         rc_ode_slot* slot = t->w->step_list[k];
-        slot->ok = dWorldQuickStep(slot->world, t->h) != 0;
+        slot->ok = dWorldQuickStep(slot->world, t->h * slot->lod) != 0;
     }
     rc_log_release();
     t_stepping_world = outer;
@@ -451,6 +456,19 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     if (sb && !shape_meets_characters(w, sb)) return;
     if ((!ga || !gb) && !(w->def.character_collide_mask & RC_LAYER_DEFAULT)) return; /* the ground plane */
     dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    /* a character that sits out this substep (frozen, or between its coarse steps) is met as
+     * static geometry */
+    if (ta && !ta->owner->run) ba = 0;
+    if (tb && !tb->owner->run) bb = 0;
+    /* worlds step at one rate: of two characters at different levels of detail the coarser one
+     * is met as static geometry by the finer one (and feels nothing), and a coarse character meets
+     * moving shapes as static ones */
+    if (ba && bb && ta && tb && ta->owner != tb->owner && ta->owner->lod != tb->owner->lod) {
+        if (ta->owner->lod > tb->owner->lod) ba = 0;
+        else bb = 0;
+    }
+    if (ta && sb && ta->owner->lod > 1) bb = 0;
+    if (tb && sa && tb->owner->lod > 1) ba = 0;
     int dyn_a = ba && !dBodyIsKinematic(ba), dyn_b = bb && !dBodyIsKinematic(bb);
     if (ta && tb && ta->owner == tb->owner && (ta->owner->no_collide[ta->body] >> tb->body & 1u)) return;
     /* the legs of one character: left thigh, shin, foot against right (for the leg-cross measure) */
@@ -625,7 +643,7 @@ static int box_overlap(const rc_box* a, const rc_box* b)
 
 static int idle_candidate(const rc_character* c)
 {
-    return !c->dynamic && c->phase == RC_PHASE_KINEMATIC && c->force_count == 0 && !c->sway.active &&
+    return c->lod > 0 && !c->dynamic && c->phase == RC_PHASE_KINEMATIC && c->force_count == 0 && !c->sway.active &&
            !rc_foot_locks_any(c) && c->kinematic_push <= 0.0f;
 }
 
@@ -666,7 +684,7 @@ static void decide_idle(rc_world* w, float frame_time)
     if (!any_candidate) goto apply;
     for (int32_t j = 0; j < nc; ++j) {
         rc_character* d = w->characters[j];
-        if (!d->dynamic) continue;
+        if (!d->dynamic || d->lod == 0) continue; /* a frozen one does not move */
         rc_box db;
         box_empty(&db);
         float vmax = 0.0f;
@@ -802,17 +820,24 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
     /* The frame time the animation moved over; a tiny dt that only tips the accumulator over a
      * substep must not turn a frame's displacement into a huge velocity. */
     float frame_time = fmaxf(dt, 0.5f * (float)(n * h));
-    for (int32_t i = 0; i < w->character_count; ++i) rc_controller_begin_step(w->characters[i], n, frame_time);
+    for (int32_t i = 0; i < w->character_count; ++i)
+        if (w->characters[i]->lod > 0) rc_controller_begin_step(w->characters[i], n, frame_time);
     if (n > 0) decide_idle(w, frame_time);
     for (int32_t s = 0; s < n; ++s) {
         for (int32_t i = 0; i < w->character_count; ++i) {
             rc_character* c = w->characters[i];
-            if (c->idle) continue;
-            c->ground_contacts = 0;
-            c->legs_touching = 0;
-            c->kinematic_push = 0.0f;
-            memset(c->overlap_seen, 0, sizeof c->overlap_seen);
-            rc_controller_pre_substep(c, s, n, (float)h);
+            int32_t k = c->lod;
+            c->run = !c->idle && k > 0 && (k == 1 || (w->substeps + 1) % k == 0);
+            if (c->idle || k == 0) continue;
+            if (c->ran_last) { /* contacts seen while it sat out count at its next step */
+                c->ground_contacts = 0;
+                c->legs_touching = 0;
+                c->kinematic_push = 0.0f;
+                memset(c->overlap_seen, 0, sizeof c->overlap_seen);
+            }
+            c->ran_last = c->run;
+            /* a coarse step covers this substep and the k - 1 before it */
+            if (c->run) rc_controller_pre_substep(c, s - (k - 1) > 0 ? s - (k - 1) : 0, n, (float)(k * h));
         }
         if (!groups_begin(w)) {
             result = rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's touch groups");
@@ -828,11 +853,11 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         make_contact_joints(w);
         for (int32_t i = 0; i < w->character_count; ++i) { /* pairs that parted are solved again */
             rc_character* c = w->characters[i];
-            if (c->idle) continue;
+            if (!c->run) continue;
             for (int b = 0; b < RC_BODY_COUNT; ++b) c->start_overlap[b] &= c->overlap_seen[b];
         }
         for (int32_t i = 0; i < w->character_count; ++i)
-            if (!w->characters[i]->idle) rc_controller_apply(w->characters[i], (float)h);
+            if (w->characters[i]->run) rc_controller_apply(w->characters[i], (float)(w->characters[i]->lod * h));
         /* The solver shuffles constraints from a seed per island (patched ODE): set per step for
          * replay, whichever thread steps the world. */
         for (int32_t k = 0; k < w->step_count; ++k) dWorldSetIslandSeed(w->step_list[k]->world, w->def.seed + (unsigned long)w->substeps);
@@ -857,6 +882,7 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
                 c->state.phase_time += (float)h;
                 continue;
             }
+            if (!c->run) continue;
             if (ode_failed && c->dynamic) {
                 rc_controller_reset(c, 1);
                 continue;
@@ -869,7 +895,7 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
                 rc_log(RC_LOG_ERROR, "%s", rc_last_error());
                 continue;
             }
-            rc_controller_post_substep(c, (float)h);
+            rc_controller_post_substep(c, (float)(c->lod * h));
         }
     }
     for (int32_t i = 0; i < w->character_count; ++i) {
@@ -881,7 +907,7 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             c->stale_substep = w->substeps - 1;
             continue;
         }
-        rc_controller_end_step(c);
+        if (c->lod > 0) rc_controller_end_step(c);
     }
     if (w->feedback) finish_contact_events(w);
     if (out_substeps) *out_substeps = n;

@@ -38,6 +38,7 @@ typedef struct rc_ode_slot {
     dThreadingImplementationID threading; /* its own (ODE's default one is process-wide) */
     int32_t used;          /* a character's home (slots only) */
     int32_t bodies;        /* bodies in it this substep */
+    int32_t lod;           /* its characters' level of detail: it steps lod substeps at once */
     dBodyID* moved;        /* the bodies its step moved, in order (their geoms move after) */
     int32_t moved_count, moved_capacity;
     int32_t ok;            /* the last step did not run out of memory */
