@@ -684,6 +684,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     rc_character_id c, other = {0, 0};
     cd.position[1] = tw.level;
     r = rc_character_create(w, &cd, &c);
+    if (r == RC_OK && env->lod > 1) r = rc_character_set_lod(c, env->lod);
     if (r == RC_OK && sc->terrain && sc->terrain != RC_SCN_TERRAIN_SLOPE) {
         /* stand the soles on the terrain: lift the character by the most the ground under any sole
          * corner is above def.position's y (bumps); a slope is stood on at the feet's centre. (The

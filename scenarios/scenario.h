@@ -137,6 +137,7 @@ typedef struct rc_scn_env {
     float after_s;          /* simulated time after the last force ends: 6 s */
     float substep;          /* the world's substep (s); 0: rc_default_world_def's */
     int32_t solver_iterations; /* 0: rc_default_world_def's */
+    int32_t lod;            /* the pushed character's level of detail (rc_character_set_lod); 0: 1 */
 } rc_scn_env;
 
 const char* rc_scn_motion_name(rc_scn_motion m);
