@@ -10,7 +10,9 @@ _Static_assert(sizeof(rc_world_id) == 8 && sizeof(rc_character_id) == 8 && sizeo
 _Static_assert(sizeof(rc_transform) == 28, "rc_transform");
 _Static_assert(sizeof(rc_pose) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT + 2), "rc_pose");
 _Static_assert(offsetof(rc_pose, foot_contact) == 4 * (3 + 4 + 4 * RC_JOINT_COUNT), "rc_pose.foot_contact");
-_Static_assert(sizeof(rc_world_def) == 4 * 19, "rc_world_def");
+_Static_assert(offsetof(rc_world_def, enqueue_task) == (4 * 19 + sizeof(void*) - 1) / sizeof(void*) * sizeof(void*) &&
+                   sizeof(rc_world_def) == offsetof(rc_world_def, enqueue_task) + 3 * sizeof(void*),
+               "rc_world_def");
 _Static_assert(sizeof(rc_shape_id) == 8 && sizeof(rc_ray_hit) == 4 * 7 + 8 + 8 + 4, "rc_shape_id, rc_ray_hit");
 _Static_assert(sizeof(rc_contact_event) == 4 * (2 + 1 + 2 + 2 + 1 + 3 + 3 + 1), "rc_contact_event");
 _Static_assert(sizeof(rc_proportions) == 4 * 16, "rc_proportions");
@@ -35,7 +37,8 @@ static const field k_fields[] = {
     F(rc_world_def, max_substeps), F(rc_world_def, solver_iterations), F(rc_world_def, solver_sor),
     F(rc_world_def, erp), F(rc_world_def, cfm), F(rc_world_def, contact_erp), F(rc_world_def, contact_cfm),
     F(rc_world_def, seed), F(rc_world_def, thread_count), F(rc_world_def, character_collide_mask),
-    F(rc_world_def, contact_event_impulse),
+    F(rc_world_def, contact_event_impulse), F(rc_world_def, enqueue_task), F(rc_world_def, finish_task),
+    F(rc_world_def, user_task_context),
     F(rc_shape_id, index1), F(rc_shape_id, generation),
     F(rc_shape_def, struct_size), F(rc_shape_def, type), F(rc_shape_def, position), F(rc_shape_def, rotation),
     F(rc_shape_def, friction), F(rc_shape_def, layer), F(rc_shape_def, collide_mask), F(rc_shape_def, kinematic),

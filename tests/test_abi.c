@@ -16,6 +16,14 @@ int main(void)
     OFF(rc_world_def, thread_count); OFF(rc_character_def, params); OFF(rc_character_def, user_data);
     OFF(rc_params, capture_margin); OFF(rc_params, max_torque); OFF(rc_character_state, assist);
     OFF(rc_character_state, root_yaw_offset); OFF(rc_event, time); OFF(rc_event, position);
+    /* 0.3: the task callbacks, pointer-aligned after the 0.2 block */
+    OFF(rc_world_def, contact_event_impulse); OFF(rc_world_def, enqueue_task); OFF(rc_world_def, finish_task);
+    OFF(rc_world_def, user_task_context);
+    CHECK(offsetof(rc_world_def, enqueue_task) % sizeof(void*) == 0);
+    CHECK(offsetof(rc_world_def, enqueue_task) >= offsetof(rc_world_def, contact_event_impulse) + sizeof(float));
+    CHECK(offsetof(rc_world_def, finish_task) == offsetof(rc_world_def, enqueue_task) + sizeof(void*));
+    CHECK(offsetof(rc_world_def, user_task_context) == offsetof(rc_world_def, finish_task) + sizeof(void*));
+    CHECK(sizeof(rc_world_def) == offsetof(rc_world_def, user_task_context) + sizeof(void*));
     CHECK(rc_struct_size("no_such_struct") == -1);
     CHECK(rc_struct_offset("rc_pose", "no_such_field") == -1);
     CHECK(rc_struct_size(NULL) == -1);
@@ -55,6 +63,17 @@ int main(void)
     rc_character_def cd = rc_default_character_def();
     rc_params p = rc_default_params();
     CHECK(wd.struct_size == sizeof wd && cd.struct_size == sizeof cd && p.struct_size == sizeof p);
+    CHECK(wd.thread_count == 1 && wd.enqueue_task == NULL && wd.finish_task == NULL && wd.user_task_context == NULL);
+    {
+        /* a def from the 0.2 header (no task callbacks) is accepted; the callbacks take their defaults */
+        rc_world_def old = rc_default_world_def();
+        old.struct_size = (uint32_t)offsetof(rc_world_def, enqueue_task);
+        old.enqueue_task = (rc_enqueue_task_fn*)(uintptr_t)1; /* beyond its struct_size: never read */
+        rc_world_id ow;
+        CHECK_OK(rc_world_create(&old, &ow));
+        CHECK_OK(rc_world_step(ow, 1.0f / 60.0f, NULL));
+        CHECK_OK(rc_world_destroy(ow));
+    }
     CHECK(cd.params.struct_size == sizeof p);
     rc_proportions pr;
     CHECK_OK(rc_resolve_proportions(&cd, &pr));
