@@ -1,6 +1,8 @@
 """Each public function, called through the Pythonic layer (and the raw layer where it adds
 something), with its results checked against the header's promises."""
+import ctypes
 import math
+import sys
 
 import pytest
 
@@ -101,6 +103,49 @@ def test_defaults_come_from_the_library():
     assert list(cd2.position) == [1, 0, 2]
     with pytest.raises(TypeError):
         rc.default_world_def(no_such_field=1)
+
+
+def _pushed_pose_bytes(**world_fields):
+    """A character pushed in a world made with these def fields: its output pose after 1 s."""
+    with rc.World(**world_fields) as w:
+        a = w.add_character(position=(0, 0, 0))
+        b = w.add_character(position=(3, 0, 0))
+        a.apply_force(rc.BODY_ABDOMEN, (0, 0, 600), duration=0.1)
+        b.apply_force(rc.BODY_CHEST, (-500, 0, 0), duration=0.1)
+        for _ in range(60):
+            w.step(1 / 60)
+        poses = (N.rc_pose * 2)()
+        N.rc_characters_get_poses((N.rc_character_id * 2)(a.id, b.id), poses, 2)
+        return bytes(poses)
+
+
+def test_world_def_thread_count_and_task_fields():
+    wd = rc.default_world_def()
+    assert wd.thread_count == 1
+    assert wd.enqueue_task is None and wd.finish_task is None and wd.user_task_context is None
+    # the pointer fields sit where the library says (a value written through ctypes lands there)
+    wd = rc.default_world_def(user_task_context=0x1234, thread_count=3)
+    raw = bytes(wd)
+    off = rc.struct_offset("rc_world_def", "user_task_context")
+    assert int.from_bytes(raw[off : off + ctypes.sizeof(ctypes.c_void_p)], sys.byteorder) == 0x1234
+    off = rc.struct_offset("rc_world_def", "thread_count")
+    assert int.from_bytes(raw[off : off + 4], sys.byteorder) == 3
+    # World(thread_count=...) reaches rc_world_create: 0 means 1 (same simulation); a worker count
+    # the library refuses is refused naming the value passed; one it accepts steps bit for bit as 1
+    one = _pushed_pose_bytes(thread_count=1)
+    assert _pushed_pose_bytes(thread_count=0) == one
+    assert _pushed_pose_bytes() == one
+    for n in (2, 4):
+        try:
+            got = _pushed_pose_bytes(thread_count=n)
+        except rc.ReactCError as e:
+            assert e.code == rc.ERR_UNSUPPORTED, e
+            assert f"thread_count = {n}" in e.message, e.message
+        else:
+            assert got == one, f"thread_count {n} differs from 1"
+    with pytest.raises(rc.ReactCError) as e:
+        rc.World(thread_count=65)  # beyond [1, 64]
+    assert "thread_count" in e.value.message
 
 
 def test_resolve_proportions():

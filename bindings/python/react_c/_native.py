@@ -185,6 +185,11 @@ class rc_world_def(_Struct):
         # appended in 0.2
         ("character_collide_mask", c_uint32),
         ("contact_event_impulse", c_float),
+        # appended in 0.3: the engine's job system (rc_enqueue_task_fn, rc_finish_task_fn and
+        # their context; NULL: the built-in pool of thread_count - 1 threads)
+        ("enqueue_task", c_void_p),
+        ("finish_task", c_void_p),
+        ("user_task_context", c_void_p),
     ]
 
 
