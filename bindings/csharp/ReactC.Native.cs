@@ -205,6 +205,11 @@ namespace ReactC
         // appended in 0.2
         public uint character_collide_mask;
         public float contact_event_impulse;
+        // appended in 0.3: the engine's job system (rc_enqueue_task_fn*, rc_finish_task_fn* and
+        // their context; IntPtr.Zero: the built-in pool of thread_count - 1 threads)
+        public IntPtr enqueue_task;
+        public IntPtr finish_task;
+        public IntPtr user_task_context;
     }
 
     /// <summary>A shape handle (world geometry); {0, 0} is null.</summary>

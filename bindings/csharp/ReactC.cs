@@ -215,14 +215,33 @@ namespace ReactC
     {
         rc_world_id _id;
         bool _disposed;
+        readonly int _threadCount;
 
         /// <summary>A world from rc_default_world_def().</summary>
         public World() : this(Native.rc_default_world_def()) { }
 
+        /// <summary>A world from rc_default_world_def() stepped by threadCount workers (the calling
+        /// thread included, in [1, 64]) of the built-in pool: def.thread_count.</summary>
+        public World(int threadCount) : this(WithThreadCount(threadCount)) { }
+
+        /// <summary>A world from a def: start from ReactCLib.DefaultWorldDef() and change fields
+        /// (thread_count; enqueue_task, finish_task and user_task_context for an engine's job
+        /// system: native function pointers, e.g. from Marshal.GetFunctionPointerForDelegate).</summary>
         public World(rc_world_def def)
         {
             ReactCLib.Check(Native.rc_world_create(ref def, out _id), "rc_world_create");
+            _threadCount = def.thread_count == 0 ? 1 : def.thread_count;
         }
+
+        static rc_world_def WithThreadCount(int threadCount)
+        {
+            rc_world_def d = Native.rc_default_world_def();
+            d.thread_count = threadCount;
+            return d;
+        }
+
+        /// <summary>The workers the world steps with (its def's thread_count; 0 counts as 1).</summary>
+        public int ThreadCount { get { return _threadCount; } }
 
         public rc_world_id Id { get { return _id; } }
         public bool IsValid { get { return Native.rc_world_is_valid(_id) != 0; } }

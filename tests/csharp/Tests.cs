@@ -487,6 +487,82 @@ static class Tests
         using (var w2 = new World()) Code(RC.OK, Native.rc_world_step(w2.Id, Dt, IntPtr.Zero), "step NULL substeps");
     }
 
+    // A character pushed in a world from this def: both characters' output poses after 1 s, as bytes.
+    static byte[] PushedPoseBytes(rc_world_def wd)
+    {
+        using (var w = new World(wd))
+        {
+            var a = w.AddCharacter();
+            rc_character_def d = ReactCLib.DefaultCharacterDef();
+            d.position = new Vec3(3, 0, 0);
+            var b = w.AddCharacter(d);
+            a.ApplyForce(RC.BODY_ABDOMEN, new Vec3(0, 0, 600), 0.1f);
+            b.ApplyForce(RC.BODY_CHEST, new Vec3(-500, 0, 0), 0.1f);
+            for (int f = 0; f < 60; ++f) w.Step(Dt);
+            var bytes = new List<byte>();
+            foreach (var c in new[] { a, b })
+            {
+                rc_pose p = c.GetPose();
+                int size = Marshal.SizeOf(typeof(rc_pose));
+                IntPtr mem = Marshal.AllocHGlobal(size);
+                try
+                {
+                    Marshal.StructureToPtr(p, mem, false);
+                    var buf = new byte[size];
+                    Marshal.Copy(mem, buf, 0, size);
+                    bytes.AddRange(buf);
+                }
+                finally { Marshal.FreeHGlobal(mem); }
+            }
+            return bytes.ToArray();
+        }
+    }
+
+    static void TestWorldDefThreadCountAndTaskFields()
+    {
+        rc_world_def wd = ReactCLib.DefaultWorldDef();
+        Eq(1, wd.thread_count, "default thread_count");
+        Eq(IntPtr.Zero, wd.enqueue_task, "default enqueue_task");
+        Eq(IntPtr.Zero, wd.finish_task, "default finish_task");
+        Eq(IntPtr.Zero, wd.user_task_context, "default user_task_context");
+        // the pointer fields sit where the library says: a value written in C# lands at its offset
+        wd.user_task_context = new IntPtr(0x1234);
+        wd.thread_count = 3;
+        IntPtr mem = Marshal.AllocHGlobal(Marshal.SizeOf(typeof(rc_world_def)));
+        try
+        {
+            Marshal.StructureToPtr(wd, mem, false);
+            Eq(new IntPtr(0x1234), Marshal.ReadIntPtr(mem, ReactCLib.StructOffset("rc_world_def", "user_task_context")), "user_task_context at its offset");
+            Eq(3, Marshal.ReadInt32(mem, ReactCLib.StructOffset("rc_world_def", "thread_count")), "thread_count at its offset");
+        }
+        finally { Marshal.FreeHGlobal(mem); }
+        // the def reaches rc_world_create: 0 means 1 (same simulation); a refused count names the
+        // value passed; an accepted one steps bit for bit as 1 worker
+        wd = ReactCLib.DefaultWorldDef();
+        byte[] one = PushedPoseBytes(wd);
+        wd.thread_count = 0;
+        Assert(one.SequenceEqual(PushedPoseBytes(wd)), "thread_count 0 steps as 1");
+        using (var w = new World(wd)) Eq(1, w.ThreadCount, "ThreadCount of a def with 0");
+        foreach (int n in new[] { 2, 4 })
+        {
+            wd.thread_count = n;
+            byte[] got = null;
+            try { got = PushedPoseBytes(wd); }
+            catch (ReactCException e)
+            {
+                Eq(RC.ERR_UNSUPPORTED, e.Code, "thread_count " + n + ": " + e.Message);
+                Assert(e.NativeMessage.Contains("thread_count = " + n), "the message names the count: " + e.NativeMessage);
+                Throws(RC.ERR_UNSUPPORTED, () => new World(n), "new World(" + n + ")");
+                continue;
+            }
+            Assert(one.SequenceEqual(got), "thread_count " + n + " differs from 1");
+            using (var w = new World(n)) Eq(n, w.ThreadCount, "ThreadCount");
+        }
+        wd.thread_count = 65;
+        try { new World(wd).Dispose(); throw new Exception("thread_count 65 accepted"); }
+        catch (ReactCException e) { Assert(e.NativeMessage.Contains("thread_count"), "65: " + e.NativeMessage); }
+    }
+
     static void TestCharacterQueries()
     {
         using (var w = new World())
