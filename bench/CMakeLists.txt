@@ -17,3 +17,13 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT RC_SANITIZE_FLAGS)
   target_compile_definitions(bench_soak PRIVATE RC_SOAK_COUNT_HEAP)
   target_link_options(bench_soak PRIVATE -rdynamic)
 endif()
+
+# The crowd benchmark (bench/bench_crowd.c): its job system for enqueue_task/finish_task uses
+# pthreads, and it counts heap allocations per step and bytes per character by interposing malloc
+# in its own binary, as the soak does (glibc, not under the sanitizers).
+find_package(Threads REQUIRED)
+target_link_libraries(bench_crowd PRIVATE Threads::Threads)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT RC_SANITIZE_FLAGS)
+  target_compile_definitions(bench_crowd PRIVATE RC_CROWD_COUNT_HEAP)
+  target_link_options(bench_crowd PRIVATE -rdynamic)
+endif()
