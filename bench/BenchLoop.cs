@@ -1,0 +1,90 @@
+// The engine loop through the C# binding: the same work as bench/bench_loop.c (read its comment),
+// through bindings/csharp's World and Character classes. Compiled and run by scripts/bench.sh:
+//   mcs -optimize+ -out:BenchLoop.exe bench/BenchLoop.cs bindings/csharp/ReactC.Native.cs bindings/csharp/ReactC.cs
+//   cp build/libreact_c.so .  &&  mono BenchLoop.exe [--characters N] [--frames F]   (defaults 100, 600)
+// per_call: Character.SetTargetPose for each character, World.Step(1/60), Character.GetPose for
+// each; batched: Character.SetTargetPoses, World.Step, Character.GetPoses. Prints the same line
+// format as the C one, binding "csharp". Exit 2 on bad arguments.
+using System;
+using System.Diagnostics;
+using ReactC;
+
+static class BenchLoop
+{
+    const int Warmup = 60;
+
+    static void Run(bool batched, int n, int frames)
+    {
+        using (var w = new World())
+        {
+            var cs = new Character[n];
+            var targets = new rc_pose[n];
+            var baseZ = new double[n];
+            rc_pose bind = ReactCLib.BindPose(1.75f);
+            for (int i = 0; i < n; ++i)
+            {
+                rc_character_def cd = ReactCLib.DefaultCharacterDef();
+                cd.position = new Vec3(4f * (i % 10), 0f, 4f * (i / 10));
+                cs[i] = w.AddCharacter(cd);
+                targets[i] = bind;
+                targets[i].root_position.x += cd.position.x;
+                baseZ[i] = (double)(bind.root_position.z + cd.position.z);
+            }
+            double checksum = 0;
+            var wall = new Stopwatch();
+            Process self = Process.GetCurrentProcess();
+            TimeSpan cpu0 = TimeSpan.Zero;
+            for (int f = 0; f < Warmup + frames; ++f)
+            {
+                if (f == Warmup) { self.Refresh(); cpu0 = self.TotalProcessorTime; wall.Start(); checksum = 0; }
+                double dz = 0.01 * (f % 100);
+                if (batched)
+                {
+                    for (int i = 0; i < n; ++i) targets[i].root_position.z = (float)(baseZ[i] + dz);
+                    Character.SetTargetPoses(cs, targets);
+                    w.Step(1f / 60f);
+                    rc_pose[] outs = Character.GetPoses(cs);
+                    for (int i = 0; i < n; ++i) checksum += outs[i].root_position.z;
+                }
+                else
+                {
+                    for (int i = 0; i < n; ++i)
+                    {
+                        targets[i].root_position.z = (float)(baseZ[i] + dz);
+                        cs[i].SetTargetPose(ref targets[i]);
+                    }
+                    w.Step(1f / 60f);
+                    for (int i = 0; i < n; ++i) checksum += cs[i].GetPose().root_position.z;
+                }
+            }
+            wall.Stop();
+            self.Refresh();
+            double cpuUs = (self.TotalProcessorTime - cpu0).TotalMilliseconds * 1000.0;
+            Console.WriteLine(string.Format(System.Globalization.CultureInfo.InvariantCulture, "csharp {0} {1} {2} {3:F1} {4:F1} {5:F6}",
+                batched ? "batched" : "per_call", n, frames, wall.Elapsed.TotalMilliseconds * 1000.0 / frames, cpuUs / frames, checksum));
+        }
+    }
+
+    static int Usage()
+    {
+        Console.Error.WriteLine("usage: mono BenchLoop.exe [--characters N] [--frames F]   (N in [1, 4096], F in [1, 1000000])");
+        return 2;
+    }
+
+    static int Main(string[] args)
+    {
+        int n = 100, frames = 600;
+        for (int i = 0; i < args.Length; ++i)
+        {
+            int v;
+            if (args[i] == "--characters" && i + 1 < args.Length && int.TryParse(args[++i], out v) && v >= 1 && v <= RC.MAX_CHARACTERS) n = v;
+            else if (args[i] == "--frames" && i + 1 < args.Length && int.TryParse(args[++i], out v) && v >= 1 && v <= 1000000) frames = v;
+            else return Usage();
+        }
+        Console.WriteLine("# bench_loop (C# on mono " + Environment.Version + "): react_c " + ReactCLib.VersionString);
+        Console.WriteLine("# binding variant characters frames us_per_frame_wall us_per_frame_cpu checksum");
+        Run(false, n, frames);
+        Run(true, n, frames);
+        return 0;
+    }
+}
