@@ -4,7 +4,7 @@
 //   cp build/libreact_c.so .  &&  mono BenchLoop.exe [--characters N] [--frames F]   (defaults 100, 600)
 // per_call: Character.SetTargetPose for each character, World.Step(1/60), Character.GetPose for
 // each; batched: Character.SetTargetPoses, World.Step, Character.GetPoses. Prints the same line
-// format as the C one, binding "csharp". Exit 2 on bad arguments.
+// format as the C one (us_calls: the set/get part alone), binding "csharp". Exit 2 on bad arguments.
 using System;
 using System.Diagnostics;
 using ReactC;
@@ -30,19 +30,23 @@ static class BenchLoop
                 targets[i].root_position.x += cd.position.x;
                 baseZ[i] = (double)(bind.root_position.z + cd.position.z);
             }
-            double checksum = 0;
+            double checksum = 0, calls = 0;
             var wall = new Stopwatch();
+            var clock = Stopwatch.StartNew();
             Process self = Process.GetCurrentProcess();
             TimeSpan cpu0 = TimeSpan.Zero;
             for (int f = 0; f < Warmup + frames; ++f)
             {
-                if (f == Warmup) { self.Refresh(); cpu0 = self.TotalProcessorTime; wall.Start(); checksum = 0; }
+                if (f == Warmup) { self.Refresh(); cpu0 = self.TotalProcessorTime; wall.Start(); checksum = 0; calls = 0; }
                 double dz = 0.01 * (f % 100);
+                double t0 = clock.Elapsed.TotalMilliseconds, t1, t2;
                 if (batched)
                 {
                     for (int i = 0; i < n; ++i) targets[i].root_position.z = (float)(baseZ[i] + dz);
                     Character.SetTargetPoses(cs, targets);
+                    t1 = clock.Elapsed.TotalMilliseconds;
                     w.Step(1f / 60f);
+                    t2 = clock.Elapsed.TotalMilliseconds;
                     rc_pose[] outs = Character.GetPoses(cs);
                     for (int i = 0; i < n; ++i) checksum += outs[i].root_position.z;
                 }
@@ -53,15 +57,19 @@ static class BenchLoop
                         targets[i].root_position.z = (float)(baseZ[i] + dz);
                         cs[i].SetTargetPose(ref targets[i]);
                     }
+                    t1 = clock.Elapsed.TotalMilliseconds;
                     w.Step(1f / 60f);
+                    t2 = clock.Elapsed.TotalMilliseconds;
                     for (int i = 0; i < n; ++i) checksum += cs[i].GetPose().root_position.z;
                 }
+                calls += (t1 - t0) + (clock.Elapsed.TotalMilliseconds - t2);
             }
             wall.Stop();
             self.Refresh();
             double cpuUs = (self.TotalProcessorTime - cpu0).TotalMilliseconds * 1000.0;
-            Console.WriteLine(string.Format(System.Globalization.CultureInfo.InvariantCulture, "csharp {0} {1} {2} {3:F1} {4:F1} {5:F6}",
-                batched ? "batched" : "per_call", n, frames, wall.Elapsed.TotalMilliseconds * 1000.0 / frames, cpuUs / frames, checksum));
+            Console.WriteLine(string.Format(System.Globalization.CultureInfo.InvariantCulture, "csharp {0} {1} {2} {3:F1} {4:F1} {5:F1} {6:F6}",
+                batched ? "batched" : "per_call", n, frames, wall.Elapsed.TotalMilliseconds * 1000.0 / frames, cpuUs / frames,
+                calls * 1000.0 / frames, checksum));
         }
     }
 
@@ -82,7 +90,6 @@ static class BenchLoop
             else return Usage();
         }
         Console.WriteLine("# bench_loop (C# on mono " + Environment.Version + "): react_c " + ReactCLib.VersionString);
-        Console.WriteLine("# binding variant characters frames us_per_frame_wall us_per_frame_cpu checksum");
         Run(false, n, frames);
         Run(true, n, frames);
         return 0;

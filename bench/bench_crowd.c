@@ -357,7 +357,7 @@ static const char* k_phase_names[] = {"kinematic_still", "kinematic_moving", "re
 
 #define SPACING 4.0f
 #define WARMUP_FRAMES 30        /* 0.5 s: activated characters settle, pushes begin */
-#define FALLEN_WARMUP_FRAMES 90 /* 1.5 s: limp characters have landed and lie */
+#define FALLEN_WARMUP_FRAMES 60 /* 1 s: limp characters have landed */
 #define ALLOC_FRAMES 15 /* (c): counted after the timed frames */
 static const float k_dt = 1.0f / 60.0f;
 
@@ -576,7 +576,7 @@ int main(int argc, char** argv)
 
     /* (a) + (c): phases ------------------------------------------------------------------------ */
     static const int counts[] = {1, 10, 100, 300};
-    static const double seconds[] = {5.0, 3.0, 1.5, 0.5}; /* measured simulated seconds per count */
+    static const double seconds[] = {5.0, 3.0, 1.0, 0.5}; /* measured simulated seconds per count */
     int64_t mem_world[4] = {0}, mem_created[4] = {0}, mem_after[PHASE_COUNT][4] = {{0}};
     out("\n[phases] (a) CPU per character per simulated second; (c) heap allocations per rc_world_step after the "
         "warm-up\n");
@@ -631,7 +631,7 @@ int main(int argc, char** argv)
     /* (b): worker counts ------------------------------------------------------------------------ */
     if (threads_section) {
         const int n = 100;
-        int frames = (int)(1.5 * scale * 60.0 + 0.5);
+        int frames = (int)(1.0 * scale * 60.0 + 0.5);
         if (frames < 1) frames = 1;
         out("\n[threads] (b) %d characters REACTING stepping, %.2f simulated s after the warm-up; speedup = wall time of 1 "
             "worker / this\n",

@@ -12,8 +12,10 @@
  *   batched:  rc_characters_set_target_poses, rc_world_step, rc_characters_get_poses.
  * After a 60-frame warm-up, F frames are timed: wall (CLOCK_MONOTONIC) and process CPU.
  * Prints one line per variant:  binding variant characters frames us_per_frame_wall
- * us_per_frame_cpu checksum  (checksum: the sum of the output poses' root z over the timed frames;
- * the same in every binding, as the work is the same). Exit 2 on bad arguments, 1 on a failed call. */
+ * us_per_frame_cpu us_calls_per_frame checksum  (us_calls: wall time of the set/get part alone, the
+ * step left out: what the binding adds shows there; checksum: the sum of the output poses' root z
+ * over the timed frames, the same in every binding, as the work is the same). Exit 2 on bad
+ * arguments, 1 on a failed call. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,14 +62,17 @@ static void run(int batched, int n, int frames)
         targets[i].root_position[0] += cd.position[0];
         base_z[i] = (double)(bind.root_position[2] + cd.position[2]);
     }
-    double checksum = 0.0, w0 = 0.0, c0 = 0.0;
+    double checksum = 0.0, w0 = 0.0, c0 = 0.0, calls = 0.0;
     for (int f = 0; f < WARMUP + frames; ++f) {
-        if (f == WARMUP) w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID), checksum = 0.0;
+        if (f == WARMUP) w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID), checksum = 0.0, calls = 0.0;
         double dz = 0.01 * (double)(f % 100);
+        double t0 = now(CLOCK_MONOTONIC), t1, t2;
         if (batched) {
             for (int i = 0; i < n; ++i) targets[i].root_position[2] = (float)(base_z[i] + dz);
             check(rc_characters_set_target_poses(cs, targets, n), "rc_characters_set_target_poses");
+            t1 = now(CLOCK_MONOTONIC);
             check(rc_world_step(w, 1.0f / 60.0f, NULL), "rc_world_step");
+            t2 = now(CLOCK_MONOTONIC);
             check(rc_characters_get_poses(cs, outs, n), "rc_characters_get_poses");
             for (int i = 0; i < n; ++i) checksum += (double)outs[i].root_position[2];
         } else {
@@ -75,17 +80,20 @@ static void run(int batched, int n, int frames)
                 targets[i].root_position[2] = (float)(base_z[i] + dz);
                 check(rc_character_set_target_pose(cs[i], &targets[i]), "rc_character_set_target_pose");
             }
+            t1 = now(CLOCK_MONOTONIC);
             check(rc_world_step(w, 1.0f / 60.0f, NULL), "rc_world_step");
+            t2 = now(CLOCK_MONOTONIC);
             for (int i = 0; i < n; ++i) {
                 rc_pose p;
                 check(rc_character_get_pose(cs[i], &p), "rc_character_get_pose");
                 checksum += (double)p.root_position[2];
             }
         }
+        calls += (t1 - t0) + (now(CLOCK_MONOTONIC) - t2);
     }
     double wall = now(CLOCK_MONOTONIC) - w0, cpu = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
-    printf("c %s %d %d %.1f %.1f %.6f\n", batched ? "batched" : "per_call", n, frames, wall * 1e6 / frames,
-           cpu * 1e6 / frames, checksum);
+    printf("c %s %d %d %.1f %.1f %.1f %.6f\n", batched ? "batched" : "per_call", n, frames, wall * 1e6 / frames,
+           cpu * 1e6 / frames, calls * 1e6 / frames, checksum);
     fflush(stdout);
     check(rc_world_destroy(w), "rc_world_destroy");
     free(cs);
@@ -124,7 +132,7 @@ int main(int argc, char** argv)
     printf("# bench_loop (C): react_c %s; %d KINEMATIC characters, target pose set every frame, %d timed frames of "
            "1/60 s after %d\n",
            rc_version_string(), n, frames, WARMUP);
-    printf("# binding variant characters frames us_per_frame_wall us_per_frame_cpu checksum\n");
+
     run(0, n, frames);
     run(1, n, frames);
     return g_failed ? 1 : 0;

@@ -8,7 +8,7 @@ per_call: Character.set_target_pose for each character, World.step(1/60), Charac
 a Pose kept per character) for each; batched: Character.set_target_poses, World.step,
 Character.get_poses. Imports react_c from bindings/python unless REACT_C_TEST_INSTALLED=1; the
 library is found as the package finds it (REACT_C_LIBRARY, or the repository's build/).
-Prints the same line format as the C one, binding "python"."""
+Prints the same line format as the C one (us_calls: the set/get part alone), binding "python"."""
 import argparse
 import os
 import sys
@@ -37,28 +37,35 @@ def run(batched: bool, n: int, frames: int) -> None:
             targets.append(p)
             outs.append(rc.Pose())
         checksum = 0.0
-        w0 = c0 = 0.0
+        w0 = c0 = calls = 0.0
+        clock = time.perf_counter
         for f in range(WARMUP + frames):
             if f == WARMUP:
-                w0, c0, checksum = time.perf_counter(), time.process_time(), 0.0
+                w0, c0, checksum, calls = clock(), time.process_time(), 0.0, 0.0
             dz = 0.01 * (f % 100)
+            t0 = clock()
             if batched:
                 for i in range(n):
                     targets[i].raw.root_position[2] = base_z[i] + dz
                 rc.Character.set_target_poses(cs, targets)
+                t1 = clock()
                 w.step(1.0 / 60.0)
+                t2 = clock()
                 for p in rc.Character.get_poses(cs):
                     checksum += float(p.raw.root_position[2])
             else:
                 for i in range(n):
                     targets[i].raw.root_position[2] = base_z[i] + dz
                     cs[i].set_target_pose(targets[i])
+                t1 = clock()
                 w.step(1.0 / 60.0)
+                t2 = clock()
                 for i in range(n):
                     checksum += float(cs[i].get_pose(outs[i]).raw.root_position[2])
-        wall, cpu = time.perf_counter() - w0, time.process_time() - c0
-        print("python %s %d %d %.1f %.1f %.6f" % ("batched" if batched else "per_call", n, frames, wall * 1e6 / frames,
-                                                   cpu * 1e6 / frames, checksum), flush=True)
+            calls += (t1 - t0) + (clock() - t2)
+        wall, cpu = clock() - w0, time.process_time() - c0
+        print("python %s %d %d %.1f %.1f %.1f %.6f" % ("batched" if batched else "per_call", n, frames, wall * 1e6 / frames,
+                                                        cpu * 1e6 / frames, calls * 1e6 / frames, checksum), flush=True)
 
 
 def main() -> int:
@@ -72,7 +79,6 @@ def main() -> int:
         return 2
     print("# bench_loop (python %s): react_c %s from %s; library %s"
           % (sys.version.split()[0], rc.version_string(), Path(rc.__file__).parent, rc.library_path))
-    print("# binding variant characters frames us_per_frame_wall us_per_frame_cpu checksum")
     run(False, a.characters, a.frames)
     run(True, a.characters, a.frames)
     return 0

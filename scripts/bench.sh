@@ -15,7 +15,7 @@
 #  4. prints the markdown tables (scripts/bench_table.py; --write-readme README.md puts them into
 #     README.md's bench block)
 #
-# Environment: BENCH_SCALE (bench_crowd --scale, default 1), BENCH_LOOP_FRAMES (default 300).
+# Environment: BENCH_SCALE (bench_crowd --scale, default 1), BENCH_LOOP_FRAMES (default 240).
 # Run it on a quiet machine, e.g. under `nice -n 10` when others share it; times are CPU and wall,
 # and ratios between rows of one run are what they are for. Exit: 0, 1 when a benchmark failed, 2
 # on bad arguments.
@@ -27,7 +27,7 @@ case "${1:-}" in -*) usage ;; esac
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-build}"
 scale="${BENCH_SCALE:-1}"
-frames="${BENCH_LOOP_FRAMES:-300}"
+frames="${BENCH_LOOP_FRAMES:-240}"
 py="${PYTHON:-python3}"
 results="$repo/bench/results"
 mkdir -p "$results"
@@ -49,9 +49,10 @@ lib="$build/$libname"
 cpu="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo 2>/dev/null | head -n 1)"
 rev="$(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo '?')"
 git -C "$repo" diff --quiet HEAD -- src include bench 2>/dev/null || rev="$rev + uncommitted changes"
+started="$(date -u '+%Y-%m-%d %H:%M:%S UTC')"
 header() { # the header of a results file
   echo "# command: scripts/bench.sh $*"
-  echo "# date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
+  echo "# date: started $started, this file written $(date -u '+%H:%M:%S UTC')"
   echo "# machine: $(uname -m); cpu: ${cpu:-?}; $(getconf _NPROCESSORS_ONLN 2>/dev/null || echo '?') cpus online; load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
   echo "# source: git $rev; build: $build ($btype)"
 }
@@ -61,8 +62,8 @@ status=0
 echo "== bench_crowd (--scale $scale)"
 tmp="$(mktemp)"
 trap 'rm -f "$tmp" "$tmp.loop"' EXIT
-"$build/bench/bench_crowd" --scale "$scale" "$tmp" || status=1
-{ header "$@"; cat "$tmp"; } > "$results/crowd.txt"
+"$build/bench/bench_crowd" --scale "$scale" "$results/crowd.txt" || status=1
+{ header "$@"; cat "$results/crowd.txt"; } > "$tmp" && cp "$tmp" "$results/crowd.txt"
 echo "== wrote $results/crowd.txt"
 
 # 3. the bindings loop ----------------------------------------------------------------------------
@@ -92,7 +93,7 @@ done
   header "$@"
   echo "# the loop: bench/bench_loop.c (C), bench/bench_loop.py (Python), bench/BenchLoop.cs (C#, mono); rounds in turn"
   grep '^#' "$tmp.loop" | sort -u
-  echo "binding variant characters frames us_per_frame_wall us_per_frame_cpu checksum"
+  echo "binding variant characters frames us_per_frame_wall us_per_frame_cpu us_calls_per_frame checksum"
   grep -v '^#' "$tmp.loop"
   echo
   "$py" "$repo/scripts/bench_table.py" --loop-ratios "$tmp.loop" || status=1

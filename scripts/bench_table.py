@@ -121,10 +121,10 @@ def read_loop_rows(text):
         if not line.strip() or line.startswith("#"):
             continue
         f = line.split()
-        if len(f) != 7 or f[0] == "binding":
+        if len(f) != 8 or f[0] == "binding":
             continue
         try:
-            rows.append((f[0], f[1], int(f[2]), int(f[3]), float(f[4]), float(f[5]), float(f[6])))
+            rows.append((f[0], f[1], int(f[2]), int(f[3]), float(f[4]), float(f[5]), float(f[6]), float(f[7])))
         except ValueError:
             raise Malformed(f"bad loop line: {line!r}")
     if not rows:
@@ -133,11 +133,12 @@ def read_loop_rows(text):
 
 
 def loop_best(rows):
-    """(binding, variant) -> (best wall, best cpu, checksums, rounds)"""
+    """(binding, variant) -> (best wall, best cpu, best calls, checksums, rounds)"""
     best = {}
-    for b, v, n, fr, wall, cpu, chk in rows:
-        w0, c0, ch, k = best.get((b, v), (float("inf"), float("inf"), set(), 0))
-        best[(b, v)] = (min(w0, wall), min(c0, cpu), ch | {chk}, k + 1)
+    inf = float("inf")
+    for b, v, n, fr, wall, cpu, calls, chk in rows:
+        w0, c0, k0, ch, k = best.get((b, v), (inf, inf, inf, set(), 0))
+        best[(b, v)] = (min(w0, wall), min(c0, cpu), min(k0, calls), ch | {chk}, k + 1)
     if not any(b == "c" for b, _ in best):
         raise Malformed("no C rows to divide by")
     return best
@@ -149,34 +150,41 @@ def loop_ratios(text):
     n, frames = rows[0][2], rows[0][3]
     lines = [f"[ratios] {n} KINEMATIC characters, {frames} frames; the faster of each binding's rounds; "
              "ratio = binding / C, same variant",
-             "%-8s %-9s %6s %14s %13s %10s %9s %-9s" % ("binding", "variant", "rounds", "us/frame_wall", "us/frame_cpu",
-                                                       "x_C_wall", "x_C_cpu", "checksum")]
+             "%-8s %-9s %6s %14s %13s %15s %9s %8s %8s %-9s" % (
+                 "binding", "variant", "rounds", "us/frame_wall", "us/frame_cpu", "us_calls/frame", "x_C_wall", "x_C_cpu",
+                 "x_C_calls", "checksum")]
     ok = True
     order = {"c": 0, "python": 1, "csharp": 2}
-    for (b, v), (w, c, ch, k) in sorted(best.items(), key=lambda kv: (kv[0][1], order.get(kv[0][0], 9), kv[0][0])):
-        cw, cc, cch, _ = best.get(("c", v), (None, None, set(), 0))
+    for (b, v), (w, c, calls, ch, k) in sorted(best.items(), key=lambda kv: (kv[0][1], order.get(kv[0][0], 9), kv[0][0])):
+        cw, cc, ck, cch, _ = best.get(("c", v), (None, None, None, set(), 0))
         if cw is None:
             continue
         ref = next(iter(cch))
         same = all(abs(x - ref) <= 1e-9 * max(1.0, abs(ref)) for x in ch | cch)
         ok = ok and same
-        lines.append("%-8s %-9s %6d %14.1f %13.1f %10.2f %9.2f %-9s" % (b, v, k, w, c, w / cw, c / cc,
-                                                                       "same" if same else "DIFFERENT"))
+        lines.append("%-8s %-9s %6d %14.1f %13.1f %15.1f %9.2f %8.2f %8.1f %-9s" % (
+            b, v, k, w, c, calls, w / cw, c / cc, calls / ck if ck > 0 else float("nan"), "same" if same else "DIFFERENT"))
+    lines.append("# us_calls/frame: wall time of the set-target/get-pose calls alone (the step left out): the "
+                 "bindings' own cost shows there")
     return lines, ok
 
 
 def loop_markdown(text):
     best = loop_best(read_loop_rows(text))
-    md = ["The engine loop (100 KINEMATIC characters, a target pose set and the pose read for each every "
-          "60 Hz frame), µs per frame (CPU) and the binding / C ratio:", "",
-          "| binding | per-character calls | ratio | batched calls | ratio |", "|---|---|---|---|---|"]
+    md = ["The engine loop (100 KINEMATIC characters; every 60 Hz frame a target pose set and the pose read for "
+          "each, and the step): µs per frame (CPU, whole loop) and of the set/get calls alone (wall, the step "
+          "left out), with the binding / C ratios:", "",
+          "| binding | per-character calls: frame | ratio | calls alone | ratio | batched: frame | ratio | calls alone "
+          "| ratio |", "|---|---|---|---|---|---|---|---|---|"]
     for b, label in (("c", "C"), ("python", "Python (ctypes)"), ("csharp", "C# (mono)")):
         cells = []
         for v in ("per_call", "batched"):
             if (b, v) in best and ("c", v) in best:
-                cells += ["%.0f" % best[(b, v)][1], "%.2f" % (best[(b, v)][1] / best[("c", v)][1])]
+                mine, ref = best[(b, v)], best[("c", v)]
+                cells += ["%.0f" % mine[1], "%.2f" % (mine[1] / ref[1]), "%.0f" % mine[2],
+                          "%.1f" % (mine[2] / ref[2]) if ref[2] > 0 else "-"]
             else:
-                cells += ["-", "-"]
+                cells += ["-"] * 4
         if any(c != "-" for c in cells):
             md.append(f"| {label} | " + " | ".join(cells) + " |")
     return md
