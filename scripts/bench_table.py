@@ -76,8 +76,8 @@ def crowd_markdown(text):
         if len(r) > ai:
             cpu[(r[0], int(r[ni]))] = float(r[ci])
             allocs[(r[0], int(r[ni]))] = r[ai]
-    md.append("CPU per character per simulated second (ms; 16.7 ms = a character costs a core's 60 Hz frame "
-              "budget), by characters in one world:")
+    md.append("CPU per character per simulated second (ms; 1000 would be a whole core for one character), by "
+              "characters in one world, one worker:")
     md.append("")
     md.append("| phase | " + " | ".join(str(n) for n in counts) + " | allocations per step, per character (%d) |"
               % counts[-1])
