@@ -505,6 +505,8 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_alignment(rc_character_id character, out rc_transform out_alignment);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_alignment(rc_character_id character, ref rc_transform alignment);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_activate(rc_character_id character, int go_limp);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_lod(rc_character_id character, int lod);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_lod(rc_character_id character, out int lod);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, out rc_params out_params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_params(rc_character_id character, ref rc_params @params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, out rc_character_state out_state);

@@ -527,6 +527,14 @@ namespace ReactC
             ReactCLib.Check(Native.rc_character_activate(_id, goLimp ? 1 : 0), "rc_character_activate");
         }
 
+        /// <summary>Level of detail: 1 every substep, 2..8 every k-th substep with a k times longer
+        /// step, 0 frozen (rc_character_set_lod).</summary>
+        public int Lod
+        {
+            get { int l; ReactCLib.Check(Native.rc_character_get_lod(_id, out l), "rc_character_get_lod"); return l; }
+            set { ReactCLib.Check(Native.rc_character_set_lod(_id, value), "rc_character_set_lod"); }
+        }
+
         public rc_params Params
         {
             get { rc_params p; ReactCLib.Check(Native.rc_character_get_params(_id, out p), "rc_character_get_params"); return p; }

@@ -546,15 +546,7 @@ static class Tests
         foreach (int n in new[] { 2, 4 })
         {
             wd.thread_count = n;
-            byte[] got = null;
-            try { got = PushedPoseBytes(wd); }
-            catch (ReactCException e)
-            {
-                Eq(RC.ERR_UNSUPPORTED, e.Code, "thread_count " + n + ": " + e.Message);
-                Assert(e.NativeMessage.Contains("thread_count = " + n), "the message names the count: " + e.NativeMessage);
-                Throws(RC.ERR_UNSUPPORTED, () => new World(n), "new World(" + n + ")");
-                continue;
-            }
+            byte[] got = PushedPoseBytes(wd); /* the built-in pool */
             Assert(one.SequenceEqual(got), "thread_count " + n + " differs from 1");
             using (var w = new World(n)) Eq(n, w.ThreadCount, "ThreadCount");
         }
@@ -619,6 +611,27 @@ static class Tests
             poses[1].root_position.z = 4f;
             Character.SetTargetPoses(both, poses);
             Eq(4f, d.GetPose().root_position.z, "bulk set");
+        }
+    }
+
+    static void TestLevelOfDetail()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            Eq(1, c.Lod, "default level of detail");
+            c.Lod = 4;
+            Eq(4, c.Lod, "set to 4");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Lod = 9; }, "level 9");
+            int raw;
+            Code(RC.OK, Native.rc_character_get_lod(c.Id, out raw), "rc_character_get_lod");
+            Eq(4, raw, "still 4 after a refused level");
+            Code(RC.OK, Native.rc_character_set_lod(c.Id, 0), "freeze");
+            Throws(RC.ERR_WRONG_STATE, () => c.Activate(false), "activate a frozen character");
+            c.Lod = 1;
+            c.Activate(false);
+            w.Step(Dt);
+            Eq(RC.PHASE_REACTING, c.Phase, "unfrozen, it reacts");
         }
     }
 
@@ -757,8 +770,11 @@ static class Tests
             d.struct_size = 0;
             Throws(RC.ERR_BAD_DEF, () => ReactCLib.ResolveProportions(d), "bad def size");
             wd = ReactCLib.DefaultWorldDef();
+            wd.thread_count = 65;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => new World(wd), "thread_count 65");
             wd.thread_count = 2;
-            Throws(RC.ERR_UNSUPPORTED, () => new World(wd), "thread_count 2");
+            wd.enqueue_task = new IntPtr(1); /* without finish_task */
+            Throws(RC.ERR_INVALID_ARGUMENT, () => new World(wd), "enqueue_task without finish_task");
             var e = Throws(RC.ERR_INVALID_ARGUMENT, () => w.Step(-1f), "message");
             Eq("rc_world_step", e.Function, "function name");
             Assert(e.NativeMessage.Contains("dt"), "message names the argument");

@@ -242,8 +242,8 @@ def test_unknown_name_and_small_buffer_and_bad_def(world, character):
     raises(rc.ERR_BAD_DEF, N.rc_resolve_proportions, byref(cd), byref(N.rc_proportions()))
 
 
-def test_unsupported_and_wrong_state(world, character):
-    raises(rc.ERR_UNSUPPORTED, rc.World, thread_count=2)
+def test_wrong_state(world, character):
+    raises(rc.ERR_INVALID_ARGUMENT, rc.World, thread_count=65)
     character.activate(go_limp=True)
     raises(rc.ERR_WRONG_STATE, character.activate)
     character.reset()

@@ -130,19 +130,13 @@ def test_world_def_thread_count_and_task_fields():
     assert int.from_bytes(raw[off : off + ctypes.sizeof(ctypes.c_void_p)], sys.byteorder) == 0x1234
     off = rc.struct_offset("rc_world_def", "thread_count")
     assert int.from_bytes(raw[off : off + 4], sys.byteorder) == 3
-    # World(thread_count=...) reaches rc_world_create: 0 means 1 (same simulation); a worker count
-    # the library refuses is refused naming the value passed; one it accepts steps bit for bit as 1
+    # World(thread_count=...) reaches rc_world_create: 0 means 1 (same simulation), and 2 or 4
+    # workers of the built-in pool step bit for bit as 1
     one = _pushed_pose_bytes(thread_count=1)
     assert _pushed_pose_bytes(thread_count=0) == one
     assert _pushed_pose_bytes() == one
     for n in (2, 4):
-        try:
-            got = _pushed_pose_bytes(thread_count=n)
-        except rc.ReactCError as e:
-            assert e.code == rc.ERR_UNSUPPORTED, e
-            assert f"thread_count = {n}" in e.message, e.message
-        else:
-            assert got == one, f"thread_count {n} differs from 1"
+        assert _pushed_pose_bytes(thread_count=n) == one, f"thread_count {n} differs from 1"
     with pytest.raises(rc.ReactCError) as e:
         rc.World(thread_count=65)  # beyond [1, 64]
     assert "thread_count" in e.value.message
@@ -332,3 +326,29 @@ def test_alignment_round_trip(character):
     with pytest.raises(rc.ReactCError) as e:
         character.alignment = bad  # a zero quaternion
     assert e.value.code == rc.ERR_INVALID_ARGUMENT
+
+
+def test_level_of_detail():
+    with rc.World() as w:
+        c = w.add_character()
+        assert c.lod == 1
+        c.lod = 3
+        assert c.lod == 3
+        with pytest.raises(rc.ReactCError) as e:
+            c.lod = 9
+        assert e.value.code == rc.ERR_INVALID_ARGUMENT and "lod" in e.value.message
+        assert c.lod == 3
+        c.lod = 0  # frozen: its bodies stay, a push is refused
+        before = bytes(c.body_transforms().raw)
+        with pytest.raises(rc.ReactCError) as e:
+            c.activate()
+        assert e.value.code == rc.ERR_WRONG_STATE and "frozen" in e.value.message
+        pose = c.pose
+        pose.raw.root_position[0] += 1.0  # a new target: kept, not followed
+        c.set_target_pose(pose)
+        w.step(0.5)
+        assert bytes(c.body_transforms().raw) == before
+        c.lod = 1
+        c.activate()
+        w.step(1.0 / 60.0)
+        assert c.phase == rc.PHASE_REACTING

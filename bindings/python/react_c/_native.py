@@ -551,6 +551,8 @@ _PROTOTYPES: Dict[str, Tuple[str, Any, List[Any]]] = {
     "rc_character_apply_impulse": (RESULT, c_int32, [rc_character_id, c_int32, P(c_float), P(c_float), c_int32]),
     "rc_character_reset": (RESULT, c_int32, [rc_character_id]),
     "rc_character_activate": (RESULT, c_int32, [rc_character_id, c_int32]),
+    "rc_character_set_lod": (RESULT, c_int32, [rc_character_id, c_int32]),
+    "rc_character_get_lod": (RESULT, c_int32, [rc_character_id, POINTER(c_int32)]),
     "rc_character_get_alignment": (RESULT, c_int32, [rc_character_id, P(rc_transform)]),
     "rc_character_set_alignment": (RESULT, c_int32, [rc_character_id, P(rc_transform)]),
     "rc_character_get_params": (RESULT, c_int32, [rc_character_id, P(rc_params)]),

@@ -778,6 +778,18 @@ class Character:
         """Switches to physics now: REACTING, or FALLEN with go_limp."""
         N.rc_character_activate(self._id, 1 if go_limp else 0)
 
+    @property
+    def lod(self) -> int:
+        """Level of detail: 1 every substep, 2..8 every k-th substep with a k times longer step,
+        0 frozen (rc_character_set_lod)."""
+        out = c_int32()
+        N.rc_character_get_lod(self._id, byref(out))
+        return out.value
+
+    @lod.setter
+    def lod(self, level: int) -> None:
+        N.rc_character_set_lod(self._id, int(level))
+
     # parameters and state -----------------------------------------------------------------
 
     def get_params(self) -> N.rc_params:
