@@ -30,6 +30,11 @@
 #     collision space that every world shares, so worlds stepped at once on several threads must
 #     not call it; react_c calls it afterwards, on one thread, for the bodies in the order the
 #     step moved them (the body-moved callback records them), as the step itself would have.
+#  6. A hash space that does not allocate per collision pass. dxHashSpace::collide built its box
+#     lists, its tested-pairs bit table, its hash table and one heap node per cell of every box
+#     on each call (50-60 allocations per character per substep); they are now members of the
+#     space, cleared and reused, the nodes taken from a pool reserved up front. The pairs and their
+#     order are the same.
 
 function(_rc_ode_replace file old new)
   file(READ "${file}" text)
@@ -137,6 +142,21 @@ extern \"C\" void dWorldSetDeferGeomMoved (dWorldID w, int defer)
     w->rc_defer_moved = defer;
 }
 ")
+
+  # 6. the hash space's collide reuses its working memory
+  set(f "${s}/collision_space.cpp")
+  _rc_ode_replace("${f}" "    // put in a \"big objects\" list instead of a hash table\n\n    dxHashSpace (dSpaceID _space);"
+    "    // put in a \"big objects\" list instead of a hash table\n    // react_c: collide's working memory, kept and reused (no allocation once it is big enough)\n    std::vector<dxAABB> rc_hash_boxes, rc_big_boxes;\n    std::vector<uint8> rc_tested;\n    std::vector<Node*> rc_table;\n    std::vector<Node> rc_nodes;\n\n    dxHashSpace (dSpaceID _space);")
+  _rc_ode_replace("${f}" "    AABBlist hash_boxes; // list of AABBs in hash table\n    AABBlist big_boxes; // list of AABBs too big for hash table\n"
+    "    AABBlist &hash_boxes = rc_hash_boxes; // list of AABBs in hash table (react_c: kept)\n    AABBlist &big_boxes = rc_big_boxes; // list of AABBs too big for hash table (react_c: kept)\n    hash_boxes.clear();\n    big_boxes.clear();\n")
+  _rc_ode_replace("${f}" "    std::vector<uint8> tested(n * tested_rowsize);"
+    "    std::vector<uint8> &tested = rc_tested; // react_c: kept\n    tested.assign(n * tested_rowsize, 0);")
+  _rc_ode_replace("${f}" "    HashTable table(sz);"
+    "    HashTable &table = rc_table; // react_c: kept\n    table.assign(sz, (Node*)0);\n    // react_c: the nodes come from a kept pool, reserved for every cell first (so it never moves)\n    rc_nodes.clear();\n    {\n        sizeint cells = 0;\n        for (AABBlist::iterator a = hash_boxes.begin(); a != hash_boxes.end(); ++a)\n            cells += (sizeint)(a->dbounds[1] - a->dbounds[0] + 1) * (sizeint)(a->dbounds[3] - a->dbounds[2] + 1) * (sizeint)(a->dbounds[5] - a->dbounds[4] + 1);\n        if (rc_nodes.capacity() < cells) rc_nodes.reserve(cells);\n    }")
+  _rc_ode_replace("${f}" "                    Node *node = new Node;"
+    "                    rc_nodes.push_back(Node());\n                    Node *node = &rc_nodes.back(); // react_c: from the pool")
+  _rc_ode_replace("${f}" "    // deallocate table\n    const HashTable::iterator tableend = table.end();\n    for (HashTable::iterator el = table.begin(); el != tableend; ++el)\n        for (Node* node = *el; node; ) {\n            Node* next = node->next;\n            delete node;\n            node = next;\n        }\n"
+    "    // react_c: the nodes stay in rc_nodes for the next call\n")
 
   file(WRITE "${stamp}" "${want}")
 endfunction()
