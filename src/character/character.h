@@ -101,6 +101,14 @@ struct rc_character {
     int32_t ground_memo_count;
     int64_t ground_memo_substep;
     uint64_t ground_memo_version;
+    rc_pose shift_key;               /* the aligned pose the ground shift's lowest planted foot was worked out for */
+    uint64_t shift_key_geometry;
+    int32_t shift_key_valid;
+    float shift_lowest;
+    rc_pose lift_key;                /* the shifted pose the feet's wanted lifts were last worked out for */
+    uint64_t lift_key_geometry;      /* ...with this world geometry (version) */
+    int32_t lift_key_valid;
+    float lift_want[2], lift_tilt[2][4]; /* what they were */
     float foot_tilt[2][4];           /* and a planted foot turned onto the ground under it where that is not
                                         level (the shortest rotation from +Y to its normal; 0 or identity: none) */
     rc_pose target_cache;            /* rc_controller_target_pose(), while target_cache_valid */

@@ -105,14 +105,25 @@ static float ground_shift(const rc_character* c, float keep)
     if (!c->params.ground_feet) return 0.0f;
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     const float reach = RC_GROUND_REACH * c->def.height;
-    rc_transform t[RC_BODY_COUNT];
-    rc_character_pose_to_bodies(c, &c->aligned, t);
     float lowest = 1e9f;
-    for (int leg = 0; leg < 2; ++leg) {
-        float tilt[4];
-        float hgt = planted_height(c, t, feet[leg], tilt);
-        int32_t flag = c->aligned.foot_contact[leg];
-        if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
+    uint64_t version = 0;
+    int32_t steady = rc_ground_version(c, &version);
+    rc_character* m = (rc_character*)c; /* a cache of a pure function of the pose and the ground */
+    if (steady && c->shift_key_valid && c->shift_key_geometry == version && memcmp(&c->aligned, &c->shift_key, sizeof c->aligned) == 0) {
+        lowest = c->shift_lowest;
+    } else {
+        rc_transform t[RC_BODY_COUNT];
+        rc_character_pose_to_bodies(c, &c->aligned, t);
+        for (int leg = 0; leg < 2; ++leg) {
+            float tilt[4];
+            float hgt = planted_height(c, t, feet[leg], tilt);
+            int32_t flag = c->aligned.foot_contact[leg];
+            if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
+        }
+        m->shift_key = c->aligned;
+        m->shift_key_geometry = version;
+        m->shift_key_valid = steady;
+        m->shift_lowest = lowest;
     }
     if (lowest > 1e8f) return keep;
     if (lowest > reach || lowest < -reach || fabsf(lowest) < RC_GROUND_DEADBAND) return 0.0f;
@@ -136,11 +147,19 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
 {
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     float want[2] = {0.0f, 0.0f}, tilt[2][4] = {{0}};
-    if (c->params.ground_feet) {
+    rc_pose p;
+    if (c->params.ground_feet) shifted_pose(c, &p);
+    /* a pure function of the shifted pose and the world's geometry: an animation that holds still
+     * (a crowd standing) does not work it out again every frame */
+    uint64_t version = 0;
+    int32_t steady = rc_ground_version(c, &version);
+    if (c->params.ground_feet && c->lift_key_valid && steady && c->lift_key_geometry == version &&
+        memcmp(&p, &c->lift_key, sizeof p) == 0) {
+        memcpy(want, c->lift_want, sizeof want);
+        memcpy(tilt, c->lift_tilt, sizeof tilt);
+    } else if (c->params.ground_feet) {
         const float reach = RC_GROUND_REACH * c->def.height, clear = RC_SWING_CLEARANCE * c->def.height / 1.75f;
-        rc_pose p;
         rc_transform t[RC_BODY_COUNT];
-        shifted_pose(c, &p);
         rc_character_pose_to_bodies(c, &p, t);
         for (int leg = 0; leg < 2; ++leg) {
             float low = rc_ground_sole_height(c, t, feet[leg]);
@@ -152,6 +171,11 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
                 if (fabsf(low) > reach) memset(tilt[leg], 0, sizeof tilt[leg]);
             } else if (flag == RC_CONTACT_OFF) want[leg] = fmaxf(0.0f, clear - low);
         }
+        c->lift_key = p;
+        c->lift_key_geometry = version;
+        c->lift_key_valid = steady;
+        memcpy(c->lift_want, want, sizeof want);
+        memcpy(c->lift_tilt, tilt, sizeof tilt);
     }
     for (int leg = 0; leg < 2; ++leg) {
         float was = c->foot_lift[leg];
@@ -246,10 +270,12 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
 {
     if (n <= 0) return;
     /* The kinematic motion's COM velocity (the reaction compares the body's speed with it). */
+    rc_transform nb[RC_BODY_COUNT]; /* the target's bodies, reused below when the goal is that pose */
+    rc_pose tp;
+    int have_nb = 0;
     if (c->target_changed) {
         float a[3], b[3];
-        rc_transform nb[RC_BODY_COUNT];
-        rc_pose tp;
+        have_nb = 1;
         target_pose(c, &tp);
         rc_character_pose_to_bodies(c, &tp, nb);
         mass_centre(c, c->kin_reference, a);
@@ -291,7 +317,12 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         rc_foot_locks_update(c, &anim, &now, 0.0f, dt);
         c->target_changed = 1;
     }
-    if (c->target_changed) kinematic_goal(c, c->target_bodies);
+    if (c->target_changed) {
+        rc_pose goal;
+        rc_controller_output_pose(c, &goal);
+        if (have_nb && memcmp(&goal, &tp, sizeof goal) == 0) memcpy(c->target_bodies, nb, sizeof nb);
+        else rc_character_pose_to_bodies(c, &goal, c->target_bodies);
+    }
     c->target_changed = 0;
     /* The bodies take the velocities this motion implies. A body whose implied velocity changes by
      * more than RC_KIN_JUMP_ACCEL (RC_KIN_JUMP_*_ANG_ACCEL) allows in one frame has jumped (a clip

@@ -5,6 +5,12 @@
 
 #include "world/world.h"
 
+int32_t rc_ground_version(const rc_character* c, uint64_t* out_version)
+{
+    *out_version = c->world->geometry_version;
+    return !c->world->any_moving_shape;
+}
+
 float rc_ground_y_from(const rc_character* c, float x, float z, float y_from, float normal[3])
 {
     /* the controller asks about the same points several times a substep (a foot, a target): the

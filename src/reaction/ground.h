@@ -9,6 +9,10 @@
 
 /* The world's downward gravity (m/s^2, >= 0): what the controller's pendulum falls with. */
 float rc_ground_gravity(const rc_character* c);
+/* A key of the world's ground: 1 and *out_version while the ground can change only with that
+ * version (shapes added, removed or moved by the engine); 0 while a kinematic shape moves on
+ * its own velocity (between versions). For caches of pure functions of the ground. */
+int32_t rc_ground_version(const rc_character* c, uint64_t* out_version);
 
 /* No ground under the point: the height the controller takes (a pit as deep as no body reaches). */
 #define RC_GROUND_NONE -1e9f

@@ -203,6 +203,7 @@ void rc_world_teardown(rc_world* w)
     free(w->contacts);
     free(w->node_parent);
     free(w->node_slot);
+    free(w->active);
     free(w->characters);
     memset(w, 0, sizeof *w);
 }
@@ -316,10 +317,11 @@ static int reserve_moved(rc_ode_slot* slot, int32_t n)
 
 static void move_character(rc_character* c, dWorldID to);
 
-/* Numbers this substep's nodes: characters, then the shapes. 0 when out of memory. */
+/* Numbers this substep's nodes: the step's active characters, then the shapes. 0 when out of
+ * memory. */
 static int groups_begin(rc_world* w)
 {
-    int32_t n = w->character_count + w->shape_count;
+    int32_t na = w->active_count, n = na + w->shape_count;
     if (n > w->node_capacity) {
         int32_t cap = w->node_capacity ? w->node_capacity : 16;
         while (cap < n) cap *= 2;
@@ -332,8 +334,8 @@ static int groups_begin(rc_world* w)
         w->node_capacity = cap;
     }
     for (int32_t i = 0; i < n; ++i) w->node_parent[i] = i, w->node_slot[i] = -1;
-    for (int32_t i = 0; i < w->character_count; ++i) w->characters[i]->node = i;
-    for (int32_t k = 0; k < w->shape_count; ++k) w->shapes[k]->node = w->character_count + k;
+    for (int32_t i = 0; i < na; ++i) w->active[i]->node = i;
+    for (int32_t k = 0; k < w->shape_count; ++k) w->shapes[k]->node = na + k;
     return 1;
 }
 
@@ -343,17 +345,17 @@ static int groups_begin(rc_world* w)
  * lists in creation order, so the result does not depend on how often things moved. */
 static int32_t groups_settle(rc_world* w)
 {
-    int32_t nc = w->character_count;
+    int32_t nc = w->active_count;
     for (int32_t i = 0; i < nc; ++i) {
-        if (!w->characters[i]->run) continue;
-        int32_t r = group_find(w, i), slot = w->characters[i]->home_slot;
+        if (!w->active[i]->run) continue;
+        int32_t r = group_find(w, i), slot = w->active[i]->home_slot;
         if (w->node_slot[r] < 0 || slot < w->node_slot[r]) w->node_slot[r] = slot;
     }
     w->main_slot.bodies = 0;
     w->main_slot.lod = 1;
     for (int32_t k = 0; k < w->slot_count; ++k) w->slots[k]->bodies = 0, w->slots[k]->lod = 1;
     for (int32_t i = 0; i < nc; ++i) {
-        rc_character* c = w->characters[i];
+        rc_character* c = w->active[i];
         if (!c->run) { /* alone in its own world, not stepped */
             move_character(c, w->slots[c->home_slot]->world);
             continue;
@@ -671,9 +673,15 @@ static void move_character(rc_character* c, dWorldID to)
 /* Which kinematic characters sit out this step: nothing dynamic (another character's simulated
  * bodies) or moving (a kinematic shape with a velocity) comes within reach of where the
  * animation takes them over the frame (frame_time s). */
-static void decide_idle(rc_world* w, float frame_time)
+static int32_t decide_idle(rc_world* w, float frame_time)
 {
     int32_t nc = w->character_count;
+    if (nc > w->active_capacity) {
+        rc_character** p = realloc(w->active, (size_t)nc * sizeof *p);
+        if (!p) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's step");
+        w->active = p;
+        w->active_capacity = nc;
+    }
     /* the boxes of what moves, found on the fly (few, in a crowd: the ones reacting) */
     int any_candidate = 0;
     for (int32_t i = 0; i < nc; ++i) {
@@ -729,8 +737,11 @@ static void decide_idle(rc_world* w, float frame_time)
         }
     }
 apply:
+    w->active_count = 0;
     for (int32_t i = 0; i < nc; ++i) {
         rc_character* c = w->characters[i];
+        c->run = 0;
+        if (!c->idle && c->lod > 0) w->active[w->active_count++] = c;
         if (c->idle) {
             /* alone in its own world (it may have been gathered with others before) */
             move_character(c, w->slots[c->home_slot]->world);
@@ -740,6 +751,7 @@ apply:
             c->stale = 0; /* this step places and steps it from its goal, as always */
         }
     }
+    return RC_OK;
 }
 
 void rc_world_catch_up(rc_character* c)
@@ -820,15 +832,18 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
     /* The frame time the animation moved over; a tiny dt that only tips the accumulator over a
      * substep must not turn a frame's displacement into a huge velocity. */
     float frame_time = fmaxf(dt, 0.5f * (float)(n * h));
+    w->any_moving_shape = 0;
+    for (int32_t k = 0; k < w->shape_count; ++k) w->any_moving_shape |= shape_moving(w->shapes[k]);
     for (int32_t i = 0; i < w->character_count; ++i)
         if (w->characters[i]->lod > 0) rc_controller_begin_step(w->characters[i], n, frame_time);
-    if (n > 0) decide_idle(w, frame_time);
+    if (n > 0 && decide_idle(w, frame_time) != RC_OK) n = 0;
+    int32_t ran = 0;
     for (int32_t s = 0; s < n; ++s) {
-        for (int32_t i = 0; i < w->character_count; ++i) {
-            rc_character* c = w->characters[i];
+        /* only the step's active characters (not idle, not frozen) take part in the substeps */
+        for (int32_t i = 0; i < w->active_count; ++i) {
+            rc_character* c = w->active[i];
             int32_t k = c->lod;
-            c->run = !c->idle && k > 0 && (k == 1 || (w->substeps + 1) % k == 0);
-            if (c->idle || k == 0) continue;
+            c->run = k == 1 || (w->substeps + 1) % k == 0;
             if (c->ran_last) { /* contacts seen while it sat out count at its next step */
                 c->ground_contacts = 0;
                 c->legs_touching = 0;
@@ -843,7 +858,11 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             result = rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's touch groups");
             break;
         }
-        dSpaceCollide(w->space, w, near_callback);
+        /* with no character simulated in this substep (all idle, frozen or between coarse steps)
+         * no pair can make a contact or a record: the pass is skipped */
+        int any_run = 0;
+        for (int32_t i = 0; i < w->active_count && !any_run; ++i) any_run = w->active[i]->run;
+        if (any_run) dSpaceCollide(w->space, w, near_callback);
         int32_t settled = groups_settle(w);
         if (settled != RC_OK) {
             w->contact_count = 0;
@@ -851,13 +870,13 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
             break;
         }
         make_contact_joints(w);
-        for (int32_t i = 0; i < w->character_count; ++i) { /* pairs that parted are solved again */
-            rc_character* c = w->characters[i];
+        for (int32_t i = 0; i < w->active_count; ++i) { /* pairs that parted are solved again */
+            rc_character* c = w->active[i];
             if (!c->run) continue;
             for (int b = 0; b < RC_BODY_COUNT; ++b) c->start_overlap[b] &= c->overlap_seen[b];
         }
-        for (int32_t i = 0; i < w->character_count; ++i)
-            if (w->characters[i]->run) rc_controller_apply(w->characters[i], (float)(w->characters[i]->lod * h));
+        for (int32_t i = 0; i < w->active_count; ++i)
+            if (w->active[i]->run) rc_controller_apply(w->active[i], (float)(w->active[i]->lod * h));
         /* The solver shuffles constraints from a seed per island (patched ODE): set per step for
          * replay, whichever thread steps the world. */
         for (int32_t k = 0; k < w->step_count; ++k) dWorldSetIslandSeed(w->step_list[k]->world, w->def.seed + (unsigned long)w->substeps);
@@ -876,12 +895,9 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         w->time = (double)w->substeps * h;
         int32_t ode_failed = w->ode_error;
         if (ode_failed) result = rc_fail(RC_ERR_INTERNAL, "%s (simulated characters were reset to their target pose)", w->ode_message);
-        for (int32_t i = 0; i < w->character_count; ++i) {
-            rc_character* c = w->characters[i];
-            if (c->idle) { /* what its post-substep would add up; the rest waits for rc_world_catch_up */
-                c->state.phase_time += (float)h;
-                continue;
-            }
+        ran += 1;
+        for (int32_t i = 0; i < w->active_count; ++i) {
+            rc_character* c = w->active[i];
             if (!c->run) continue;
             if (ode_failed && c->dynamic) {
                 rc_controller_reset(c, 1);
@@ -901,8 +917,10 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
     for (int32_t i = 0; i < w->character_count; ++i) {
         rc_character* c = w->characters[i];
         if (c->idle) {
+            /* what its post-substeps would have added up; the rest waits for rc_world_catch_up */
+            for (int32_t s = 0; s < ran; ++s) c->state.phase_time += (float)h;
             c->idle = 0;
-            c->stale = 1;
+            c->stale = ran > 0;
             c->stale_n = n;
             c->stale_substep = w->substeps - 1;
             continue;

@@ -90,7 +90,9 @@ struct rc_world {
     int32_t step_count, step_capacity;
     rc_pending_contact* contacts; /* this substep's contacts */
     int32_t contact_count, contact_capacity;
-    int32_t* node_parent; /* touch groups: union-find over characters then shapes */
+    rc_character** active; /* this step's characters that take part in the substeps (not idle, not frozen) */
+    int32_t active_count, active_capacity;
+    int32_t* node_parent; /* touch groups: union-find over the active characters then shapes */
     int32_t* node_slot;   /* per group root: its lowest slot, or -1 */
     int32_t node_capacity;
     struct rc_task_pool* pool; /* the built-in workers (thread_count > 1, no callbacks) */
@@ -113,6 +115,7 @@ struct rc_world {
     rc_shape** shapes;    /* in the order they were added (queries visit them in this order) */
     int32_t shape_count, shape_capacity;
     uint64_t geometry_version; /* bumped when a shape is added, removed or moved (ground query memos) */
+    int32_t any_moving_shape;  /* a kinematic shape has a velocity (ODE moves it between versions) */
     dGeomID ray;          /* for queries; never in the space */
     rc_event_feedback* feedback; /* contact events: the joints watched this substep */
     int32_t feedback_count;
