@@ -628,6 +628,38 @@ int main(int argc, char** argv)
         "ones\n",
         ALLOC_FRAMES);
 
+    /* idle crowds: 1000 KINEMATIC characters that nothing touches ------------------------------ */
+    {
+        const int n = 1000;
+        int frames = (int)(2.0 * scale * 60.0 + 0.5);
+        if (frames < 1) frames = 1;
+        out("\n[idle] %d KINEMATIC characters that nothing touches, %.2f simulated s at 60 frames per second\n", n,
+            frames * (double)k_dt);
+        out("%-18s %6s %14s %16s\n", "phase", "chars", "core_percent", "us_cpu/ch/frame");
+        for (int ph = K_STILL; ph <= K_MOVING; ++ph) {
+            scene s;
+            int32_t r = scene_create(&s, (phase_kind)ph, n, &wd);
+            if (r != RC_OK) {
+                out("%-18s %6d  failed to create: %s (%s)\n", k_phase_names[ph], n, rc_result_string(r), rc_last_error());
+                scene_destroy(&s);
+                failed = 1;
+                continue;
+            }
+            measure m;
+            scene_run(&s, WARMUP_FRAMES, &m);
+            scene_run(&s, frames, &m);
+            double sim = frames * (double)k_dt;
+            out("%-18s %6d %14.2f %16.2f\n", k_phase_names[ph], n, 100.0 * m.cpu_s / sim, m.cpu_s * 1e6 / ((double)n * frames));
+            if (s.failures) {
+                out("#   ^ %d failed calls; first: %s\n", s.failures, s.first_failure);
+                failed = 1;
+            }
+            scene_destroy(&s);
+        }
+        out("# core_percent: CPU of the whole world's rc_world_step (and the moving case's rc_character_set_target_pose "
+            "calls) over simulated time\n");
+    }
+
     /* (b): worker counts ------------------------------------------------------------------------ */
     if (threads_section) {
         const int n = 100;

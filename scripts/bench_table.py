@@ -79,7 +79,7 @@ def crowd_markdown(text):
     md.append("CPU per character per simulated second (ms; 1000 would be a whole core for one character), by "
               "characters in one world, one worker:")
     md.append("")
-    md.append("| phase | " + " | ".join(str(n) for n in counts) + " | allocations per step, per character (%d) |"
+    md.append("| phase | " + " | ".join(str(n) for n in counts) + " | heap allocations per step, per character (%d) |"
               % counts[-1])
     md.append("|---|" + "---|" * len(counts) + "---|")
     for ph in PHASES:
@@ -87,7 +87,7 @@ def crowd_markdown(text):
             continue
         cells = ["%.1f" % (cpu[(ph, n)] / 1000.0) if (ph, n) in cpu else "-" for n in counts]
         a = allocs.get((ph, counts[-1]), "n/a")
-        a = "%.0f" % (float(a) / counts[-1]) if re.match(r"^[0-9.]+$", a) else a
+        a = "%.2f" % (float(a) / counts[-1]) if re.match(r"^[0-9.]+$", a) else a
         md.append(f"| {PHASE_LABEL[ph]} | " + " | ".join(cells) + f" | {a} |")
     if "threads" in s and s["threads"][1]:
         cols, rows = s["threads"]
@@ -101,6 +101,16 @@ def crowd_markdown(text):
                 md.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[7]} |")
             else:
                 md.append(f"| {r[0]} | {r[1]} | {' '.join(r[2:])} | | |")
+    if "idle" in s and s["idle"][1]:
+        cols, rows = s["idle"]
+        md.append("")
+        md.append("1000 KINEMATIC characters that nothing touches (idle: not simulated), 60 frames per second:")
+        md.append("")
+        md.append("| phase | % of one core | µs per character per frame |")
+        md.append("|---|---|---|")
+        for r in rows:
+            if len(r) >= 4:
+                md.append(f"| {PHASE_LABEL.get(r[0], r[0])} | {r[2]} | {r[3]} |")
     cols, rows = s["memory"]
     md.append("")
     md.append("Heap in use per character (bytes; the world's own apart), after creation and at most after the "
