@@ -658,6 +658,12 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     rc_world_def wd = rc_default_world_def();
     if (env->substep > 0.0f) wd.substep = env->substep;
     if (env->solver_iterations > 0) wd.solver_iterations = env->solver_iterations;
+    if (env->solver_sor > 0.0f) wd.solver_sor = env->solver_sor;
+    if (env->erp > 0.0f) wd.erp = env->erp;
+    if (env->cfm > 0.0f) wd.cfm = env->cfm;
+    if (env->contact_erp > 0.0f) wd.contact_erp = env->contact_erp;
+    if (env->contact_cfm > 0.0f) wd.contact_cfm = env->contact_cfm;
+    if (env->seed > 0) wd.seed = env->seed;
     if (sc->terrain) terrain_world_def(sc, &wd);
     rc_world_id w;
     int32_t r = rc_world_create(&wd, &w);

@@ -137,6 +137,10 @@ typedef struct rc_scn_env {
     float after_s;          /* simulated time after the last force ends: 6 s */
     float substep;          /* the world's substep (s); 0: rc_default_world_def's */
     int32_t solver_iterations; /* 0: rc_default_world_def's */
+    /* solver settings, each 0: rc_default_world_def's (rc_eval's --sor, --erp, --cfm,
+     * --contact-erp, --contact-cfm, --seed) */
+    float solver_sor, erp, cfm, contact_erp, contact_cfm;
+    uint32_t seed;
 } rc_scn_env;
 
 const char* rc_scn_motion_name(rc_scn_motion m);

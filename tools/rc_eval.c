@@ -699,6 +699,9 @@ static void usage(FILE* f)
             "                       left_hand, right_hand, left_toe, right_toe, neck; '#' comments)\n"
             "  --height M --mass KG another body (default 1.75 m, 70 kg)\n"
             "  --substep S          the world's substep (s); --iterations N: the solver's iterations\n"
+            "  --sor W --erp E --cfm C --contact-erp E --contact-cfm C   the solver's SOR and the world's\n"
+            "                       (global, contact) ERP and CFM (rc_world_def; > 0, default its defaults)\n"
+            "  --seed N             the solver's constraint-order seed (rc_world_def.seed; default 1)\n"
             "  --jobs N             worker processes (default 1)\n"
             "  --json FILE          the report (no wall times, so a re-run that changes no verdict writes the same)\n"
             "  --timings FILE       wall time per case (cpu_us_per_step) as JSON\n"
@@ -771,7 +774,7 @@ int main(int argc, char** argv)
     o.randoms = 200;
     o.sweep_onsets = 16;
     o.activations = 200;
-    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0};
+    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0};
     for (int i = 1; i < argc; ++i)
         if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
     for (int i = 1; i < argc; ++i)
@@ -794,6 +797,12 @@ int main(int argc, char** argv)
         else if (!strcmp(a, "--mass") && more) o.mass = (float)atof(argv[++i]);
         else if (!strcmp(a, "--substep") && more) env.substep = (float)atof(argv[++i]);
         else if (!strcmp(a, "--iterations") && more) env.solver_iterations = atoi(argv[++i]);
+        else if (!strcmp(a, "--sor") && more) env.solver_sor = (float)atof(argv[++i]);
+        else if (!strcmp(a, "--erp") && more) env.erp = (float)atof(argv[++i]);
+        else if (!strcmp(a, "--cfm") && more) env.cfm = (float)atof(argv[++i]);
+        else if (!strcmp(a, "--contact-erp") && more) env.contact_erp = (float)atof(argv[++i]);
+        else if (!strcmp(a, "--contact-cfm") && more) env.contact_cfm = (float)atof(argv[++i]);
+        else if (!strcmp(a, "--seed") && more) env.seed = (uint32_t)strtoul(argv[++i], NULL, 10);
         else if (!strcmp(a, "--randoms") && more) o.randoms = atoi(argv[++i]);
         else if (!strcmp(a, "--sweep-onsets") && more) o.sweep_onsets = atoi(argv[++i]);
         else if (!strcmp(a, "--activations") && more) o.activations = atoi(argv[++i]);
