@@ -204,6 +204,7 @@ void rc_world_teardown(rc_world* w)
     free(w->node_parent);
     free(w->node_slot);
     free(w->active);
+    free(w->movers);
     free(w->characters);
     memset(w, 0, sizeof *w);
 }
@@ -690,29 +691,28 @@ static int32_t decide_idle(rc_world* w, float frame_time)
         any_candidate |= c->idle;
     }
     if (!any_candidate) goto apply;
+    /* the boxes of what moves: other characters' simulated bodies, moving shapes */
+    int32_t need = nc + w->shape_count, nm = 0;
+    if (need > w->mover_capacity) {
+        rc_box* p = realloc(w->movers, (size_t)need * sizeof *p);
+        if (!p) return rc_fail(RC_ERR_OUT_OF_MEMORY, "no memory for the world's step");
+        w->movers = p;
+        w->mover_capacity = need;
+    }
     for (int32_t j = 0; j < nc; ++j) {
         rc_character* d = w->characters[j];
         if (!d->dynamic || d->lod == 0) continue; /* a frozen one does not move */
-        rc_box db;
-        box_empty(&db);
+        rc_box* db = &w->movers[nm++];
+        box_empty(db);
         float vmax = 0.0f;
         for (int b = 0; b < RC_BODY_COUNT; ++b) {
             float p[3], v[3];
             rc_body_pos(d, b, p);
             rc_body_vel(d, b, v);
-            box_add(&db, p);
+            box_add(db, p);
             vmax = fmaxf(vmax, sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
         }
-        box_grow(&db, RC_IDLE_BODY_REACH + vmax * frame_time + RC_IDLE_MARGIN);
-        for (int32_t i = 0; i < nc; ++i) {
-            rc_character* c = w->characters[i];
-            if (!c->idle) continue;
-            rc_box cb;
-            box_empty(&cb);
-            for (int b = 0; b < RC_BODY_COUNT; ++b) box_add(&cb, c->prev_bodies[b].position), box_add(&cb, c->target_bodies[b].position);
-            box_grow(&cb, RC_IDLE_BODY_REACH);
-            if (box_overlap(&cb, &db)) c->idle = 0;
-        }
+        box_grow(db, RC_IDLE_BODY_REACH + vmax * frame_time + RC_IDLE_MARGIN);
     }
     for (int32_t k = 0; k < w->shape_count; ++k) {
         rc_shape* s = w->shapes[k];
@@ -723,18 +723,21 @@ static int32_t decide_idle(rc_world* w, float frame_time)
         float ang = sqrtf(s->ang[0] * s->ang[0] + s->ang[1] * s->ang[1] + s->ang[2] * s->ang[2]);
         float size = 0.0f;
         for (int a = 0; a < 3; ++a) size = fmaxf(size, (float)(aabb[2 * a + 1] - aabb[2 * a]));
-        rc_box sbx = {{(float)aabb[0], (float)aabb[2], (float)aabb[4]}, {(float)aabb[1], (float)aabb[3], (float)aabb[5]}};
         if (!(size < 1e6f)) size = 1e6f; /* an unbounded plane */
-        box_grow(&sbx, (lin + ang * size) * frame_time + RC_IDLE_MARGIN);
-        for (int32_t i = 0; i < nc; ++i) {
-            rc_character* c = w->characters[i];
-            if (!c->idle) continue;
-            rc_box cb;
-            box_empty(&cb);
-            for (int b = 0; b < RC_BODY_COUNT; ++b) box_add(&cb, c->prev_bodies[b].position), box_add(&cb, c->target_bodies[b].position);
-            box_grow(&cb, RC_IDLE_BODY_REACH);
-            if (box_overlap(&cb, &sbx)) c->idle = 0;
-        }
+        rc_box* sb = &w->movers[nm++];
+        *sb = (rc_box){{(float)aabb[0], (float)aabb[2], (float)aabb[4]}, {(float)aabb[1], (float)aabb[3], (float)aabb[5]}};
+        box_grow(sb, (lin + ang * size) * frame_time + RC_IDLE_MARGIN);
+    }
+    /* each candidate's box: where the animation takes its bodies over the frame */
+    for (int32_t i = 0; i < nc && nm > 0; ++i) {
+        rc_character* c = w->characters[i];
+        if (!c->idle) continue;
+        rc_box cb;
+        box_empty(&cb);
+        for (int b = 0; b < RC_BODY_COUNT; ++b) box_add(&cb, c->prev_bodies[b].position), box_add(&cb, c->target_bodies[b].position);
+        box_grow(&cb, RC_IDLE_BODY_REACH);
+        for (int32_t m = 0; m < nm && c->idle; ++m)
+            if (box_overlap(&cb, &w->movers[m])) c->idle = 0;
     }
 apply:
     w->active_count = 0;

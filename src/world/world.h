@@ -90,6 +90,8 @@ struct rc_world {
     int32_t step_count, step_capacity;
     rc_pending_contact* contacts; /* this substep's contacts */
     int32_t contact_count, contact_capacity;
+    struct rc_box* movers; /* this step's boxes of what moves (the idle check) */
+    int32_t mover_capacity;
     rc_character** active; /* this step's characters that take part in the substeps (not idle, not frozen) */
     int32_t active_count, active_capacity;
     int32_t* node_parent; /* touch groups: union-find over the active characters then shapes */
