@@ -5,8 +5,9 @@ comment), through the react_c package's Pythonic layer.
     python3 bench/bench_loop.py [--characters N] [--frames F]      (defaults 100 and 600)
 
 per_call: Character.set_target_pose for each character, World.step(1/60), Character.get_pose (into
-a Pose kept per character) for each; batched: Character.set_target_poses, World.step,
-Character.get_poses. Imports react_c from bindings/python unless REACT_C_TEST_INSTALLED=1; the
+a Pose kept per character) for each; batched: the poses in a PoseBatch (one C array, numpy views:
+the roots moved by one numpy operation), CharacterGroup.set_target_poses, World.step,
+CharacterGroup.get_poses into a kept batch. Imports react_c from bindings/python unless REACT_C_TEST_INSTALLED=1; the
 library is found as the package finds it (REACT_C_LIBRARY, or the repository's build/).
 Prints the same line format as the C one (us_calls: the set/get part alone), binding "python"."""
 import argparse
@@ -19,6 +20,7 @@ REPO = Path(__file__).resolve().parent.parent
 if os.environ.get("REACT_C_TEST_INSTALLED", "") in ("", "0"):
     sys.path.insert(0, str(REPO / "bindings" / "python"))
 
+import numpy as np  # noqa: E402
 import react_c as rc  # noqa: E402
 
 WARMUP = 60
@@ -36,6 +38,12 @@ def run(batched: bool, n: int, frames: int) -> None:
             base_z.append(float(p.raw.root_position[2]) + z)
             targets.append(p)
             outs.append(rc.Pose())
+        # batched: the poses in one C array (numpy views), the ids built once
+        group = rc.CharacterGroup(cs)
+        batch, out = rc.PoseBatch(n), rc.PoseBatch(n)
+        for i in range(n):
+            batch.raw[i] = targets[i].raw
+        zs = np.array(base_z, dtype=np.float32)
         checksum = 0.0
         w0 = c0 = calls = 0.0
         clock = time.perf_counter
@@ -45,14 +53,12 @@ def run(batched: bool, n: int, frames: int) -> None:
             dz = 0.01 * (f % 100)
             t0 = clock()
             if batched:
-                for i in range(n):
-                    targets[i].raw.root_position[2] = base_z[i] + dz
-                rc.Character.set_target_poses(cs, targets)
+                batch.root_positions[:, 2] = zs + dz
+                group.set_target_poses(batch)
                 t1 = clock()
                 w.step(1.0 / 60.0)
                 t2 = clock()
-                for p in rc.Character.get_poses(cs):
-                    checksum += float(p.raw.root_position[2])
+                checksum += float(group.get_poses(out).root_positions[:, 2].astype(np.float64).sum())
             else:
                 for i in range(n):
                     targets[i].raw.root_position[2] = base_z[i] + dz

@@ -4,6 +4,7 @@ import ctypes
 import math
 import sys
 
+import numpy as np
 import pytest
 
 import react_c as rc
@@ -352,3 +353,30 @@ def test_level_of_detail():
         c.activate()
         w.step(1.0 / 60.0)
         assert c.phase == rc.PHASE_REACTING
+
+
+def test_pose_batch_and_character_group_match_per_character_calls():
+    with rc.World() as w:
+        cs = [w.add_character(position=(2.0 * i, 0.0, 0.0)) for i in range(4)]
+        group = rc.CharacterGroup(cs)
+        batch = group.get_poses()
+        assert len(batch) == 4 and batch.root_positions.shape == (4, 3)
+        assert batch.joint_rotations.shape == (4, rc.JOINT_COUNT, 4)
+        for i, c in enumerate(cs):  # the same bytes as the per-character call
+            assert bytes(batch[i].raw) == bytes(c.get_pose().raw)
+        # one numpy operation moves every target; the views write the C array
+        batch.root_positions[:, 2] += np.float32(0.25)
+        assert abs(float(batch.raw[2].root_position[2]) - float(cs[2].get_pose().raw.root_position[2]) - 0.25) < 1e-6
+        group.set_target_poses(batch)
+        w.step(1.0 / 60.0)
+        out = rc.PoseBatch(4)
+        assert group.get_poses(out) is out
+        for i, c in enumerate(cs):
+            assert bytes(out[i].raw) == bytes(c.get_pose().raw)
+            assert abs(float(out.root_positions[i, 2]) - float(batch.root_positions[i, 2])) < 1e-6
+        with pytest.raises(ValueError):
+            group.set_target_poses(rc.PoseBatch(3))
+        with pytest.raises(ValueError):
+            group.get_poses(rc.PoseBatch(5))
+        filled = rc.PoseBatch(3, rc.Pose.bind())
+        assert all(bytes(filled[k].raw) == bytes(rc.Pose.bind().raw) for k in range(3))

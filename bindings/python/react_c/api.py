@@ -610,6 +610,85 @@ class Shape:
 # ---------------------------------------------------------------------------------------------
 
 
+class PoseBatch:
+    """Many poses in one C array, for the batched calls with no Python work per pose.
+
+    ``raw`` is the ``rc_pose`` array; ``root_positions`` (n, 3), ``root_rotations`` (n, 4),
+    ``joint_rotations`` (n, 13, 4) and ``foot_contacts`` (n, 2) are numpy views onto it (writing
+    to them writes the poses), and ``batch[i]`` is a :class:`Pose` view of one. Needs numpy.
+    """
+
+    __slots__ = ("raw", "_rows")
+
+    def __init__(self, count: int, pose: Union["Pose", N.rc_pose, None] = None) -> None:
+        if not HAVE_NUMPY:
+            raise RuntimeError("PoseBatch needs numpy (REACT_C_NO_NUMPY is set or numpy is missing)")
+        if count < 0:
+            raise ValueError("count must be >= 0")
+        self.raw = (N.rc_pose * count)()
+        self._rows = _np_rows(self.raw)
+        if pose is not None:
+            one = pose.raw if isinstance(pose, Pose) else pose
+            for k in range(count):
+                self.raw[k] = one
+
+    def __len__(self) -> int:
+        return len(self.raw)
+
+    def __getitem__(self, i: int) -> "Pose":
+        return Pose(self.raw[i])
+
+    @property
+    def root_positions(self) -> Any:
+        return self._rows["root_position"]
+
+    @property
+    def root_rotations(self) -> Any:
+        return self._rows["root_rotation"]
+
+    @property
+    def joint_rotations(self) -> Any:
+        return self._rows["joint_rotations"]
+
+    @property
+    def foot_contacts(self) -> Any:
+        return self._rows["foot_contact"]
+
+
+def _np_rows(raw: Any) -> Any:
+    import numpy as np
+
+    return np.ctypeslib.as_array(raw)
+
+
+class CharacterGroup:
+    """A fixed list of characters for the batched calls: one native call sets or reads the poses
+    of all of them, into and out of a :class:`PoseBatch` (the ids are built once, here)."""
+
+    __slots__ = ("characters", "_ids")
+
+    def __init__(self, characters: Sequence["Character"]) -> None:
+        self.characters = list(characters)
+        self._ids = (N.rc_character_id * len(self.characters))(*[c._id for c in self.characters])
+
+    def __len__(self) -> int:
+        return len(self.characters)
+
+    def set_target_poses(self, batch: PoseBatch) -> None:
+        """batch[i] becomes the target of characters[i] (rc_characters_set_target_poses)."""
+        if len(batch) != len(self.characters):
+            raise ValueError("the batch and the group differ in length")
+        N.rc_characters_set_target_poses(self._ids, batch.raw, len(self.characters))
+
+    def get_poses(self, out: Optional[PoseBatch] = None) -> PoseBatch:
+        """The output poses (rc_characters_get_poses), into out (reused) or a new batch."""
+        b = out if out is not None else PoseBatch(len(self.characters))
+        if len(b) != len(self.characters):
+            raise ValueError("the batch and the group differ in length")
+        N.rc_characters_get_poses(self._ids, b.raw, len(self.characters))
+        return b
+
+
 class Character:
     """A character standing in a world (rc_character_*).
 
