@@ -129,10 +129,41 @@ static void frozen(void)
     CHECK_OK(rc_world_destroy(w));
 }
 
+/* Frozen while it leans on another character (the two step in one ODE world then): its bodies
+ * stay exactly where they are while the other goes on being simulated. */
+static void frozen_while_touching(void)
+{
+    rc_world_def wd = rc_default_world_def();
+    rc_world_id w;
+    CHECK_OK(rc_world_create(&wd, &w));
+    rc_character_def cd = rc_default_character_def();
+    rc_character_id a, b;
+    cd.position[2] = 0.7f;
+    CHECK_OK(rc_character_create(w, &cd, &b)); /* first: the two are gathered in b's world */
+    cd.position[2] = 0.0f;
+    CHECK_OK(rc_character_create(w, &cd, &a));
+    CHECK_OK(rc_character_activate(a, 1));
+    float shove[3] = {0, 0, 500};
+    CHECK_OK(rc_character_apply_force(a, RC_BODY_CHEST, shove, NULL, RC_SPACE_WORLD, 0.1f));
+    for (int f = 0; f < 20; ++f) CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL)); /* a falls against b */
+    CHECK_OK(rc_character_set_lod(a, 0));
+    rc_transform before[RC_BODY_COUNT], after[RC_BODY_COUNT], bb[RC_BODY_COUNT], ba[RC_BODY_COUNT];
+    int32_t n;
+    CHECK_OK(rc_character_get_body_transforms(a, before, RC_BODY_COUNT, &n));
+    CHECK_OK(rc_character_get_body_transforms(b, bb, RC_BODY_COUNT, &n));
+    for (int f = 0; f < 30; ++f) CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_get_body_transforms(a, after, RC_BODY_COUNT, &n));
+    CHECK_OK(rc_character_get_body_transforms(b, ba, RC_BODY_COUNT, &n));
+    CHECK_MSG(memcmp(before, after, sizeof before) == 0, "a character frozen against another moved");
+    CHECK_MSG(memcmp(bb, ba, sizeof bb) != 0, "the other one was not simulated on");
+    CHECK_OK(rc_world_destroy(w));
+}
+
 int main(void)
 {
     bad_levels();
     frozen();
+    frozen_while_touching();
     static const float dirs[4] = {0, 90, 180, 270};
     float x1 = 0, x2 = 0;
     for (int d = 0; d < 4; ++d) {

@@ -745,6 +745,7 @@ apply:
         rc_character* c = w->characters[i];
         c->run = 0;
         if (!c->idle && c->lod > 0) w->active[w->active_count++] = c;
+        else move_character(c, w->slots[c->home_slot]->world); /* a frozen one too: out of any stepped world */
         if (c->idle) {
             /* alone in its own world (it may have been gathered with others before) */
             move_character(c, w->slots[c->home_slot]->world);
