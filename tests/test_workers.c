@@ -3,17 +3,19 @@
  * walking a clip, one standing on a moving platform) steps bit for bit the same with 1, 2 and 4
  * workers of the built-in pool, and with 2 workers of an engine's job system (the callbacks).
  * The callbacks are seen running more than one world at a time, and fewer while the characters
- * that touch are gathered into one world. */
+ * that touch are gathered into one world. Under the sanitizers (RC_TEST_THREAD_ROUNDS=1) a shorter
+ * scene with 1 and 2 workers of the pool and 2 of the callbacks. */
 #include "test_threads_util.h" /* first: it sets _POSIX_C_SOURCE */
 
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "test_util.h"
 
 #define N_CHARS 10
-#define FRAMES 240
+static int g_frames = 240; /* RC_TEST_THREAD_ROUNDS=1 (the sanitizer runs): 150 */
 
 static uint64_t fnv(uint64_t h, const void* data, size_t n)
 {
@@ -129,7 +131,7 @@ static run_result run(int32_t workers, job_system* js)
     CHECK(rc_motion_set_target(clip, 1.75f, NULL) == RC_OK);
 
     const float dt = 1.0f / 60.0f;
-    for (int f = 0; f < FRAMES; ++f) {
+    for (int f = 0; f < g_frames; ++f) {
         rc_pose p;
         if (rc_motion_sample_pose(clip, 1.0 + f * dt, RC_LOOP_ADVANCE, &p, NULL) == RC_OK) {
             p.root_position[0] += pos[7][0], p.root_position[2] += pos[7][2];
@@ -186,17 +188,24 @@ static run_result run(int32_t workers, job_system* js)
 
 int main(void)
 {
+    /* under the sanitizers (RC_TEST_THREAD_ROUNDS=1, 10x slower) a shorter scene and the
+     * essential counts: 1 and 2 workers of the pool, 2 of an engine's callbacks */
+    const char* env = getenv("RC_TEST_THREAD_ROUNDS");
+    int quick = env && atoi(env) == 1;
+    if (quick) g_frames = 150;
     run_result one = run(1, NULL);
     CHECK_MSG(one.ok, "1 worker: the run failed");
     /* the scene does what it is for: every pushed character reacts, and so does the one the limp
      * ragdoll falls on (5, never pushed) */
     for (int i = 0; i < N_CHARS; ++i) CHECK_MSG(one.reacted[i], "character %d never reacted", i);
 
-    run_result again = run(1, NULL);
-    CHECK_MSG(again.hash == one.hash, "1 worker twice: %016llx, %016llx", (unsigned long long)again.hash,
-              (unsigned long long)one.hash);
+    if (!quick) {
+        run_result again = run(1, NULL);
+        CHECK_MSG(again.hash == one.hash, "1 worker twice: %016llx, %016llx", (unsigned long long)again.hash,
+                  (unsigned long long)one.hash);
+    }
     static const int32_t counts[] = {2, 4};
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < (quick ? 1 : 2); ++k) {
         run_result r = run(counts[k], NULL);
         CHECK_MSG(r.ok, "%d workers: the run failed", (int)counts[k]);
         CHECK_MSG(r.hash == one.hash, "%d workers (built-in pool): %016llx, 1 worker: %016llx", (int)counts[k],
@@ -215,6 +224,7 @@ int main(void)
     CHECK_MSG(js.min_items < js.max_items, "the touching characters were never gathered into one world (%d..%d)",
               (int)js.min_items, (int)js.max_items);
 
+    if (quick) return test_finish("test_workers");
     job_system inl;
     memset(&inl, 0, sizeof inl);
     inl.min_items = 1 << 30;
