@@ -38,9 +38,12 @@ static void place(int i, float p[3])
  * so it stands on the mesh). */
 static float g_plane_below = -1.0f;
 
+static uint32_t g_seed = 1; /* the solver's seed (rc_world_def.seed): argument 5 */
+
 static double run(int mesh, float bumps, double seconds, long* out_substeps, int* out_falls)
 {
     rc_world_def wd = rc_default_world_def();
+    wd.seed = g_seed;
     if (mesh && g_plane_below >= 0.0f) wd.ground_height = -g_plane_below;
     else if (mesh) wd.ground_enabled = 0;
     rc_world_id w;
@@ -116,8 +119,9 @@ int main(int argc, char** argv)
     int rounds = argc > 2 ? atoi(argv[2]) : 3;
     float bumps = argc > 3 ? (float)atof(argv[3]) : 0.0f;
     if (argc > 4) g_plane_below = (float)atof(argv[4]);
+    if (argc > 5) g_seed = (uint32_t)strtoul(argv[5], NULL, 10);
     if (seconds <= 0 || rounds < 1) {
-        fprintf(stderr, "usage: bench_terrain [simulated_seconds_per_round] [rounds] [bumps_m]\n");
+        fprintf(stderr, "usage: bench_terrain [simulated_seconds_per_round] [rounds] [bumps_m] [plane_below_m] [seed]\n");
         return 2;
     }
     printf("# %s\n", rc_build_info());
@@ -126,6 +130,8 @@ int main(int argc, char** argv)
            CHARACTERS, 2 * GRID * GRID, GRID, GRID, (double)CELL, (double)bumps,
            g_plane_below >= 0.0f ? "below it" : "off", seconds, rounds);
     if (g_plane_below >= 0.0f) printf("# the mesh world's plane: %.3f m below the mesh\n", (double)g_plane_below);
+    printf("# solver seed %u; the two grounds compare equal work only when their characters fall as often (see resets)\n",
+           (unsigned)g_seed);
     printf("round,ground,wall_s,substeps,resets_after_falls,us_per_character_substep\n");
     double best[2] = {1e30, 1e30};
     for (int r = 0; r < rounds; ++r)
