@@ -60,8 +60,15 @@ float rc_world_ground_y(const rc_world* w) { return w->def.ground_enabled ? w->d
 static void body_moved(dBodyID b)
 {
     rc_ode_slot* slot = dWorldGetData(dBodyGetWorld(b));
-    if (slot->moved_count < slot->moved_capacity) slot->moved[slot->moved_count] = b;
-    slot->moved_count += 1; /* past the capacity: every body of the world is moved after */
+    /* (room is reserved for every body of a world before it steps: groups_settle, catch-up) */
+    if (slot->moved_count < slot->moved_capacity) slot->moved[slot->moved_count++] = b;
+}
+
+/* The geoms of the bodies a world's step moved, on this thread, in the order it moved them. */
+static void slot_move_geoms(rc_ode_slot* slot)
+{
+    for (int32_t i = 0; i < slot->moved_count; ++i)
+        for (dGeomID g = dBodyGetFirstGeom(slot->moved[i]); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
 }
 
 /* An ODE world configured from the def, stepping with its own threading object: ODE's default
@@ -429,18 +436,7 @@ static void run_steps(rc_world* w, double h)
         void* task = rc_task_pool_enqueue(step_worlds, n, 1, &t, w->pool);
         rc_task_pool_finish(task, w->pool);
     }
-    /* the geoms of the moved bodies, on this thread, world by world in the order each step moved them */
-    for (int32_t k = 0; k < n; ++k) {
-        rc_ode_slot* slot = w->step_list[k];
-        if (slot->moved_count <= slot->moved_capacity) {
-            for (int32_t i = 0; i < slot->moved_count; ++i)
-                for (dGeomID g = dBodyGetFirstGeom(slot->moved[i]); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
-        } else { /* (cannot happen: reserved for every body) */
-            for (int32_t i = 0; i < w->character_count; ++i)
-                if (w->characters[i]->ode_world == slot->world)
-                    for (int b = 0; b < RC_BODY_COUNT; ++b) dGeomMoved(w->characters[i]->geom[b]);
-        }
-    }
+    for (int32_t k = 0; k < n; ++k) slot_move_geoms(w->step_list[k]); /* world by world, in list order */
 }
 
 static void near_callback(void* data, dGeomID a, dGeomID b)
@@ -683,7 +679,6 @@ static int32_t decide_idle(rc_world* w, float frame_time)
         w->active = p;
         w->active_capacity = nc;
     }
-    /* the boxes of what moves, found on the fly (few, in a crowd: the ones reacting) */
     int any_candidate = 0;
     for (int32_t i = 0; i < nc; ++i) {
         rc_character* c = w->characters[i];
@@ -745,10 +740,8 @@ apply:
         rc_character* c = w->characters[i];
         c->run = 0;
         if (!c->idle && c->lod > 0) w->active[w->active_count++] = c;
-        else move_character(c, w->slots[c->home_slot]->world); /* a frozen one too: out of any stepped world */
+        else move_character(c, w->slots[c->home_slot]->world); /* idle or frozen: alone, out of any stepped world */
         if (c->idle) {
-            /* alone in its own world (it may have been gathered with others before) */
-            move_character(c, w->slots[c->home_slot]->world);
             set_geoms(c, 0);
         } else {
             set_geoms(c, 1);
@@ -785,9 +778,7 @@ void rc_world_catch_up(rc_character* c)
         slot->moved_count = 0;
         dWorldSetIslandSeed(slot->world, w->def.seed + (unsigned long)c->stale_substep);
         dWorldQuickStep(slot->world, h);
-        int32_t m = slot->moved_count < slot->moved_capacity ? slot->moved_count : slot->moved_capacity;
-        for (int32_t i = 0; i < m; ++i)
-            for (dGeomID g = dBodyGetFirstGeom(slot->moved[i]); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
+        slot_move_geoms(slot);
     }
     rc_controller_update_state(c);
     rc_controller_end_step(c);
