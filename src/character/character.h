@@ -28,6 +28,13 @@ typedef struct rc_timed_force {
     float remaining;      /* seconds of simulated time left */
 } rc_timed_force;
 
+/* The key of a cached pure function of a pose and the world's ground (controller.c). */
+typedef struct rc_pose_key {
+    rc_pose pose;
+    uint64_t ground_version; /* rc_ground_version's */
+    int32_t valid;
+} rc_pose_key;
+
 #define RC_MAX_TIMED_FORCES 32
 #define RC_EVENT_QUEUE 256
 
@@ -101,13 +108,9 @@ struct rc_character {
     int32_t ground_memo_count;
     int64_t ground_memo_substep;
     uint64_t ground_memo_version;
-    rc_pose shift_key;               /* the aligned pose the ground shift's lowest planted foot was worked out for */
-    uint64_t shift_key_geometry;
-    int32_t shift_key_valid;
+    rc_pose_key shift_key;           /* the aligned pose the ground shift's lowest planted foot was worked out for */
     float shift_lowest;
-    rc_pose lift_key;                /* the shifted pose the feet's wanted lifts were last worked out for */
-    uint64_t lift_key_geometry;      /* ...with this world geometry (version) */
-    int32_t lift_key_valid;
+    rc_pose_key lift_key;            /* the shifted pose the feet's wanted lifts were last worked out for */
     float lift_want[2], lift_tilt[2][4]; /* what they were */
     float foot_tilt[2][4];           /* and a planted foot turned onto the ground under it where that is not
                                         level (the shortest rotation from +Y to its normal; 0 or identity: none) */

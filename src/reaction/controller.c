@@ -67,6 +67,20 @@ static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUN
     for (int k = 0; k < 3; ++k) out[k] /= m;
 }
 
+/* Caches of pure functions of a pose and the ground: a hit while the ground has not changed
+ * (rc_ground_version) and the pose is the same to the bit. */
+static int pose_key_hit(const rc_character* c, const rc_pose_key* k, const rc_pose* p)
+{
+    uint64_t version = 0;
+    return rc_ground_version(c, &version) && k->valid && k->ground_version == version && memcmp(p, &k->pose, sizeof *p) == 0;
+}
+
+static void pose_key_store(const rc_character* c, rc_pose_key* k, const rc_pose* p)
+{
+    k->pose = *p;
+    k->valid = rc_ground_version(c, &k->ground_version);
+}
+
 static int tilted(const float q[4]) { return q[0] != 0.0f || q[1] != 0.0f || q[2] != 0.0f; }
 
 /* A planted foot's height above the ground under it, once turned onto that ground where it is
@@ -106,10 +120,8 @@ static float ground_shift(const rc_character* c, float keep)
     static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
     const float reach = RC_GROUND_REACH * c->def.height;
     float lowest = 1e9f;
-    uint64_t version = 0;
-    int32_t steady = rc_ground_version(c, &version);
     rc_character* m = (rc_character*)c; /* a cache of a pure function of the pose and the ground */
-    if (steady && c->shift_key_valid && c->shift_key_geometry == version && memcmp(&c->aligned, &c->shift_key, sizeof c->aligned) == 0) {
+    if (pose_key_hit(c, &c->shift_key, &c->aligned)) {
         lowest = c->shift_lowest;
     } else {
         rc_transform t[RC_BODY_COUNT];
@@ -120,9 +132,7 @@ static float ground_shift(const rc_character* c, float keep)
             int32_t flag = c->aligned.foot_contact[leg];
             if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
         }
-        m->shift_key = c->aligned;
-        m->shift_key_geometry = version;
-        m->shift_key_valid = steady;
+        pose_key_store(c, &m->shift_key, &c->aligned);
         m->shift_lowest = lowest;
     }
     if (lowest > 1e8f) return keep;
@@ -151,10 +161,7 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
     if (c->params.ground_feet) shifted_pose(c, &p);
     /* a pure function of the shifted pose and the world's geometry: an animation that holds still
      * (a crowd standing) does not work it out again every frame */
-    uint64_t version = 0;
-    int32_t steady = rc_ground_version(c, &version);
-    if (c->params.ground_feet && c->lift_key_valid && steady && c->lift_key_geometry == version &&
-        memcmp(&p, &c->lift_key, sizeof p) == 0) {
+    if (c->params.ground_feet && pose_key_hit(c, &c->lift_key, &p)) {
         memcpy(want, c->lift_want, sizeof want);
         memcpy(tilt, c->lift_tilt, sizeof tilt);
     } else if (c->params.ground_feet) {
@@ -171,9 +178,7 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
                 if (fabsf(low) > reach) memset(tilt[leg], 0, sizeof tilt[leg]);
             } else if (flag == RC_CONTACT_OFF) want[leg] = fmaxf(0.0f, clear - low);
         }
-        c->lift_key = p;
-        c->lift_key_geometry = version;
-        c->lift_key_valid = steady;
+        pose_key_store(c, &c->lift_key, &p);
         memcpy(c->lift_want, want, sizeof want);
         memcpy(c->lift_tilt, tilt, sizeof tilt);
     }
