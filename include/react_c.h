@@ -515,6 +515,14 @@ typedef struct rc_params {
                                         ///  on with its feet locked, no physics; a bigger one starts
                                         ///  the physics (REACTING). In [0, 1]; 0 never absorbs;
                                         ///  default 0.10 (about 22 N*s on a 70 kg body)
+    /* appended in 0.3 */
+    int32_t torque_only;                ///< 1: no external helper force at all, only joint torques
+                                        ///  and contacts: the head-upright force and the foot guide
+                                        ///  are made by the joint torques of the leg chain (a
+                                        ///  virtual force, reacted by the feet on the ground), the
+                                        ///  root yaw torque acts between the pelvis and the stance
+                                        ///  foot, and no pin holds the planted feet (their friction
+                                        ///  does); 0: the paper's helpers (rc_assist); default 0
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4
@@ -674,6 +682,17 @@ typedef struct rc_character_state {
     int32_t absorbing;        ///< 1 while a push absorbed by the gait sways the body (KINEMATIC or
                               ///  BLENDING; see rc_params.absorb_limit)
     float sway_offset[3];     ///< that sway: the animation's horizontal offset (m)
+    /* appended in 0.3 */
+    float foot_load[2];       ///< normal contact force on each foot in the last substep, measured
+                              ///  by the solver (N; 0 while KINEMATIC or BLENDING)
+    float helper_momentum[3]; ///< since the reaction began: the linear impulse the external helpers
+                              ///  (head-upright force, foot pins) added to the body (N*s, world;
+                              ///  the foot guide is internal: it pulls the pelvis back)
+    float helper_yaw_momentum; ///< since the reaction began: the root yaw torque's angular impulse
+                              ///  about +Y (N*m*s; 0 with torque_only, where it is internal)
+    float pin_friction_ratio; ///< since the reaction began: the largest ratio of a foot's pin force
+                              ///  to mu times that foot's measured normal force in the same
+                              ///  substep (0: no pin acted; capped at 1000 for a foot with no load)
 } rc_character_state;
 
 RC_API int32_t rc_character_get_state(rc_character_id character,

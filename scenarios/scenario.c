@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 199309L
 #include "scenario.h"
 
+#include <stddef.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -649,6 +650,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
 {
     memset(out, 0, sizeof *out);
     out->first_lift_s = -1.0f;
+    out->first_plant_s = -1.0f;
     out->return_err_deg = -1.0f;
     out->recover_time_s = -1.0f;
     out->walk_on_ratio = -1.0f;
@@ -679,6 +681,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     cd.mass = mass;
     cd.params.placement = sc->placement;
     if (sc->no_leg_clearance) cd.params.leg_clearance = 0.0f;
+    for (int32_t i = 0; i < env->param_count; ++i) rc_scn_set_param(&cd.params, env->param_names[i], env->param_values[i]);
+    out->torque_only = cd.params.torque_only;
     rc_motion_id clip = {0, 0};
     if (sc->motion != RC_SCN_STAND) {
         r = rc_scn_load_clip(env, sc->motion, sc->clip, sc->map, height, &clip);
@@ -757,6 +761,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         if (e > last_end) last_end = e;
         float imp = sc->pushes[i].force_n * sc->pushes[i].duration_s;
         if (imp > out->max_push_ns) out->max_push_ns = imp;
+        out->push_impulse_ns += imp;
     }
     double t_end = last_end + (env->after_s > 0 ? env->after_s : 6.0);
 
@@ -909,6 +914,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 float len = sqrtf(dx * dx + dz * dz);
                 if (out->step_length_count < RC_SCN_MAX_STEPS) out->step_lengths_m[out->step_length_count++] = len;
                 out->steps += 1;
+                if (out->first_plant_s < 0) out->first_plant_s = (float)(ev[i].time - onset);
                 ft->lifting = 0;
                 /* leg cross: in the heading frame at planting, the left foot must be left of the right */
                 float a = st.heading, l[2] = {cosf(a), -sinf(a)};
@@ -1089,6 +1095,14 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         out->assist_peak[2] = fmaxf(out->assist_peak[2], st.assist.peak_pin);
         out->assist_peak[3] = fmaxf(out->assist_peak[3], st.assist.peak_yaw);
         for (int k = 0; k < 4; ++k) out->assist_impulse[k] = fmaxf(out->assist_impulse[k], st.assist_impulse[k]);
+        {
+            const float* hm = st.helper_momentum;
+            const float* om = out->helper_momentum;
+            if (hm[0] * hm[0] + hm[1] * hm[1] + hm[2] * hm[2] > om[0] * om[0] + om[1] * om[1] + om[2] * om[2])
+                memcpy(out->helper_momentum, hm, sizeof out->helper_momentum);
+            if (fabsf(st.helper_yaw_momentum) > fabsf(out->helper_yaw_momentum)) out->helper_yaw_momentum = st.helper_yaw_momentum;
+            out->pin_friction_ratio = fmaxf(out->pin_friction_ratio, st.pin_friction_ratio);
+        }
 
         if (kinematic_again && out->return_err_deg < 0 && now >= kinematic_at + 1.0) {
             /* 1 s after the hand-back: output vs kinematic target, joint by joint */
@@ -1161,6 +1175,33 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     return r;
 }
 
+int32_t rc_scn_set_param(rc_params* p, const char* name, float value)
+{
+    static const struct { const char* name; size_t off; int is_int; } k[] = {
+#define PF(n) {#n, offsetof(rc_params, n), 0}
+#define PI(n) {#n, offsetof(rc_params, n), 1}
+        PF(fall_tilt), PF(fallen_gain_scale), PF(c_f), PF(c_v), PF(c_d), PF(phi_max), PF(tau_max), PF(lift_time),
+        PF(lift_hip), PF(lift_knee), PF(place_time), PF(foot_force_rate), PF(foot_force_max), PF(head_force_gain),
+        PF(head_force_max), PF(pin_force_max), PF(balanced_speed), PF(blend_time), PI(max_steps), PI(placement),
+        PF(capture_margin), PF(handback_speed), PF(step_delay), PF(leg_clearance), PI(ground_feet), PI(foot_locks),
+        PF(absorb_limit), PI(torque_only),
+#undef PF
+#undef PI
+    };
+    for (size_t i = 0; i < sizeof k / sizeof k[0]; ++i) {
+        if (strcmp(k[i].name, name) != 0) continue;
+        char* at = (char*)p + k[i].off;
+        if (k[i].is_int) {
+            int32_t v = (int32_t)lroundf(value);
+            memcpy(at, &v, sizeof v);
+        } else {
+            memcpy(at, &value, sizeof value);
+        }
+        return 1;
+    }
+    return 0;
+}
+
 void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, int32_t timings)
 {
     fprintf(f, "{\"name\": \"%s\", \"family\": \"%s\", \"motion\": \"%s\", \"part\": \"%s\", \"dir_deg\": %.0f, \"impulse_ns\": %.1f, ",
@@ -1203,7 +1244,26 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
         if (r->body_weight_n > 0.0f) fprintf(f, "%.4f}", (double)(r->assist_peak[k] / r->body_weight_n));
         else fprintf(f, "null}");
     }
-    fprintf(f, "}, \"return_err_deg\": ");
+    /* what a physicist checks first: the momentum the forces from outside the body added, and
+     * each helper's impulse against the pushes' */
+    fprintf(f, "}, \"helpers\": {\"torque_only\": %s, \"net_momentum_ns\": [%.2f, %.2f, %.2f], \"net_momentum_fraction_of_push\": ",
+            r->torque_only ? "true" : "false", (double)r->helper_momentum[0], (double)r->helper_momentum[1],
+            (double)r->helper_momentum[2]);
+    float hm = sqrtf(r->helper_momentum[0] * r->helper_momentum[0] + r->helper_momentum[1] * r->helper_momentum[1] +
+                     r->helper_momentum[2] * r->helper_momentum[2]);
+    if (r->push_impulse_ns > 0.0f) fprintf(f, "%.3f", (double)(hm / r->push_impulse_ns));
+    else fprintf(f, "null");
+    fprintf(f, ", \"yaw_momentum_nms\": %.2f, \"pin_friction_ratio\": %.3f, \"impulse_fraction_of_push\": {", (double)r->helper_yaw_momentum,
+            (double)r->pin_friction_ratio);
+    for (int k = 0; k < 3; ++k) {
+        fprintf(f, "%s\"%s\": ", k ? ", " : "", names[k]);
+        if (r->push_impulse_ns > 0.0f) fprintf(f, "%.3f", (double)(r->assist_impulse[k] / r->push_impulse_ns));
+        else fprintf(f, "null");
+    }
+    fprintf(f, "}}, \"first_plant_s\": ");
+    if (r->first_plant_s >= 0) fprintf(f, "%.3f", (double)r->first_plant_s);
+    else fprintf(f, "null");
+    fprintf(f, ", \"return_err_deg\": ");
     if (r->return_err_deg >= 0) fprintf(f, "%.2f", (double)r->return_err_deg);
     else fprintf(f, "null");
     fprintf(f, ", \"recover_time_s\": ");

@@ -10,6 +10,7 @@
 
 #define RC_SCN_MAX_STEPS 64
 #define RC_SCN_MAX_PUSHES 8
+#define RC_SCN_MAX_PARAMS 8
 
 /* RC_SCN_CLIP: any BVH (rc_scn_case.clip), loaded like the CMU clips (scale 0.056444, frame 0
  * skipped as the reference frame), with an optional skeleton map file (rc_scn_case.map). */
@@ -94,6 +95,12 @@ typedef struct rc_scn_result {
     float foot_slide_blend_m; /* while BLENDING: a flat foot on the ground the animation has planted */
     float assist_peak[4];    /* head N, foot N, pin N, yaw N*m */
     float assist_impulse[4]; /* N*s, N*s, N*s, N*m*s */
+    float helper_momentum[3]; /* the external helpers' net linear impulse over the episode (N*s) */
+    float helper_yaw_momentum; /* and the root yaw torque's angular impulse (N*m*s) */
+    float pin_friction_ratio; /* largest pin force over mu times the foot's measured load */
+    float push_impulse_ns;   /* the pushes' impulses added up (N*s; 0 for an activation) */
+    int32_t torque_only;     /* the character ran with rc_params.torque_only */
+    float first_plant_s;     /* first push's onset to the first planted step; -1 if none */
     float body_weight_n;
     float return_err_deg;    /* -1 if it never returned */
     float recover_time_s;    /* from the force's end to KINEMATIC; -1 if never */
@@ -142,7 +149,16 @@ typedef struct rc_scn_env {
      * --contact-erp, --contact-cfm, --seed) */
     float solver_sor, erp, cfm, contact_erp, contact_cfm;
     uint32_t seed;
+    /* controller parameters set on every character after the defaults (rc_eval's --param
+     * name=value; rc_scn_set_param's names) */
+    char param_names[RC_SCN_MAX_PARAMS][32];
+    float param_values[RC_SCN_MAX_PARAMS];
+    int32_t param_count;
 } rc_scn_env;
+
+/* Sets a scalar field of rc_params by its name (as in react_c.h: "head_force_max",
+ * "torque_only", ...; integer fields take the value rounded). Returns 0 for an unknown name. */
+int32_t rc_scn_set_param(rc_params* p, const char* name, float value);
 
 const char* rc_scn_motion_name(rc_scn_motion m);
 const char* rc_scn_onset_name(int32_t onset);

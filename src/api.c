@@ -368,6 +368,8 @@ static int32_t check_params(const char* fn, const rc_params* p)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.ground_feet = %d is not 0 or 1", fn, (int)p->ground_feet);
     if (p->foot_locks != 0 && p->foot_locks != 1)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.foot_locks = %d is not 0 or 1", fn, (int)p->foot_locks);
+    if (p->torque_only != 0 && p->torque_only != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.torque_only = %d is not 0 or 1", fn, (int)p->torque_only);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.placement = %d is not an RC_PLACEMENT_* value", fn,
                        (int)p->placement);

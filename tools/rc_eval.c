@@ -592,6 +592,28 @@ static rc_scn_motion parse_motion(const char* motion)
                                                                                  : RC_SCN_STAND;
 }
 
+/* --param NAME=VALUE: a controller parameter for every character of the run */
+static int parse_param(rc_scn_env* env, const char* spec)
+{
+    const char* eq = strchr(spec, '=');
+    rc_params probe = rc_default_params();
+    char name[32];
+    size_t len = eq ? (size_t)(eq - spec) : 0;
+    if (!eq || len == 0 || len >= sizeof name || env->param_count >= RC_SCN_MAX_PARAMS) {
+        fprintf(stderr, "rc_eval: --param wants NAME=VALUE (at most %d)\n", RC_SCN_MAX_PARAMS);
+        return 0;
+    }
+    memcpy(name, spec, len);
+    name[len] = '\0';
+    if (!rc_scn_set_param(&probe, name, (float)atof(eq + 1))) {
+        fprintf(stderr, "rc_eval: --param: no parameter '%s' (names as in rc_params)\n", name);
+        return 0;
+    }
+    memcpy(env->param_names[env->param_count], name, len + 1);
+    env->param_values[env->param_count++] = (float)atof(eq + 1);
+    return 1;
+}
+
 static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
 {
     /* --trace MOTION PART DIR IMPULSE [ONSET] --out FILE [options], or
@@ -623,7 +645,9 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
         else if (!strcmp(argv[k], "--activate") && k + 1 < argc) activate = 1, onset_clip = atof(argv[++k]);
         else if (!strcmp(argv[k], "--map") && k + 1 < argc) map = argv[++k];
         else if (!strcmp(argv[k], "--terrain") && k + 1 < argc) terrain_spec = argv[++k];
-        else onset = atoi(argv[k]);
+        else if (!strcmp(argv[k], "--param") && k + 1 < argc) {
+            if (!parse_param(env, argv[++k])) return 2;
+        } else onset = atoi(argv[k]);
     }
     rc_scn_case sc;
     double dur = 0.0;
@@ -709,8 +733,10 @@ static void usage(FILE* f)
             "  --txt FILE           the text tables (default: standard output)\n"
             "  --shared DIR         where mocap/cmu/ lives (default: the repository's data/)\n"
             "  --quiet              no progress line\n"
+            "  --param NAME=VALUE   a controller parameter on every character (rc_params' names, e.g.\n"
+            "                       torque_only=1, head_force_max=60; up to 8)\n"
             "\n"
-            "trace options: --out FILE.csv, --placement P, --height M, --mass KG, --onset-clip S (clip time at\n"
+            "trace options: --out FILE.csv, --placement P, --height M, --mass KG, --param NAME=VALUE, --onset-clip S (clip time at\n"
             "  the onset), --random SEED / --random-small SEED (a random sequence), --activate CLIP_S (a bare\n"
             "  activation), --map FILE. MOTION: stand, walk, run, successive, sustained, clip:FILE.bvh\n"
             "  --terrain SPEC (MOTION stand): the case on terrain, SPEC one of slope:ANGLE[:UPHILL_DIR],\n"
@@ -740,6 +766,103 @@ static void progress(const options* o, int done, int total, double t0, int final
     fprintf(stderr, "\rrc_eval: %d/%d cases (%.0f%%), %.1f cases/s, %dm%02ds left   %s", done, total,
             total ? 100.0 * done / total : 100.0, rate, (int)left / 60, (int)left % 60, final ? "\n" : "");
     fflush(stderr);
+}
+
+static int cmp_float(const void* a, const void* b)
+{
+    float x = *(const float*)a, y = *(const float*)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The q-quantile (nearest rank) of n values, sorted in place; -1 for none. */
+static float quantile(float* v, int n, float q)
+{
+    if (n <= 0) return -1.0f;
+    qsort(v, (size_t)n, sizeof *v, cmp_float);
+    int i = (int)ceilf(q * (float)n) - 1;
+    return v[i < 0 ? 0 : i >= n ? n - 1 : i];
+}
+
+/* Issue 15's measures of the helpers, over the core matrix's cases that reacted: each external
+ * helper's peak against body weight and impulse against the pushes', the net momentum the
+ * helpers added, the pins against the friction the feet could give, and the step timing. */
+static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* res, int placement)
+{
+    int n = 0;
+    for (int k = 0; k < s->count; ++k)
+        n += is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
+             res[k].body_weight_n > 0.0f;
+    if (!n) return;
+    float* v = malloc((size_t)n * sizeof *v);
+    if (!v) return;
+    const char* pname = placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper";
+    int torque_only = 0;
+    for (int k = 0; k < s->count; ++k) torque_only |= res[k].torque_only;
+    fprintf(f, "\nhelpers, placement %s%s: the core matrix's %d cases that reacted (recovered ones for the impulse "
+               "ratios); p50 / p90 / max\n",
+            pname, torque_only ? " (torque_only: no force from outside the body; the peaks are the virtual forces the joints make)" : "",
+            n);
+    static const char* names[4] = {"head-upright", "foot guide", "foot pin", "root yaw"};
+    for (int h = 0; h < 4; ++h) {
+        int m = 0, over = 0;
+        for (int k = 0; k < s->count; ++k)
+            if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
+                res[k].body_weight_n > 0.0f) {
+                float x = h < 3 ? res[k].assist_peak[h] / res[k].body_weight_n : res[k].assist_peak[h];
+                v[m++] = x;
+                over += h < 3 && x > 0.10f;
+            }
+        float p50 = quantile(v, m, 0.5f), p90 = quantile(v, m, 0.9f), mx = quantile(v, m, 1.0f);
+        m = 0;
+        for (int k = 0; k < s->count; ++k)
+            if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].recovered &&
+                res[k].push_impulse_ns > 0.0f)
+                v[m++] = res[k].assist_impulse[h] / res[k].push_impulse_ns;
+        float i50 = quantile(v, m, 0.5f), i90 = quantile(v, m, 0.9f), imx = quantile(v, m, 1.0f);
+        if (h < 3)
+            fprintf(f, "  %-13s peak / body weight %6.3f %6.3f %6.3f (over 0.10 in %d); impulse / push %6.3f %6.3f %6.3f\n",
+                    names[h], (double)p50, (double)p90, (double)mx, over, (double)i50, (double)i90, (double)imx);
+        else
+            fprintf(f, "  %-13s peak (N*m)         %6.1f %6.1f %6.1f;                 impulse / push (m) %6.3f %6.3f %6.3f\n",
+                    names[h], (double)p50, (double)p90, (double)mx, (double)i50, (double)i90, (double)imx);
+    }
+    int m = 0;
+    for (int k = 0; k < s->count; ++k)
+        if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
+            res[k].push_impulse_ns > 0.0f) {
+            const float* hm = res[k].helper_momentum;
+            v[m++] = sqrtf(hm[0] * hm[0] + hm[1] * hm[1] + hm[2] * hm[2]) / res[k].push_impulse_ns;
+        }
+    fprintf(f, "  net momentum the external helpers added / push %6.3f %6.3f %6.3f\n", (double)quantile(v, m, 0.5f),
+            (double)quantile(v, m, 0.9f), (double)quantile(v, m, 1.0f));
+    m = 0;
+    int over1 = 0, pinned = 0;
+    for (int k = 0; k < s->count; ++k)
+        if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
+            res[k].assist_peak[2] > 0.0f) {
+            v[m++] = res[k].pin_friction_ratio;
+            over1 += res[k].pin_friction_ratio > 1.0f;
+            pinned++;
+        }
+    fprintf(f, "  foot pin / (mu x the foot's measured normal force) %6.3f %6.3f %6.3f (over 1 in %d of %d cases with a pin)\n",
+            (double)quantile(v, m, 0.5f), (double)quantile(v, m, 0.9f), (double)quantile(v, m, 1.0f), over1, pinned);
+    for (int t = 0; t < 2; ++t) {
+        m = 0;
+        int in = 0;
+        for (int k = 0; k < s->count; ++k) {
+            if (!is_core(&s->cases[k]) || s->cases[k].name[0] || s->cases[k].placement != placement) continue;
+            float x = t ? res[k].first_plant_s : res[k].first_lift_s;
+            if (x < 0.0f || res[k].first_lift_s < 0.0f) continue;
+            v[m++] = x;
+            in += t ? x >= 0.3f : (x >= 0.15f && x <= 0.35f);
+        }
+        if (!m) continue;
+        float q10 = quantile(v, m, 0.1f), q50 = quantile(v, m, 0.5f), q90 = quantile(v, m, 0.9f);
+        fprintf(f, "  first %-5s after the push (s), %d stepping cases: p10 %.3f p50 %.3f p90 %.3f; %s %d (%.0f%%)\n",
+                t ? "plant" : "lift", m, (double)q10, (double)q50, (double)q90, t ? "at least 0.3 s:" : "in [0.15, 0.35] s:", in,
+                100.0 * in / m);
+    }
+    free(v);
 }
 
 /* One line per family, motion and placement: the counts a reader looks for first. */
@@ -775,7 +898,7 @@ int main(int argc, char** argv)
     o.randoms = 200;
     o.sweep_onsets = 16;
     o.activations = 200;
-    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0};
+    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0, {{0}}, {0}, 0};
     for (int i = 1; i < argc; ++i)
         if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
     for (int i = 1; i < argc; ++i)
@@ -811,6 +934,9 @@ int main(int argc, char** argv)
         else if (!strcmp(a, "--clip") && more) o.clip = argv[++i];
         else if (!strcmp(a, "--map") && more) o.map = argv[++i];
         else if (!strcmp(a, "--quiet")) o.quiet = 1;
+        else if (!strcmp(a, "--param") && more) {
+            if (!parse_param(&env, argv[++i])) return 2;
+        }
         else {
             fprintf(stderr, "rc_eval: unknown option '%s'\n", a);
             usage(stderr);
@@ -915,6 +1041,7 @@ int main(int argc, char** argv)
     fprintf(tf, "react_c push matrix (react_c %s)\n", rc_version_string());
     for (int pl = 0; pl < 2; ++pl) {
         write_core_tables(tf, &s, res, pl);
+        write_helper_tables(tf, &s, res, pl);
         write_wild_tables(tf, &s, res, pl);
         write_terrain_tables(tf, &s, res, pl);
     }

@@ -566,3 +566,56 @@ void rc_body_angvel(const rc_character* c, int32_t body, float out[3])
     const dReal* w = dBodyGetAngularVel(c->body[body]);
     out[0] = (float)w[0], out[1] = (float)w[1], out[2] = (float)w[2];
 }
+
+/* The joint whose child is `body` (-1 for the pelvis). */
+static int32_t joint_above(const rc_character* c, int32_t body)
+{
+    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
+        if (c->desc.joints[j].child == body) return j;
+    return -1;
+}
+
+static void joint_anchor(const rc_character* c, int32_t j, float out[3])
+{
+    dVector3 a;
+    if (c->desc.joints[j].dof == 1) dJointGetHingeAnchor(c->joint[j], a);
+    else dJointGetUniversalAnchor(c->joint[j], a);
+    out[0] = (float)a[0], out[1] = (float)a[1], out[2] = (float)a[2];
+}
+
+/* One joint's share of a virtual force: the body on the tip's side turns by (p - anchor) x f,
+ * the body on the base's side by the opposite. */
+static void joint_virtual_torque(rc_character* c, int32_t j, int32_t tip_side, const float p[3], const float f[3])
+{
+    float a[3], r[3], t[3];
+    joint_anchor(c, j, a);
+    glm_vec3_sub((float*)p, a, r);
+    glm_vec3_cross(r, (float*)f, t);
+    int32_t other = c->desc.joints[j].parent == tip_side ? c->desc.joints[j].child : c->desc.joints[j].parent;
+    dBodyAddTorque(c->body[tip_side], t[0], t[1], t[2]);
+    dBodyAddTorque(c->body[other], -t[0], -t[1], -t[2]);
+}
+
+void rc_character_virtual_force(rc_character* c, int32_t tip, int32_t base, const float p[3], const float f[3])
+{
+    /* the path: from the tip up to the common ancestor, and from the base up to it */
+    int32_t up_tip[RC_BODY_COUNT], up_base[RC_BODY_COUNT], nt = 0, nb = 0;
+    for (int32_t b = tip; b >= 0; b = rc_body_parents[b]) up_tip[nt++] = b;
+    for (int32_t b = base; b >= 0; b = rc_body_parents[b]) up_base[nb++] = b;
+    while (nt > 0 && nb > 0 && up_tip[nt - 1] == up_base[nb - 1]) nt--, nb--;
+    /* up_tip[0..nt) and up_base[0..nb) now end below the common ancestor */
+    for (int32_t i = 0; i < nt; ++i) { /* joints above the tip's bodies: the child is on the tip's side */
+        int32_t j = joint_above(c, up_tip[i]);
+        if (j >= 0) joint_virtual_torque(c, j, up_tip[i], p, f);
+    }
+    for (int32_t i = 0; i < nb; ++i) { /* joints above the base's bodies: the parent is on the tip's side */
+        int32_t j = joint_above(c, up_base[i]);
+        if (j >= 0) joint_virtual_torque(c, j, c->desc.joints[j].parent, p, f);
+    }
+}
+
+void rc_character_torque_pair(rc_character* c, int32_t body, int32_t against, const float t[3])
+{
+    dBodyAddTorque(c->body[body], t[0], t[1], t[2]);
+    dBodyAddTorque(c->body[against], -t[0], -t[1], -t[2]);
+}

@@ -15,6 +15,8 @@ typedef struct rc_world rc_world;
 typedef struct rc_character rc_character;
 
 /* What a geom belongs to, for the collision callback. */
+#define RC_FOOT_FEEDBACK 12
+
 typedef struct rc_geom_tag {
     rc_character* owner;     /* NULL for a shape of the world */
     int32_t body;
@@ -89,6 +91,15 @@ struct rc_character {
     uint32_t ground_contacts;        /* gathered by the collision callback this substep */
     int32_t legs_touching;           /* a left-leg body touched a right-leg body this substep */
     float kinematic_push;            /* largest contact depth from a dynamic body while kinematic */
+    /* the feet's contact forces, measured by the solver (joint feedback on their contacts) */
+    dJointFeedback foot_fb[2][RC_FOOT_FEEDBACK];
+    float foot_fb_normal[2][RC_FOOT_FEEDBACK][3]; /* the contact normal, pointing into the foot */
+    float foot_fb_mu[2][RC_FOOT_FEEDBACK];
+    int8_t foot_fb_first[2][RC_FOOT_FEEDBACK];   /* 1: the foot is the joint's first body (f1) */
+    int32_t foot_fb_count[2];
+    int32_t foot_fb_stamp;           /* the world substep the counts belong to */
+    float foot_load[2];              /* normal contact force on each foot in the last substep (N) */
+    float foot_grip[2];              /* sum of mu times normal force: the friction it could give (N) */
 
     /* the reaction (src/reaction) */
     rc_step_state step;
@@ -198,5 +209,12 @@ void rc_body_angvel(const rc_character* c, int32_t body, float out[3]);
 void rc_body_point(const rc_character* c, int32_t body, const float local[3], float out[3]);
 void rc_body_add_force(rc_character* c, int32_t body, const float f[3]);
 void rc_body_add_torque(rc_character* c, int32_t body, const float t[3]);
+/* A virtual force f at the world point p on body `tip`, made by joint torques alone (Jacobian
+ * transpose): every joint on the path from `tip` to `base` turns the body on the tip's side by
+ * (p - anchor) x f and the body on the base's side by the opposite. With the base braced (a foot
+ * on the ground) the tip feels f; the whole character gains no momentum from it. */
+void rc_character_virtual_force(rc_character* c, int32_t tip, int32_t base, const float p[3], const float f[3]);
+/* A torque on `body` and the opposite one on `against` (internal: no momentum from outside). */
+void rc_character_torque_pair(rc_character* c, int32_t body, int32_t against, const float t[3]);
 
 #endif

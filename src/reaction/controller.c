@@ -453,6 +453,8 @@ void rc_controller_update_state(rc_character* c)
     while (d > GLM_PIf) d -= 2.0f * GLM_PIf;
     while (d < -GLM_PIf) d += 2.0f * GLM_PIf;
     st->root_yaw_offset = d;
+    st->foot_load[0] = c->dynamic ? c->foot_load[0] : 0.0f;
+    st->foot_load[1] = c->dynamic ? c->foot_load[1] : 0.0f;
     st->absorbing = c->sway.active;
     st->sway_offset[0] = c->sway.offset[0], st->sway_offset[1] = 0.0f, st->sway_offset[2] = c->sway.offset[2];
 }
@@ -618,6 +620,10 @@ void rc_controller_activate(rc_character* c, int go_limp)
         c->gain_scale = 1.0f;
         memset(&c->state.assist, 0, sizeof c->state.assist);
         memset(c->state.assist_impulse, 0, sizeof c->state.assist_impulse);
+        memset(c->state.helper_momentum, 0, sizeof c->state.helper_momentum);
+        c->state.helper_yaw_momentum = 0.0f;
+        c->state.pin_friction_ratio = 0.0f;
+        c->step.pin_now[0] = c->step.pin_now[1] = 0.0f;
         c->state.last_step_length = 0.0f;
         c->state.step_count = 0;
         c->want_fall = 0;

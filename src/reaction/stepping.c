@@ -390,6 +390,13 @@ void rc_stepping_new_force(rc_character* c, const float force[3])
 
 /* A helper force on a body; with `against` >= 0 the opposite force acts on that body, so the
  * pair is internal (like a muscle) and adds no momentum to the character as a whole. */
+static void note_assist(const float f[3], float* store, float* peak)
+{
+    glm_vec3_add(store, (float*)f, store);
+    float m = glm_vec3_norm(store);
+    if (m > *peak) *peak = m;
+}
+
 static void add_assist(rc_character* c, int32_t body, const float f[3], float* store, float* peak, int32_t against)
 {
     rc_body_add_force(c, body, f);
@@ -397,9 +404,7 @@ static void add_assist(rc_character* c, int32_t body, const float f[3], float* s
         float r[3] = {-f[0], -f[1], -f[2]};
         rc_body_add_force(c, against, r);
     }
-    glm_vec3_add(store, (float*)f, store);
-    float m = glm_vec3_norm(store);
-    if (m > *peak) *peak = m;
+    note_assist(f, store, peak);
 }
 
 /* Beyond the paper: standing on both feet, the ankles move the body over its support. The
@@ -623,7 +628,14 @@ void rc_stepping_apply(rc_character* c, float h)
             float f[3] = {s->guide * (pull * dir[0] - brake * fv[0]), 0.0f, s->guide * (pull * dir[2] - brake * fv[2])};
             float fm = sqrtf(f[0] * f[0] + f[2] * f[2]);
             if (fm > s->guide) f[0] *= s->guide / fm, f[2] *= s->guide / fm;
-            if (fm > 1e-3f) add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot, RC_BODY_PELVIS);
+            if (fm > 1e-3f) {
+                if (p->torque_only) { /* the hip, knee and ankle make it, against the pelvis */
+                    rc_character_virtual_force(c, k_foot[leg], RC_BODY_PELVIS, foot, f);
+                    note_assist(f, as->foot_force, &as->peak_foot);
+                } else {
+                    add_assist(c, k_foot[leg], f, as->foot_force, &as->peak_foot, RC_BODY_PELVIS);
+                }
+            }
         }
         flat_ankle(c, leg);
     }
@@ -641,7 +653,20 @@ void rc_stepping_apply(rc_character* c, float h)
         float k = tmax / fmaxf(p->phi_max, 0.05f), d = 0.12f * k;
         float tq = glm_clamp(k * err - d * w[1], -tmax, tmax);
         float t[3] = {0.0f, tq, 0.0f};
-        rc_body_add_torque(c, RC_BODY_PELVIS, t);
+        if (p->torque_only) {
+            /* between the pelvis and the feet it stands on (their friction takes it); in the air
+             * there is nothing to turn against */
+            int feet[2], nf = 0;
+            for (int leg = 0; leg < 2; ++leg)
+                if (on_ground(c, leg) && !(stepping && leg == s->leg)) feet[nf++] = leg;
+            if (nf == 0) tq = 0.0f, t[1] = 0.0f;
+            for (int i = 0; i < nf; ++i) {
+                float ti[3] = {0.0f, tq / (float)nf, 0.0f};
+                rc_character_torque_pair(c, RC_BODY_PELVIS, k_foot[feet[i]], ti);
+            }
+        } else {
+            rc_body_add_torque(c, RC_BODY_PELVIS, t);
+        }
         as->yaw_torque = tq;
         if (fabsf(tq) > as->peak_yaw) as->peak_yaw = fabsf(tq);
     }
@@ -653,14 +678,14 @@ void rc_stepping_apply(rc_character* c, float h)
      * the feet before the force. */
     {
         float head[3], sup[3] = {0, 0, 0}, want[3], y[4];
-        int n = 0;
+        int n = 0, legs[2];
         for (int leg = 0; leg < 2; ++leg) {
             if (stepping && leg == s->leg) continue;
             if (!on_ground(c, leg) && stepping) continue;
             float f[3];
             foot_ground(c, leg, f);
             glm_vec3_add(sup, f, sup);
-            n++;
+            legs[n++] = leg;
         }
         if (n > 0) {
             glm_vec3_scale(sup, 1.0f / (float)n, sup);
@@ -672,12 +697,27 @@ void rc_stepping_apply(rc_character* c, float h)
             float mag = g * sqrtf(ex * ex + ez * ez);
             float k = mag > cap && mag > 0 ? cap / mag : 1.0f;
             float f[3] = {-g * ex * k, 0.0f, -g * ez * k};
-            add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head, -1);
+            if (p->torque_only) {
+                /* the joints from the head down to each support foot make it: the trunk is held
+                 * against the stance legs, whose feet take the reaction on the ground */
+                float fs[3] = {f[0] / (float)n, 0.0f, f[2] / (float)n};
+                /* (measured on the standing matrix, paper placement: with only this helper made
+                 * internal, the chain ending at the stance thigh (the hip taking the reaction, as
+                 * in SIMBICON's torso control) recovered 150 of 432, at the pelvis 146, down to the
+                 * foot 227; with every helper internal, ending at the shin 95, capping the force
+                 * so that the ankle torque keeps the centre of pressure inside the foot 116, and
+                 * this 134) */
+                for (int i = 0; i < n; ++i) rc_character_virtual_force(c, RC_BODY_HEAD, k_foot[legs[i]], head, fs);
+                note_assist(f, as->head_force, &as->peak_head);
+            } else {
+                add_assist(c, RC_BODY_HEAD, f, as->head_force, &as->peak_head, -1);
+            }
         }
     }
 
     /* 4.4: a planted foot is held where it landed; so is a foot that was in the air when the
      * reaction began (a walk's swing) and has come down since without a step of the controller. */
+    s->pin_now[0] = s->pin_now[1] = 0.0f;
     for (int leg = 0; leg < 2; ++leg) {
         if ((stepping && leg == s->leg) || !on_ground(c, leg)) continue;
         if (!s->pinned[leg]) {
@@ -696,15 +736,23 @@ void rc_stepping_apply(rc_character* c, float h)
          * with it (to where the spring pulls at the cap), so a foot that did slip is not yanked
          * back to where it first landed when its load changes. */
         float ex = foot[0] - s->pin[leg][0], ez = foot[2] - s->pin[leg][2], e = sqrtf(ex * ex + ez * ez);
-        float emax = p->pin_force_max * scale / k;
+        float cap = p->pin_force_max * scale;
+        float emax = cap / k;
         if (e > emax) {
             s->pin[leg][0] = foot[0] - ex * emax / e;
             s->pin[leg][2] = foot[2] - ez * emax / e;
         }
         float f[3] = {-k * (foot[0] - s->pin[leg][0]) - d * v[0], 0.0f, -k * (foot[2] - s->pin[leg][2]) - d * v[2]};
-        float m = sqrtf(f[0] * f[0] + f[2] * f[2]), cap = p->pin_force_max * scale;
+        float m = sqrtf(f[0] * f[0] + f[2] * f[2]);
         if (m > cap) f[0] *= cap / m, f[2] *= cap / m;
+        if (p->torque_only) continue; /* the anchor is kept (a foot reaches for it), not the force */
         add_assist(c, k_foot[leg], f, as->pin_force, &as->peak_pin, -1);
+        s->pin_now[leg] = sqrtf(f[0] * f[0] + f[2] * f[2]);
+    }
+    if (!p->torque_only) { /* what the forces from outside the body added to its momentum */
+        rc_character_state* st = &c->state;
+        for (int k = 0; k < 3; ++k) st->helper_momentum[k] += (as->head_force[k] + as->pin_force[k]) * h;
+        st->helper_yaw_momentum += as->yaw_torque * h;
     }
     float* imp = c->state.assist_impulse;
     imp[0] += glm_vec3_norm(as->head_force) * h;
@@ -855,6 +903,13 @@ void rc_stepping_post(rc_character* c, float h)
     const rc_params* p = &c->params;
     c->step_time += h;
     c->reaction_time += h;
+    /* each pin against the friction its foot could give in the same substep (what the solver
+     * measured: mu times the normal force on the foot) */
+    for (int leg = 0; leg < 2; ++leg) {
+        if (s->pin_now[leg] <= 1e-3f) continue;
+        float r = c->foot_grip[leg] > 1e-3f ? fminf(s->pin_now[leg] / c->foot_grip[leg], 1000.0f) : 1000.0f;
+        if (r > c->state.pin_friction_ratio) c->state.pin_friction_ratio = r;
+    }
     s->force_off_time = c->force_count > 0 ? 0.0f : s->force_off_time + h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};
     for (int leg = 0; leg < 2; ++leg) s->foot_air[leg] = down[leg] ? 0.0f : s->foot_air[leg] + h;

@@ -18,6 +18,7 @@ typedef struct rc_step_state {
     float guide;              /* foot guide force magnitude (N), ramps up in PLACE */
     float pin[2][3];          /* where each planted foot is held */
     int32_t pinned[2];
+    float pin_now[2];         /* the pin force on each foot in this substep (N) */
     float lift_from[3];       /* the swing foot when it lifted (for step lengths) */
     int32_t lifted;           /* the swing foot has left the ground this step */
     int32_t first;            /* the next step is the first after a force: eq. 3 */

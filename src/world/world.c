@@ -530,6 +530,16 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
         pc->contact = contact[i];
         pc->a = ba, pc->b = bb;
         pc->watch_tag = NULL;
+        pc->foot_owner = NULL;
+        {
+            const rc_geom_tag* ft = ta && dyn_a && (ta->body == RC_BODY_L_FOOT || ta->body == RC_BODY_R_FOOT) ? ta
+                                  : tb && dyn_b && (tb->body == RC_BODY_L_FOOT || tb->body == RC_BODY_R_FOOT) ? tb : NULL;
+            if (ft && !(ta && tb && ta->owner == tb->owner)) {
+                pc->foot_owner = ft->owner;
+                pc->foot_leg = ft->body == RC_BODY_R_FOOT;
+                pc->foot_is_a = ft == ta;
+            }
+        }
         if (watch) { /* ODE's normal points toward geom a */
             pc->watch_tag = ta ? ta : tb;
             pc->watch_shape = ta ? sb : sa;
@@ -549,11 +559,50 @@ static void make_contact_joints(rc_world* w)
         if (pc->a && pc->b && dBodyGetWorld(pc->b) != ow) continue; /* cannot happen: they were grouped */
         dJointID j = dJointCreateContact(ow, w->contact_group, &pc->contact);
         dJointAttach(j, pc->a, pc->b);
+        if (pc->foot_owner) { /* the foot's load: the solver's force on it along the normal */
+            rc_character* c = pc->foot_owner;
+            if (c->foot_fb_stamp != w->substeps) {
+                c->foot_fb_stamp = w->substeps;
+                c->foot_fb_count[0] = c->foot_fb_count[1] = 0;
+            }
+            int32_t leg = pc->foot_leg, k = c->foot_fb_count[leg];
+            if (k < RC_FOOT_FEEDBACK) {
+                c->foot_fb_count[leg] = k + 1;
+                dJointSetFeedback(j, &c->foot_fb[leg][k]);
+                float sg = pc->foot_is_a ? 1.0f : -1.0f;
+                for (int q = 0; q < 3; ++q) c->foot_fb_normal[leg][k][q] = sg * (float)pc->contact.geom.normal[q];
+                c->foot_fb_mu[leg][k] = (float)pc->contact.surface.mu;
+                /* ODE puts a body-less side second: the foot is the first body unless it was b
+                 * beside a body a */
+                c->foot_fb_first[leg][k] = pc->foot_is_a || !pc->a;
+            }
+        }
         if (pc->watch_tag)
             watch_contact(w, j, &pc->contact.geom, pc->watch_tag, pc->watch_shape, pc->watch_other, pc->watch_is_body1,
                           pc->watch_sign);
     }
     w->contact_count = 0;
+}
+
+/* The normal force on each foot and the friction it could give (mu times that force), summed
+ * over the substep's contacts of the foot, from the solver's joint feedback. */
+static void measure_foot_loads(rc_character* c, int32_t substep)
+{
+    for (int leg = 0; leg < 2; ++leg) {
+        float load = 0.0f, grip = 0.0f;
+        int32_t n = c->foot_fb_stamp == substep ? c->foot_fb_count[leg] : 0;
+        for (int32_t k = 0; k < n; ++k) {
+            const dReal* f = c->foot_fb_first[leg][k] ? c->foot_fb[leg][k].f1 : c->foot_fb[leg][k].f2;
+            const float* nn = c->foot_fb_normal[leg][k];
+            float fn = (float)(f[0] * nn[0] + f[1] * nn[1] + f[2] * nn[2]);
+            if (!(fn > 0.0f)) continue; /* (a contact cannot pull; NaN too) */
+            load += fn;
+            grip += c->foot_fb_mu[leg][k] * fn;
+        }
+        c->foot_load[leg] = load;
+        c->foot_grip[leg] = grip;
+    }
+    c->foot_fb_count[0] = c->foot_fb_count[1] = 0;
 }
 
 /* Sums this substep's watched contacts into the step's events. */
@@ -885,6 +934,8 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         for (int32_t k = 0; k < w->step_count; ++k)
             if (!w->step_list[k]->ok) result = rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE step ran out of memory");
         if (w->feedback) gather_contact_events(w, (float)h);
+        for (int32_t i = 0; i < w->active_count; ++i)
+            if (w->active[i]->run) measure_foot_loads(w->active[i], w->substeps);
         dJointGroupEmpty(w->contact_group);
         w->substeps += 1;
         w->time = (double)w->substeps * h;

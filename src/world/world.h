@@ -53,6 +53,9 @@ typedef struct rc_pending_contact {
     const rc_geom_tag* watch_other;
     int32_t watch_is_body1;
     float watch_sign;
+    rc_character* foot_owner;     /* a dynamic character's foot is in it (its load is measured) */
+    int32_t foot_leg;             /* 0 left, 1 right */
+    int32_t foot_is_a;            /* the foot is geom a (the normal points into it) */
 } rc_pending_contact;
 
 /* A contact joint watched for contact events in this substep. */
