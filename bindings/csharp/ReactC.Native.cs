@@ -3,7 +3,7 @@
 // Struct and function names are the C names so that the tests can check every struct's layout
 // and every export by name against the native library. Structs are blittable (no bool, no
 // managed arrays): fixed-size C arrays are nested structs of explicit fields (Vec3, Quat, Int2,
-// JointQuats, JointFloats) with indexers, so no `unsafe` code is needed (Unity: no "Allow
+// Float2, JointQuats, JointFloats) with indexers, so no `unsafe` code is needed (Unity: no "Allow
 // unsafe code"). Conventions are the library's: right-handed, Y up, metres, quaternions
 // (x, y, z, w). Unity is left-handed: convert at the edge with ReactC.Unity.UnityFrame.
 //
@@ -88,6 +88,20 @@ namespace ReactC
             get { switch (i) { case 0: return left; case 1: return right; default: throw new IndexOutOfRangeException(); } }
             set { switch (i) { case 0: left = value; break; case 1: right = value; break; default: throw new IndexOutOfRangeException(); } }
         }
+    }
+
+    /// <summary>float[2] indexed by RC_LEFT (0) and RC_RIGHT (1).</summary>
+    [Serializable, StructLayout(LayoutKind.Sequential)]
+    public struct Float2
+    {
+        public float left, right;
+        public Float2(float left, float right) { this.left = left; this.right = right; }
+        public float this[int i]
+        {
+            get { switch (i) { case 0: return left; case 1: return right; default: throw new IndexOutOfRangeException(); } }
+            set { switch (i) { case 0: left = value; break; case 1: right = value; break; default: throw new IndexOutOfRangeException(); } }
+        }
+        public override string ToString() { return string.Format("({0:0.###}, {1:0.###})", left, right); }
     }
 
     /// <summary>float[RC_JOINT_COUNT][4]: one quaternion per joint (RC_JOINT_*).</summary>
@@ -310,6 +324,8 @@ namespace ReactC
         public int ground_feet;
         public int foot_locks;
         public float absorb_limit;
+        // appended in 0.3
+        public int torque_only;             // 1: no external helper force, only joint torques and contacts; default 0
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -364,6 +380,11 @@ namespace ReactC
         public float last_step_length;
         public int absorbing;
         public Vec3 sway_offset;
+        // appended in 0.3
+        public Float2 foot_load;            // normal contact force on each foot in the last substep (N; 0 while KINEMATIC/BLENDING)
+        public Vec3 helper_momentum;        // since the reaction began: linear impulse of the external helpers (N*s, world)
+        public float helper_yaw_momentum;   // since the reaction began: the root yaw torque's angular impulse about +Y (N*m*s)
+        public float pin_friction_ratio;    // largest |pin force| / (mu * that foot's normal force); 0 when no pin acted, capped at 1000
     }
 
     [StructLayout(LayoutKind.Sequential)]

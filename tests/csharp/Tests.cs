@@ -682,6 +682,118 @@ static class Tests
         }
     }
 
+    // 0.3: the feet's measured loads, torque-only control and the helpers' momentum
+
+    const float BodyWeight = 70f * 9.81f; // the default character's weight (N)
+
+    static void TestFootLoadsCarryTheBodyWeight()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_pose pose = c.GetPose();
+            c.SetTargetPose(ref pose);
+            for (int i = 0; i < 10; ++i)
+            {
+                w.Step(Dt);
+                rc_character_state k = c.State;
+                Eq(RC.PHASE_KINEMATIC, k.phase, "kinematic");
+                Assert(k.foot_load.left == 0f && k.foot_load.right == 0f, "no load while KINEMATIC: " + k.foot_load);
+            }
+            c.Activate(false);
+            for (int i = 0; i < 20; ++i) { c.SetTargetPose(ref pose); w.Step(Dt); }
+            rc_character_state s = c.State;
+            Eq(RC.PHASE_REACTING, s.phase, "reacting after activate");
+            Assert(s.foot_load.left > 0f && s.foot_load.right > 0f, "standing on both feet: " + s.foot_load);
+            Near(BodyWeight, s.foot_load[RC.LEFT] + s.foot_load[RC.RIGHT], 0.15 * BodyWeight, "foot loads after 20 frames " + s.foot_load);
+            // it stays there while it stands, and reads 0 once it blends back to the animation
+            bool blended = false;
+            for (int i = 0; i < 120; ++i)
+            {
+                c.SetTargetPose(ref pose);
+                w.Step(Dt);
+                s = c.State;
+                if (s.phase == RC.PHASE_REACTING)
+                    Near(BodyWeight, s.foot_load.left + s.foot_load.right, 0.15 * BodyWeight, "foot loads while standing " + s.foot_load);
+                else
+                {
+                    Assert(s.phase == RC.PHASE_BLENDING || s.phase == RC.PHASE_KINEMATIC, "phase " + RC.PhaseName(s.phase));
+                    Assert(s.foot_load.left == 0f && s.foot_load.right == 0f, "no load while " + RC.PhaseName(s.phase) + ": " + s.foot_load);
+                    blended = true;
+                }
+            }
+            Assert(blended, "the unpushed character handed back");
+            c.Reset();
+            Assert(c.State.foot_load.left == 0f && c.State.foot_load.right == 0f, "no load after reset");
+        }
+    }
+
+    // torque_only set through Params, then a 20 N*s chest push forward (200 N for 0.1 s) on a
+    // standing character: the largest |assist.pin_force| (and peak_pin), |helper_momentum|,
+    // |helper_yaw_momentum| and pin_friction_ratio seen over 2 s.
+    static float[] ChestPushHelpers(int torqueOnly)
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_params p = c.Params;
+            p.torque_only = torqueOnly;
+            c.Params = p;
+            Eq(torqueOnly, c.Params.torque_only, "torque_only round trip");
+            Run(w, 0.1f);
+            c.ApplyForce(RC.BODY_CHEST, new Vec3(0, 0, 200f), 0.1f);
+            float pin = 0, momentum = 0, yaw = 0, ratio = 0;
+            bool reacted = false;
+            for (int i = 0; i < (int)Math.Round(2.0 / Dt); ++i)
+            {
+                w.Step(Dt);
+                rc_character_state s = c.State;
+                reacted |= s.phase != RC.PHASE_KINEMATIC;
+                for (int k = 0; k < 3; ++k)
+                {
+                    pin = Math.Max(pin, Math.Abs(s.assist.pin_force[k]));
+                    momentum = Math.Max(momentum, Math.Abs(s.helper_momentum[k]));
+                }
+                pin = Math.Max(pin, s.assist.peak_pin);
+                yaw = Math.Max(yaw, Math.Abs(s.helper_yaw_momentum));
+                ratio = Math.Max(ratio, s.pin_friction_ratio);
+            }
+            Assert(reacted, "the push started the physics");
+            return new[] { pin, momentum, yaw, ratio };
+        }
+    }
+
+    static void TestTorqueOnlyAddsNoExternalHelperMomentum()
+    {
+        Eq(0, ReactCLib.DefaultParams().torque_only, "default torque_only");
+        float[] only = ChestPushHelpers(1);
+        Eq(0f, only[0], "pin force with torque_only");
+        Eq(0f, only[1], "helper_momentum with torque_only");
+        Eq(0f, only[2], "helper_yaw_momentum with torque_only");
+        Eq(0f, only[3], "pin_friction_ratio with torque_only");
+        float[] paper = ChestPushHelpers(0);
+        Assert(paper[1] > 1e-3f, "the same push with the paper's helpers gives helper_momentum, got " + paper[1]);
+    }
+
+    static void TestTorqueOnly2IsRefused()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_params before = c.Params;
+            rc_params bad = before;
+            bad.torque_only = 2;
+            ReactCException e = Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Params = bad; }, "torque_only 2");
+            Assert(e.NativeMessage.Contains("torque_only"), "the message names the field: " + e.NativeMessage);
+            Assert(SameBytes(before, c.Params), "params unchanged after the refused set");
+            Eq(0, c.Params.torque_only, "torque_only still 0");
+            rc_character_def d = ReactCLib.DefaultCharacterDef();
+            d.@params.torque_only = 2;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddCharacter(d), "a def with torque_only 2");
+            Eq(1, w.CharacterCount, "no character made from it");
+        }
+    }
+
     static void TestErrors()
     {
         using (var w = new World())

@@ -217,3 +217,94 @@ def test_a_moving_animation_absorbs_a_small_push(world, character):
     character.apply_impulse(rc.BODY_CHEST, (8.0, 0.0, 0.0))
     glide()
     assert character.phase == rc.PHASE_REACTING
+
+
+# -- 0.3: measured foot loads, torque-only control, the helpers' momentum ---------------------
+
+BODY_WEIGHT = 70.0 * 9.81  # the default character's weight (N)
+
+
+def test_foot_loads_carry_the_body_weight(world, character):
+    pose = character.get_pose()
+    character.set_target_pose(pose)
+    for _ in range(10):
+        world.step(DT)
+        s = character.state
+        assert s.phase == rc.PHASE_KINEMATIC
+        assert list(s.foot_load) == [0.0, 0.0]  # no solver contact on kinematic feet
+    character.activate(go_limp=False)
+    for _ in range(20):
+        character.set_target_pose(pose)
+        world.step(DT)
+    s = character.state
+    assert s.phase == rc.PHASE_REACTING, rc.phase_name(s.phase)
+    left, right = s.foot_load
+    assert left > 0.0 and right > 0.0, (left, right)  # standing on both feet
+    assert left + right == pytest.approx(BODY_WEIGHT, rel=0.15), (left, right)
+    # it stays there while it stands (each reading is one substep's solver force), and reads 0
+    # once it blends back to the animation
+    blended = False
+    for _ in range(120):
+        character.set_target_pose(pose)
+        world.step(DT)
+        s = character.state
+        if s.phase == rc.PHASE_REACTING:
+            assert sum(s.foot_load) == pytest.approx(BODY_WEIGHT, rel=0.15), list(s.foot_load)
+        else:
+            assert s.phase in (rc.PHASE_BLENDING, rc.PHASE_KINEMATIC), rc.phase_name(s.phase)
+            assert list(s.foot_load) == [0.0, 0.0]
+            blended = True
+    assert blended, "the unpushed character never handed back"
+    character.reset()
+    assert list(character.state.foot_load) == [0.0, 0.0]
+
+
+def _chest_push_helpers(world, character, torque_only):
+    """torque_only set through the params API, then a 20 N*s chest push forward (200 N for 0.1 s)
+    on a standing character; the largest |assist.pin_force| and |helper_momentum| seen over 2 s,
+    and the last state."""
+    character.set_params(torque_only=torque_only)
+    assert character.params.torque_only == torque_only
+    run(world, 0.1)
+    character.apply_force(rc.BODY_CHEST, (0.0, 0.0, 200.0), 0.1)
+    pin = momentum = yaw = ratio = 0.0
+    reacted = False
+    for _ in range(int(round(2.0 / DT))):
+        world.step(DT)
+        s = character.state
+        reacted = reacted or s.phase != rc.PHASE_KINEMATIC
+        pin = max(pin, max(abs(v) for v in s.assist.pin_force), s.assist.peak_pin)
+        momentum = max(momentum, max(abs(v) for v in s.helper_momentum))
+        yaw = max(yaw, abs(s.helper_yaw_momentum))
+        ratio = max(ratio, s.pin_friction_ratio)
+    assert reacted, "the push did not start the physics"
+    return pin, momentum, yaw, ratio
+
+
+def test_torque_only_adds_no_external_helper_momentum(world, character):
+    assert rc.default_params().torque_only == 0 and character.params.torque_only == 0
+    pin, momentum, yaw, ratio = _chest_push_helpers(world, character, 1)
+    assert pin == 0.0, "a pin force acted with torque_only"
+    assert momentum == 0.0, "helper_momentum is not 0 with torque_only"
+    assert yaw == 0.0 and ratio == 0.0  # the yaw torque is internal; no pin acted
+
+
+def test_without_torque_only_the_helpers_add_momentum():
+    with rc.World() as world:
+        character = world.add_character()
+        pin, momentum, yaw, ratio = _chest_push_helpers(world, character, 0)
+    assert momentum > 1e-3, "the same push with the paper's helpers left helper_momentum 0"
+
+
+def test_torque_only_2_is_refused_and_params_unchanged(world, character):
+    before = bytes(character.get_params())
+    with pytest.raises(rc.ReactCError) as e:
+        character.set_params(torque_only=2)
+    assert e.value.code == rc.ERR_INVALID_ARGUMENT and e.value.name == "RC_ERR_INVALID_ARGUMENT"
+    assert "torque_only" in e.value.message, e.value.message
+    assert bytes(character.get_params()) == before
+    assert character.params.torque_only == 0
+    with pytest.raises(rc.ReactCError) as e:
+        world.add_character(params={"torque_only": 2})
+    assert e.value.code == rc.ERR_INVALID_ARGUMENT
+    assert world.character_count == 1

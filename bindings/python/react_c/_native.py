@@ -308,6 +308,7 @@ class rc_params(_Struct):
         ("ground_feet", c_int32),
         ("foot_locks", c_int32),
         ("absorb_limit", c_float),
+        ("torque_only", c_int32),
     ]
 
 
@@ -362,6 +363,10 @@ class rc_character_state(_Struct):
         ("last_step_length", c_float),
         ("absorbing", c_int32),
         ("sway_offset", c_float * 3),
+        ("foot_load", c_float * 2),
+        ("helper_momentum", Vec3),
+        ("helper_yaw_momentum", c_float),
+        ("pin_friction_ratio", c_float),
     ]
 
 
