@@ -681,6 +681,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     cd.mass = mass;
     cd.params.placement = sc->placement;
     if (sc->no_leg_clearance) cd.params.leg_clearance = 0.0f;
+    if (sc->no_absorb) cd.params.absorb_limit = 0.0f;
     for (int32_t i = 0; i < env->param_count; ++i) rc_scn_set_param(&cd.params, env->param_names[i], env->param_values[i]);
     out->torque_only = cd.params.torque_only;
     rc_motion_id clip = {0, 0};
@@ -1219,6 +1220,7 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
     }
     if (sc->clip[0]) fprintf(f, "\"clip\": \"%s\", ", sc->clip);
     fprintf(f, "\"placement\": \"%s\", ", sc->placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper");
+    if (sc->no_absorb) fprintf(f, "\"no_absorb\": true, ");
     fprintf(f, "\"recovered\": %s, \"fell\": %s, \"reacted\": %s, \"absorbed\": %d, \"steps\": %d, \"first_lift_s\": ",
             r->recovered ? "true" : "false", r->fell ? "true" : "false", r->reacted ? "true" : "false", (int)r->absorbed,
             (int)r->steps);

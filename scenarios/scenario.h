@@ -41,6 +41,7 @@ typedef struct rc_scn_case {
     float impulse_ns;       /* of the (first) push, for tables */
     float height, mass;     /* the character: 0 = defaults (1.75 m, 70 kg) */
     int32_t no_leg_clearance; /* 1: params.leg_clearance = 0 (to compare with the correction off) */
+    int32_t no_absorb;      /* 1: params.absorb_limit = 0 (a push on a moving clip always starts the physics) */
     char clip[256];         /* RC_SCN_CLIP: the BVH file's path */
     char map[256];          /* RC_SCN_CLIP: a skeleton map file ("" = the detected convention) */
     uint32_t seed;          /* random sequences: the seed the case was drawn with */

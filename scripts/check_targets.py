@@ -27,6 +27,7 @@ def main():
     if cs:
         core_targets(cs, stand, line, out)
     wild_targets(every, line, out)
+    balance_targets(every, cs, stand, line, out)
     terrain_targets(world, line, out)
     print("targets, placement %s" % pl)
     print("\n".join(out))
@@ -99,6 +100,64 @@ def core_targets(cs, stand, line, out):
     hp_all = max([c["assist"]["head_upright"]["peak_fraction_of_weight"] for c in allc if c["assist"]["head_upright"]["peak_fraction_of_weight"] is not None] or [0])
     out.append("info head-upright force peak: %.1f%% of body weight in recovered cases (%.1f%% over all cases)" % (
         100 * hp, 100 * hp_all))
+
+
+def median(v):
+    v = sorted(v)
+    return v[(len(v) - 1) // 2] if v else 0.0
+
+
+def balance_targets(every, cs, stand, line, out):
+    """Issue 15 (honest balance): the helpers against body weight and the push, the pins against
+    friction, the first lift's timing; with rc_params.torque_only (helpers.torque_only in the
+    report, rc_eval --suite balance --param torque_only=1) the torque-only mode's own targets."""
+    if not cs or "helpers" not in cs[0]:
+        return
+    reacted = [c for c in cs if c["reacted"] and c["assist"]["head_upright"]["peak_fraction_of_weight"] is not None]
+    torque_only = any(c["helpers"]["torque_only"] for c in cs)
+    if torque_only:
+        bc = [c for c in stand if c["part"] in ("belly", "chest")]
+        t30 = [c for c in bc if c["impulse_ns"] <= 30]
+        miss = [(c["part"], int(c["dir_deg"]), c["impulse_ns"]) for c in t30 if not c["recovered"]]
+        line("torque-only: stand belly/chest, 8 directions, <= 30 N*s recovered", not miss,
+             "%d of %d; not: %s" % (len(t30) - len(miss), len(t30), (str(miss[:8]) + (" ..." if len(miss) > 8 else "")) if miss else "-"))
+        t40 = [c for c in bc if c["impulse_ns"] == 40 and int(c["dir_deg"]) in (0, 180)]
+        miss = [(c["part"], int(c["dir_deg"])) for c in t40 if not c["recovered"]]
+        line("torque-only: stand belly/chest forward and backward 40 N*s recovered", not miss,
+             "%d of %d; not: %s" % (len(t40) - len(miss), len(t40), miss or "-"))
+        w = [c for c in every if c.get("family") == "walk20"]
+        if w:
+            r = sum(c["recovered"] for c in w)
+            line("torque-only: walk chest 20 N*s, 8 dirs x 3 onsets (physics, no sway): >= 75% recovered",
+                 r >= 0.75 * len(w), "%d of %d (%.0f%%)" % (r, len(w), 100.0 * r / len(w)))
+        ext = max([abs(x) for c in cs for x in c["helpers"]["net_momentum_ns"]] or [0])
+        line("torque-only: no momentum from outside the body (helpers' net impulse 0)", ext == 0.0, "largest %.3f N*s" % ext)
+        return
+    for key, name in (("head_upright", "head-upright"), ("foot_guide", "foot guide")):
+        over = [c for c in reacted if c["assist"][key]["peak_fraction_of_weight"] > 0.10]
+        line("%s force peak <= 10%% of body weight in every case that reacted" % name, not over,
+             "%d of %d over; max %.1f%%" % (len(over), len(reacted),
+                                            100 * max([c["assist"][key]["peak_fraction_of_weight"] for c in reacted] or [0])))
+    rec = [c for c in cs if c["recovered"] and c["helpers"]["impulse_fraction_of_push"]["head_upright"] is not None and c["reacted"]]
+    m = median([c["helpers"]["impulse_fraction_of_push"]["head_upright"] for c in rec])
+    line("head-upright impulse <= 25% of the push's in the median recovered case", m <= 0.25,
+         "median %.0f%% over %d recovered cases that reacted" % (100 * m, len(rec)))
+    pinned = [c for c in reacted if c["assist"]["foot_pin"]["peak"] > 0]
+    over = [c for c in pinned if c["helpers"]["pin_friction_ratio"] > 1.0]
+    line("foot pin <= mu x the foot's measured normal force (ratio <= 1) in every case", not over,
+         "%d of %d cases with a pin over; median of the largest ratio %.1f (1000: a pin on a foot with no load)" % (
+             len(over), len(pinned), median([c["helpers"]["pin_friction_ratio"] for c in pinned])))
+    net = [c["helpers"]["net_momentum_fraction_of_push"] for c in reacted if c["helpers"]["net_momentum_fraction_of_push"] is not None]
+    out.append("info net momentum the external helpers added, over the push's impulse: median %.2f, max %.2f (%d cases)" % (
+        median(net), max(net or [0]), len(net)))
+    stepping = [c for c in cs if c["first_lift_s"] is not None]
+    inside = [c for c in stepping if 0.15 <= c["first_lift_s"] <= 0.35]
+    line("first lift 0.15-0.35 s after the push in >= 80% of stepping cases", len(inside) >= 0.8 * len(stepping),
+         "%d of %d (%.0f%%); median %.3f s" % (len(inside), len(stepping), 100.0 * len(inside) / max(1, len(stepping)),
+                                              median([c["first_lift_s"] for c in stepping])))
+    plants = [c["first_plant_s"] for c in stepping if c.get("first_plant_s") is not None]
+    out.append("info first plant after the push: median %.3f s, %d of %d at least 0.3 s" % (
+        median(plants), sum(p >= 0.3 for p in plants), len(plants)))
 
 
 def wild_targets(every, line, out):

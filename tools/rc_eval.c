@@ -79,7 +79,8 @@ static int family_wanted(const options* o, const char* family)
 static void build_core(suite* s, const char* which, int placement)
 {
     int quick = strcmp(which, "quick") == 0;
-    int stand_only = strcmp(which, "stand") == 0;
+    int balance = strcmp(which, "balance") == 0;
+    int stand_only = strcmp(which, "stand") == 0 || balance;
     /* stand: the whole push matrix (quick: two parts, fewer impulses) */
     for (int p = 0; p < N_PARTS; ++p) {
         if (quick && p != 1 && p != 2) continue;
@@ -89,6 +90,17 @@ static void build_core(suite* s, const char* which, int placement)
                 add(s, rc_scn_make(RC_SCN_STAND, k_parts[p], 45.0f * (float)d, k_impulses[i], RC_ONSET_NONE, placement));
             }
     }
+    /* balance (issue 15's set, for rc_params.torque_only and the helper sweep): the stand matrix
+     * and a walk pushed at the chest with 20 N*s in 8 directions at the 3 gait phases (family
+     * walk20), with absorb_limit 0: the gait's sway would take these pushes without physics */
+    if (balance)
+        for (int d = 0; d < N_DIR; ++d)
+            for (int o = RC_ONSET_LEFT_STRIKE; o <= RC_ONSET_RIGHT_STRIKE; ++o) {
+                rc_scn_case c = rc_scn_make(RC_SCN_WALK, "chest", 45.0f * (float)d, 20.0f, o, placement);
+                snprintf(c.family, sizeof c.family, "walk20");
+                c.no_absorb = 1; /* the physics, not the gait's sway (which takes up to ~22 N*s) */
+                add(s, c);
+            }
     if (stand_only) return;
     /* walk: chest, 30 N*s, 4 directions x 3 onsets; run: chest, 20 N*s */
     for (int m = RC_SCN_WALK; m <= RC_SCN_RUN; ++m)
@@ -709,7 +721,9 @@ static void usage(FILE* f)
             "suite options:\n"
             "  --suite NAME         default (core + wild), core (the reaction-controller matrix), wild (sweeps,\n"
             "                       random sequences, activations), world (the game's world: family terrain),\n"
-            "                       quick (a small core), stand (the stand matrix)\n"
+            "                       quick (a small core), stand (the stand matrix), balance (the stand matrix and\n"
+            "                       a walk pushed at the chest with 20 N*s, 8 directions x 3 gait phases:\n"
+            "                       family walk20; for --param torque_only=1 and scripts/helper_sweep.py)\n"
             "  --family LIST        only these families, comma-separated: matrix, sweep, random, random_small,\n"
             "                       activation (the sequences 'successive' and 'sustained' belong to matrix),\n"
             "                       terrain (slopes, stairs, kerbs, walls, a crate, bumps, a moving platform,\n"
@@ -865,12 +879,38 @@ static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* re
     free(v);
 }
 
+/* The balance suite's walk (family walk20): directions x gait phases. */
+static void write_walk20_table(FILE* f, const suite* s, const rc_scn_result* res, int placement)
+{
+    int n = 0, rec = 0;
+    for (int k = 0; k < s->count; ++k)
+        if (!strcmp(s->cases[k].family, "walk20") && s->cases[k].placement == placement) n++, rec += res[k].recovered;
+    if (!n) return;
+    fprintf(f, "\nwalk, chest, 20 N*s (family walk20), placement %s: %d of %d recovered\n%8s", placement ? "capture_point" : "paper",
+            rec, n, "dir\\onset");
+    for (int o = RC_ONSET_LEFT_STRIKE; o <= RC_ONSET_RIGHT_STRIKE; ++o) fprintf(f, "%19s", rc_scn_onset_name(o));
+    fprintf(f, "\n");
+    for (int d = 0; d < N_DIR; ++d) {
+        fprintf(f, "%8d", 45 * d);
+        for (int o = RC_ONSET_LEFT_STRIKE; o <= RC_ONSET_RIGHT_STRIKE; ++o) {
+            int found = -1;
+            for (int k = 0; k < s->count; ++k)
+                if (!strcmp(s->cases[k].family, "walk20") && s->cases[k].placement == placement && s->cases[k].onset == o &&
+                    (int)s->cases[k].pushes[0].dir_deg == 45 * d)
+                    found = k;
+            if (found < 0) fprintf(f, "%19s", ".");
+            else fprintf(f, "%18c%d", cell(&res[found]), res[found].steps > 9 ? 9 : (int)res[found].steps);
+        }
+        fprintf(f, "\n");
+    }
+}
+
 /* One line per family, motion and placement: the counts a reader looks for first. */
 static void summary(FILE* f, const suite* s, const rc_scn_result* res)
 {
-    const char* fams[] = {"matrix", "sweep", "random_small", "random", "activation", "terrain"};
+    const char* fams[] = {"matrix", "sweep", "random_small", "random", "activation", "terrain", "walk20"};
     for (int pl = 0; pl < 2; ++pl)
-        for (int fi = 0; fi < 6; ++fi)
+        for (int fi = 0; fi < 7; ++fi)
             for (int m = 0; m <= RC_SCN_CLIP; ++m) {
                 int n = 0, rec = 0, fell = 0, slide = 0, contact = 0;
                 for (int k = 0; k < s->count; ++k) {
@@ -947,7 +987,7 @@ int main(int argc, char** argv)
     int wild = !strcmp(o.suite, "default") || !strcmp(o.suite, "wild");
     int world = !strcmp(o.suite, "world") || (o.families && family_wanted(&o, "terrain"));
     if (strcmp(o.suite, "default") && strcmp(o.suite, "core") && strcmp(o.suite, "wild") && strcmp(o.suite, "quick") &&
-        strcmp(o.suite, "stand") && strcmp(o.suite, "world")) {
+        strcmp(o.suite, "stand") && strcmp(o.suite, "world") && strcmp(o.suite, "balance")) {
         fprintf(stderr, "rc_eval: unknown suite '%s'\n", o.suite);
         return 2;
     }
@@ -1041,6 +1081,7 @@ int main(int argc, char** argv)
     fprintf(tf, "react_c push matrix (react_c %s)\n", rc_version_string());
     for (int pl = 0; pl < 2; ++pl) {
         write_core_tables(tf, &s, res, pl);
+        write_walk20_table(tf, &s, res, pl);
         write_helper_tables(tf, &s, res, pl);
         write_wild_tables(tf, &s, res, pl);
         write_terrain_tables(tf, &s, res, pl);
