@@ -109,11 +109,22 @@ static void check_state(const rc_character_state* s)
     fuzz_finite(&s->root_yaw_offset, 1, "state.root_yaw_offset");
     fuzz_finite(s->assist_impulse, 4, "state.assist_impulse");
     FUZZ_ASSERT(s->legs_touching == 0 || s->legs_touching == 1, "legs_touching %d", s->legs_touching);
-    FUZZ_ASSERT(s->absorbing == 0 || s->absorbing == 1, "absorbing %d", s->absorbing);
-    FUZZ_ASSERT(!s->absorbing || s->phase == RC_PHASE_KINEMATIC || s->phase == RC_PHASE_BLENDING, "absorbing in phase %d",
-                s->phase);
-    fuzz_finite(s->sway_offset, 3, "state.sway_offset");
     fuzz_finite(&s->last_step_length, 1, "state.last_step_length");
+}
+
+static void check_state_ext(const rc_character_state_ext* x, const rc_character_state* s)
+{
+    FUZZ_ASSERT(x->absorbing == 0 || x->absorbing == 1, "absorbing %d", x->absorbing);
+    FUZZ_ASSERT(!x->absorbing || s->phase == RC_PHASE_KINEMATIC || s->phase == RC_PHASE_BLENDING, "absorbing in phase %d",
+                s->phase);
+    fuzz_finite(x->sway_offset, 3, "state.sway_offset");
+    fuzz_finite(x->foot_load, 2, "state.foot_load");
+    FUZZ_ASSERT(x->foot_load[0] >= 0.0f && x->foot_load[1] >= 0.0f, "negative foot load %g %g", (double)x->foot_load[0],
+                (double)x->foot_load[1]);
+    fuzz_finite(x->helper_momentum, 3, "state.helper_momentum");
+    fuzz_finite(&x->helper_yaw_momentum, 1, "state.helper_yaw_momentum");
+    FUZZ_ASSERT(x->pin_friction_ratio >= 0.0f && x->pin_friction_ratio <= 1000.0f, "pin_friction_ratio %g",
+                (double)x->pin_friction_ratio);
 }
 
 static void check_transform(const rc_transform* t, const char* what, int i)
@@ -776,7 +787,25 @@ static void run_op(fuzz_stream* s, int op)
     case OP_PARAMS: op_params(s); break;
     case OP_STATE: {
         rc_character_state st;
-        if (CALL(rc_character_get_state(pick_char(s), &st)) == RC_OK) check_state(&st);
+        rc_character_id who = pick_char(s);
+        if (CALL(rc_character_get_state(who, &st)) == RC_OK) {
+            check_state(&st);
+            rc_character_state_ext x;
+            /* any struct_size: in range, only that many bytes are written; else refused */
+            uint32_t size = (uint32_t)fs_int(s, 0, (int32_t)sizeof x + 8);
+            memset(&x, 0xAB, sizeof x);
+            x.struct_size = size;
+            int32_t r = CALL(rc_character_get_state_ext(who, &x));
+            if (size >= 8 && size <= sizeof x) {
+                FUZZ_ASSERT(r == RC_OK, "get_state_ext(size %u) returned %d", (unsigned)size, (int)r);
+                if (size == sizeof x) check_state_ext(&x, &st);
+                for (uint32_t b = size; b < sizeof x; ++b)
+                    FUZZ_ASSERT(((unsigned char*)&x)[b] == 0xAB, "get_state_ext wrote byte %u past struct_size %u", (unsigned)b,
+                                (unsigned)size);
+            } else {
+                FUZZ_ASSERT(r == RC_ERR_INVALID_ARGUMENT, "get_state_ext(size %u) returned %d", (unsigned)size, (int)r);
+            }
+        }
         break;
     }
     case OP_EVENTS: op_events(s); break;

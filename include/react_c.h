@@ -645,7 +645,9 @@ RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out
 /// Replaces the character's parameters at run time (validated; gains unscaled as in the def).
 RC_API int32_t rc_character_set_params(rc_character_id character, const rc_params* params);
 
-/// Helper forces the controller applied in the last substep (all world frame).
+/// Helper forces the controller applied in the last substep (all world frame). With
+/// rc_params.torque_only these are the virtual forces its joint torques made (and the yaw torque
+/// the one between the pelvis and the stance feet): nothing acts from outside the body.
 typedef struct rc_assist {
     float head_force[3];  ///< 4.4 head-upright force (N)
     float foot_force[3];  ///< 4.4 swing-foot guide force (N)
@@ -678,25 +680,39 @@ typedef struct rc_character_state {
                               ///  (N*s) and |yaw torque| impulse (N*m*s)
     int32_t legs_touching;    ///< 1 if a left-leg body touched a right-leg body in the last substep
     float last_step_length;   ///< horizontal lift-to-plant distance of the last planted step (m)
-    /* appended in 0.2 */
+} rc_character_state;
+
+RC_API int32_t rc_character_get_state(rc_character_id character,
+                                      rc_character_state* out_state);
+
+/// The state's fields added since 0.1 (rc_character_state keeps its 0.1 size: the library writes
+/// it into the caller's memory). Set struct_size to sizeof(rc_character_state_ext) (a caller
+/// built against an older header passes its smaller size) and the library writes that many
+/// bytes: fields appended later are never written past it.
+typedef struct rc_character_state_ext {
+    uint32_t struct_size;     ///< sizeof(rc_character_state_ext), set by the caller
     int32_t absorbing;        ///< 1 while a push absorbed by the gait sways the body (KINEMATIC or
                               ///  BLENDING; see rc_params.absorb_limit)
     float sway_offset[3];     ///< that sway: the animation's horizontal offset (m)
-    /* appended in 0.3 */
     float foot_load[2];       ///< normal contact force on each foot in the last substep, measured
                               ///  by the solver (N; 0 while KINEMATIC or BLENDING)
     float helper_momentum[3]; ///< since the reaction began: the linear impulse the external helpers
                               ///  (head-upright force, foot pins) added to the body (N*s, world;
-                              ///  the foot guide is internal: it pulls the pelvis back)
+                              ///  the foot guide is internal: it pulls the pelvis back; 0 with
+                              ///  rc_params.torque_only)
     float helper_yaw_momentum; ///< since the reaction began: the root yaw torque's angular impulse
                               ///  about +Y (N*m*s; 0 with torque_only, where it is internal)
     float pin_friction_ratio; ///< since the reaction began: the largest ratio of a foot's pin force
                               ///  to mu times that foot's measured normal force in the same
                               ///  substep (0: no pin acted; capped at 1000 for a foot with no load)
-} rc_character_state;
+    int32_t lying;            ///< FALLEN and at rest: RC_LYING_* (every body slower than 0.15 m/s
+                              ///  and 1 rad/s for 0.5 s); RC_LYING_NONE otherwise
+    float lying_heading;      ///< at rest: the direction from the pelvis to the head on the ground
+                              ///  (rad about +Y, 0 = +Z), for aligning a get-up; 0 otherwise
+} rc_character_state_ext;
 
-RC_API int32_t rc_character_get_state(rc_character_id character,
-                                      rc_character_state* out_state);
+/// Fills out_ext (its struct_size bytes; struct_size in [8, sizeof(rc_character_state_ext)]).
+RC_API int32_t rc_character_get_state_ext(rc_character_id character, rc_character_state_ext* out_ext);
 
 #define RC_EVENT_REACT 1     ///< physics took over (a force, an impulse, or activate)
 #define RC_EVENT_LIFT 2      ///< a foot starts a step (value: leg; position: the foot)
@@ -709,6 +725,13 @@ RC_API int32_t rc_character_get_state(rc_character_id character,
 #define RC_EVENT_RESET 7     ///< reset (by the caller, or after non-finite state: value 1)
 #define RC_EVENT_ABSORBED 8  ///< a push on a moving animation was absorbed by its gait (value 1,
                              ///  position: the COM), or the sway it caused has settled (value 0)
+#define RC_EVENT_AT_REST 9   ///< a fallen ragdoll has come to rest (value: RC_LYING_*; position:
+                             ///  the pelvis), or has been moved off its rest again (value 0)
+
+#define RC_LYING_NONE 0      ///< not fallen, or not at rest
+#define RC_LYING_FACE_UP 1   ///< at rest on its back
+#define RC_LYING_FACE_DOWN 2 ///< at rest on its front
+#define RC_LYING_SIDE 3      ///< at rest on its side (the chest's forward axis within 20 deg of level)
 
 typedef struct rc_event {
     int32_t type;   ///< RC_EVENT_*

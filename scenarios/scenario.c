@@ -886,6 +886,9 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
         rc_character_state st;
         rc_character_get_state(c, &st);
+        rc_character_state_ext stx;
+        stx.struct_size = (uint32_t)sizeof stx;
+        rc_character_get_state_ext(c, &stx);
         rc_transform tr[RC_BODY_COUNT];
         int32_t n;
         rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
@@ -1007,7 +1010,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
         /* the episode is over when every push has been given and ended and the character is back
          * on its animation: handed back (after a reaction) or settled (after a sway) */
-        int quiet = st.phase == RC_PHASE_KINEMATIC && !st.absorbing && now + 1e-9 >= last_end;
+        int quiet = st.phase == RC_PHASE_KINEMATIC && !stx.absorbing && now + 1e-9 >= last_end;
         if (quiet && (reacted || absorbed) && !kinematic_again) {
             kinematic_again = 1;
             kinematic_at = now;
@@ -1018,7 +1021,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
         /* leg contact counts while the controller is in charge (REACTING, BLENDING): under
          * KINEMATIC the legs are the animation's, and a FALLEN ragdoll is limp */
-        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING || st.absorbing))
+        if (st.legs_touching && (st.phase == RC_PHASE_REACTING || st.phase == RC_PHASE_BLENDING || stx.absorbing))
             out->leg_cross += 1, out->leg_contact_frames += 1;
         const uint32_t feet_mask = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
         if (st.ground_contacts & ~feet_mask) out->fell = 1;
@@ -1041,7 +1044,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
              * hand-back keeps its anchor: it must not move from the reaction into the blend. */
             int bearing = 0;
             if (st.phase == RC_PHASE_REACTING) bearing = st.foot_contact[leg] && st.stepping_leg != leg;
-            else if (st.phase == RC_PHASE_BLENDING || st.absorbing) /* kinematic bodies: on the ground, or within 5 mm of it */
+            else if (st.phase == RC_PHASE_BLENDING || stx.absorbing) /* kinematic bodies: on the ground, or within 5 mm of it */
                 bearing = (st.foot_contact[leg] || hgt < 0.005f) && target.foot_contact[leg] != RC_CONTACT_OFF &&
                           foot_tilt(&tr[b]) < 10.0f * DEG;
             if (!bearing) {
@@ -1097,12 +1100,12 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         out->assist_peak[3] = fmaxf(out->assist_peak[3], st.assist.peak_yaw);
         for (int k = 0; k < 4; ++k) out->assist_impulse[k] = fmaxf(out->assist_impulse[k], st.assist_impulse[k]);
         {
-            const float* hm = st.helper_momentum;
+            const float* hm = stx.helper_momentum;
             const float* om = out->helper_momentum;
             if (hm[0] * hm[0] + hm[1] * hm[1] + hm[2] * hm[2] > om[0] * om[0] + om[1] * om[1] + om[2] * om[2])
                 memcpy(out->helper_momentum, hm, sizeof out->helper_momentum);
-            if (fabsf(st.helper_yaw_momentum) > fabsf(out->helper_yaw_momentum)) out->helper_yaw_momentum = st.helper_yaw_momentum;
-            out->pin_friction_ratio = fmaxf(out->pin_friction_ratio, st.pin_friction_ratio);
+            if (fabsf(stx.helper_yaw_momentum) > fabsf(out->helper_yaw_momentum)) out->helper_yaw_momentum = stx.helper_yaw_momentum;
+            out->pin_friction_ratio = fmaxf(out->pin_friction_ratio, stx.pin_friction_ratio);
         }
 
         if (kinematic_again && out->return_err_deg < 0 && now >= kinematic_at + 1.0) {

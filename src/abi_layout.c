@@ -20,7 +20,8 @@ _Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 28), "rc_param
 _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2), "rc_character_def.params");
 _Static_assert(sizeof(rc_character_def) == offsetof(rc_character_def, params) + sizeof(rc_params), "rc_character_def");
 _Static_assert(sizeof(rc_assist) == 4 * 14, "rc_assist");
-_Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4 + 4 + 1 + 1 + 1 + 3 + 2 + 3 + 1 + 1), "rc_character_state");
+_Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4 + 4 + 1 + 1), "rc_character_state");
+_Static_assert(sizeof(rc_character_state_ext) == 4 * (1 + 1 + 3 + 2 + 3 + 1 + 1 + 1 + 1), "rc_character_state_ext");
 _Static_assert(sizeof(rc_event) == 32 && offsetof(rc_event, time) == 8, "rc_event");
 
 typedef struct field { const char* s; const char* f; int32_t off; } field;
@@ -76,9 +77,10 @@ static const field k_fields[] = {
     F(rc_character_state, phase_time), F(rc_character_state, foot_contact), F(rc_character_state, ground_contacts),
     F(rc_character_state, assist), F(rc_character_state, root_offset), F(rc_character_state, root_yaw_offset),
     F(rc_character_state, assist_impulse), F(rc_character_state, legs_touching), F(rc_character_state, last_step_length),
-    F(rc_character_state, absorbing), F(rc_character_state, sway_offset),
-    F(rc_character_state, foot_load), F(rc_character_state, helper_momentum), F(rc_character_state, helper_yaw_momentum),
-    F(rc_character_state, pin_friction_ratio),
+    F(rc_character_state_ext, struct_size), F(rc_character_state_ext, absorbing), F(rc_character_state_ext, sway_offset),
+    F(rc_character_state_ext, foot_load), F(rc_character_state_ext, helper_momentum),
+    F(rc_character_state_ext, helper_yaw_momentum), F(rc_character_state_ext, pin_friction_ratio),
+    F(rc_character_state_ext, lying), F(rc_character_state_ext, lying_heading),
     F(rc_event, type), F(rc_event, value), F(rc_event, time), F(rc_event, position), F(rc_event, pad_),
     F(rc_contact_def, struct_size), F(rc_contact_def, height_on), F(rc_contact_def, height_off),
     F(rc_contact_def, speed_on), F(rc_contact_def, speed_off), F(rc_contact_def, min_frames),
@@ -94,7 +96,8 @@ static const struct { const char* s; int32_t size; } k_sizes[] = {
     {"rc_pose", sizeof(rc_pose)}, {"rc_world_def", sizeof(rc_world_def)},
     {"rc_proportions", sizeof(rc_proportions)}, {"rc_params", sizeof(rc_params)},
     {"rc_character_def", sizeof(rc_character_def)}, {"rc_assist", sizeof(rc_assist)},
-    {"rc_character_state", sizeof(rc_character_state)}, {"rc_event", sizeof(rc_event)},
+    {"rc_character_state", sizeof(rc_character_state)}, {"rc_character_state_ext", sizeof(rc_character_state_ext)},
+    {"rc_event", sizeof(rc_event)},
     {"rc_contact_def", sizeof(rc_contact_def)}, {"rc_motion_load_def", sizeof(rc_motion_load_def)},
     {"rc_retarget_error", sizeof(rc_retarget_error)},
     {"rc_shape_id", sizeof(rc_shape_id)}, {"rc_shape_def", sizeof(rc_shape_def)},

@@ -149,6 +149,7 @@ RC_API const char* rc_event_name(int32_t type)
     case RC_EVENT_FELL: return "FELL";
     case RC_EVENT_RESET: return "RESET";
     case RC_EVENT_ABSORBED: return "ABSORBED";
+    case RC_EVENT_AT_REST: return "AT_REST";
     default: return "";
     }
 }
@@ -1243,6 +1244,20 @@ RC_API int32_t rc_character_get_state(rc_character_id character, rc_character_st
     REQUIRE_PTR(out_state);
     CHARACTER_LIVE_OR_FAIL(c, character);
     *out_state = c->state;
+    return rc_ok();
+}
+
+RC_API int32_t rc_character_get_state_ext(rc_character_id character, rc_character_state_ext* out_ext)
+{
+    REQUIRE_PTR(out_ext);
+    uint32_t size = out_ext->struct_size;
+    if (size < 8u || size > (uint32_t)sizeof(rc_character_state_ext))
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: out_ext->struct_size is %u, expected %u (set it to sizeof(rc_character_state_ext))",
+                       __func__, (unsigned)size, (unsigned)sizeof(rc_character_state_ext));
+    CHARACTER_LIVE_OR_FAIL(c, character);
+    rc_character_state_ext full = c->state_ext;
+    full.struct_size = size;
+    memcpy(out_ext, &full, size);
     return rc_ok();
 }
 

@@ -32,6 +32,15 @@ static inline void scene_run(rc_world_id w, float seconds)
     for (int i = 0; i < frames; ++i) rc_world_step(w, 1.0f / 60.0f, NULL);
 }
 
+static inline rc_character_state_ext scene_state_ext(rc_character_id c)
+{
+    rc_character_state_ext x;
+    memset(&x, 0, sizeof x);
+    x.struct_size = (uint32_t)sizeof x;
+    CHECK_OK(rc_character_get_state_ext(c, &x));
+    return x;
+}
+
 static inline rc_character_state scene_state(rc_character_id c)
 {
     rc_character_state st;

@@ -61,12 +61,13 @@ static void test_small_push_is_absorbed_and_settles(void)
         glide(c, &p, 1.2f);
         poll(c, &s);
         rc_character_state st = scene_state(c);
+        rc_character_state_ext sx = scene_state_ext(c);
         CHECK(st.phase == RC_PHASE_KINEMATIC);
-        absorbing_frames += st.absorbing;
-        if (st.sway_offset[0] > peak) peak = st.sway_offset[0];
-        CHECK(fabsf(st.sway_offset[2]) < 0.01f); /* along the push, not across it */
+        absorbing_frames += sx.absorbing;
+        if (sx.sway_offset[0] > peak) peak = sx.sway_offset[0];
+        CHECK(fabsf(sx.sway_offset[2]) < 0.01f); /* along the push, not across it */
     }
-    rc_character_state st = scene_state(c);
+    rc_character_state_ext st = scene_state_ext(c);
     printf("absorbed 10 N*s: sway peak %.3f m, %d frames swaying; events absorbed %d settled %d react %d\n", (double)peak,
            absorbing_frames, s.absorbed, s.settled, s.reacted);
     CHECK(s.absorbed == 1 && s.settled == 1 && s.reacted == 0);

@@ -586,6 +586,9 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
                 (double)tc->ext[3 * i + 2]);
     rc_pose pose;
     rc_character_get_pose(c, &pose);
+    rc_character_state_ext stx;
+    stx.struct_size = (uint32_t)sizeof stx;
+    rc_character_get_state_ext(c, &stx);
     fprintf(tc->f, ",%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f", (double)pose.root_position[0], (double)pose.root_position[1],
             (double)pose.root_position[2], (double)pose.root_rotation[0], (double)pose.root_rotation[1],
             (double)pose.root_rotation[2], (double)pose.root_rotation[3]);
@@ -594,7 +597,7 @@ static void trace_frame(void* user, double t, rc_character_id c, const rc_charac
                 (double)pose.joint_rotations[j][2], (double)pose.joint_rotations[j][3]);
     fprintf(tc->f, ",%d,%u,%.4f,%.4f,%.2f,%.2f,%d,%.4f,%.4f\n", (int)st->legs_touching, (unsigned)st->ground_contacts,
             (double)st->com_velocity[0], (double)st->com_velocity[2], (double)st->assist.head_force[0],
-            (double)st->assist.head_force[2], (int)st->absorbing, (double)st->sway_offset[0], (double)st->sway_offset[2]);
+            (double)st->assist.head_force[2], (int)stx.absorbing, (double)stx.sway_offset[0], (double)stx.sway_offset[2]);
 }
 
 static rc_scn_motion parse_motion(const char* motion)

@@ -378,13 +378,23 @@ namespace ReactC
         public Float4 assist_impulse; // |head|, |foot|, |pin| force impulses (N*s), |yaw torque| impulse (N*m*s)
         public int legs_touching;
         public float last_step_length;
-        public int absorbing;
-        public Vec3 sway_offset;
-        // appended in 0.3
+    }
+
+    /// <summary>The state's fields added since 0.1 (rc_character_state keeps its 0.1 layout).
+    /// The caller sets struct_size (Marshal.SizeOf(typeof(rc_character_state_ext)); Character.StateExt
+    /// does) and rc_character_get_state_ext writes that many bytes.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct rc_character_state_ext
+    {
+        public uint struct_size;
+        public int absorbing;               // 1 while a push absorbed by the gait sways the body (KINEMATIC or BLENDING)
+        public Vec3 sway_offset;            // that sway: the animation's horizontal offset (m)
         public Float2 foot_load;            // normal contact force on each foot in the last substep (N; 0 while KINEMATIC/BLENDING)
-        public Vec3 helper_momentum;        // since the reaction began: linear impulse of the external helpers (N*s, world)
+        public Vec3 helper_momentum;        // since the reaction began: linear impulse of the external helpers (N*s, world; 0 with torque_only)
         public float helper_yaw_momentum;   // since the reaction began: the root yaw torque's angular impulse about +Y (N*m*s)
         public float pin_friction_ratio;    // largest |pin force| / (mu * that foot's normal force); 0 when no pin acted, capped at 1000
+        public int lying;                   // FALLEN and at rest: RC_LYING_* (0 none, 1 face up, 2 face down, 3 side)
+        public float lying_heading;         // at rest: pelvis-to-head direction on the ground (rad about +Y)
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -532,6 +542,9 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_params(rc_character_id character, ref rc_params @params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, out rc_character_state out_state);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, IntPtr out_state);
+        /// <summary>out_ext.struct_size must be set (8 .. Marshal.SizeOf(typeof(rc_character_state_ext))) before the call.</summary>
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state_ext(rc_character_id character, ref rc_character_state_ext out_ext);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state_ext(rc_character_id character, IntPtr out_ext);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_poll_events(rc_character_id character, [Out] rc_event[] out_events, int capacity, out int out_count);
 
         // ABI layout

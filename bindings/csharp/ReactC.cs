@@ -61,7 +61,8 @@ namespace ReactC
         public const int STEP_NONE = 0, STEP_LIFT = 1, STEP_PLACE = 2;
         public const int SPACE_WORLD = 0, SPACE_LOCAL = 1;
         public const int EVENT_REACT = 1, EVENT_LIFT = 2, EVENT_PLANT = 3, EVENT_RECOVERED = 4;
-        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8;
+        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8, EVENT_AT_REST = 9;
+        public const int LYING_NONE = 0, LYING_FACE_UP = 1, LYING_FACE_DOWN = 2, LYING_SIDE = 3;
 
         // react_c_motion.h
         public const int CHANNEL_XPOSITION = 0, CHANNEL_YPOSITION = 1, CHANNEL_ZPOSITION = 2;
@@ -129,7 +130,7 @@ namespace ReactC
         /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", or "".</summary>
         public static string PhaseName(int phase) { return Str(Native.rc_phase_name(phase)); }
         /// <summary>rc_event_name: "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL",
-        /// "RESET", "ABSORBED", or "".</summary>
+        /// "RESET", "ABSORBED", "AT_REST", or "".</summary>
         public static string EventName(int type) { return Str(Native.rc_event_name(type)); }
         public static int BodyFromName(string name)
         {
@@ -541,9 +542,23 @@ namespace ReactC
             set { ReactCLib.Check(Native.rc_character_set_params(_id, ref value), "rc_character_set_params"); }
         }
 
+        /// <summary>The reaction state (rc_character_state, the 0.1 fields; the later ones are in StateExt).</summary>
         public rc_character_state State
         {
             get { rc_character_state s; ReactCLib.Check(Native.rc_character_get_state(_id, out s), "rc_character_get_state"); return s; }
+        }
+
+        /// <summary>The state's fields added since 0.1 (absorbing, sway_offset, foot_load,
+        /// helper_momentum, helper_yaw_momentum, pin_friction_ratio): rc_character_get_state_ext
+        /// with struct_size = Marshal.SizeOf(typeof(rc_character_state_ext)).</summary>
+        public rc_character_state_ext StateExt
+        {
+            get
+            {
+                var s = new rc_character_state_ext { struct_size = (uint)Marshal.SizeOf(typeof(rc_character_state_ext)) };
+                ReactCLib.Check(Native.rc_character_get_state_ext(_id, ref s), "rc_character_get_state_ext");
+                return s;
+            }
         }
 
         public int Phase { get { return State.phase; } }

@@ -100,12 +100,16 @@ struct rc_character {
     int32_t foot_fb_stamp;           /* the world substep the counts belong to */
     float foot_load[2];              /* normal contact force on each foot in the last substep (N) */
     float foot_grip[2];              /* sum of mu times normal force: the friction it could give (N) */
+    rc_character_state_ext state_ext; /* the state's fields added since 0.1 (rc_character_get_state_ext) */
 
     /* the reaction (src/reaction) */
     rc_step_state step;
     float step_time;                 /* time in the current step phase (s) */
     float reaction_time;             /* time since the reaction (or the last force) began (s) */
     int32_t want_fall;               /* the stepping controller gave up */
+    float rest_time;                 /* FALLEN: how long every body has been nearly still (s) */
+    float rest_v[RC_BODY_COUNT][3];  /* FALLEN: each body's velocity, smoothed over 0.1 s (m/s) */
+    float rest_w[RC_BODY_COUNT][3];  /* and its angular velocity (rad/s) */
     int32_t blend_start;             /* the stepping controller asks to hand back */
     float blend_elapsed;
     float align_yaw;                 /* the kinematic motion re-aligned after a recovery */

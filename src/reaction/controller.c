@@ -453,10 +453,11 @@ void rc_controller_update_state(rc_character* c)
     while (d > GLM_PIf) d -= 2.0f * GLM_PIf;
     while (d < -GLM_PIf) d += 2.0f * GLM_PIf;
     st->root_yaw_offset = d;
-    st->foot_load[0] = c->dynamic ? c->foot_load[0] : 0.0f;
-    st->foot_load[1] = c->dynamic ? c->foot_load[1] : 0.0f;
-    st->absorbing = c->sway.active;
-    st->sway_offset[0] = c->sway.offset[0], st->sway_offset[1] = 0.0f, st->sway_offset[2] = c->sway.offset[2];
+    rc_character_state_ext* ex = &c->state_ext;
+    ex->foot_load[0] = c->dynamic ? c->foot_load[0] : 0.0f;
+    ex->foot_load[1] = c->dynamic ? c->foot_load[1] : 0.0f;
+    ex->absorbing = c->sway.active;
+    ex->sway_offset[0] = c->sway.offset[0], ex->sway_offset[1] = 0.0f, ex->sway_offset[2] = c->sway.offset[2];
 }
 
 static void set_phase(rc_character* c, int32_t phase)
@@ -467,9 +468,57 @@ static void set_phase(rc_character* c, int32_t phase)
     c->state.phase_time = 0.0f;
 }
 
+/* A fallen ragdoll at rest (every body slower than 0.15 m/s and 1 rad/s for 0.5 s, its velocities
+ * smoothed over 0.1 s: a body lying on the ground jitters from substep to substep): which way it
+ * lies, from the chest's forward axis (its local +Z), and where its head points on the ground. */
+static void watch_rest(rc_character* c, float h)
+{
+    float vmax = 0.0f, wmax = 0.0f, a = fminf(1.0f, h / 0.1f);
+    for (int b = 0; b < RC_BODY_COUNT; ++b) {
+        float v[3], w[3];
+        rc_body_vel(c, b, v);
+        rc_body_angvel(c, b, w);
+        for (int k = 0; k < 3; ++k) {
+            c->rest_v[b][k] += a * (v[k] - c->rest_v[b][k]);
+            c->rest_w[b][k] += a * (w[k] - c->rest_w[b][k]);
+        }
+        vmax = fmaxf(vmax, glm_vec3_norm(c->rest_v[b]));
+        wmax = fmaxf(wmax, glm_vec3_norm(c->rest_w[b]));
+    }
+    rc_character_state_ext* ex = &c->state_ext;
+    float still = 0.15f * c->def.height / 1.75f;
+    if (vmax > still || wmax > 1.0f) {
+        c->rest_time = 0.0f;
+        if (ex->lying != RC_LYING_NONE) {
+            ex->lying = RC_LYING_NONE;
+            ex->lying_heading = 0.0f;
+            float p[3];
+            rc_body_pos(c, RC_BODY_PELVIS, p);
+            rc_character_push_event(c, RC_EVENT_AT_REST, RC_LYING_NONE, p);
+        }
+        return;
+    }
+    c->rest_time += h;
+    if (c->rest_time < 0.5f || ex->lying != RC_LYING_NONE) return;
+    float q[4], fwd[3], z[3] = {0.0f, 0.0f, 1.0f}, pelvis[3], head[3];
+    rc_body_rot(c, RC_BODY_CHEST, q);
+    rc_qrot(q, z, fwd);
+    const float side = 0.342f; /* sin 20 deg */
+    ex->lying = fwd[1] > side ? RC_LYING_FACE_UP : fwd[1] < -side ? RC_LYING_FACE_DOWN : RC_LYING_SIDE;
+    rc_body_pos(c, RC_BODY_PELVIS, pelvis);
+    rc_body_pos(c, RC_BODY_HEAD, head);
+    ex->lying_heading = atan2f(head[0] - pelvis[0], head[2] - pelvis[2]);
+    rc_character_push_event(c, RC_EVENT_AT_REST, ex->lying, pelvis);
+}
+
 static void fall(rc_character* c)
 {
     set_phase(c, RC_PHASE_FALLEN);
+    c->rest_time = 0.0f;
+    for (int b = 0; b < RC_BODY_COUNT; ++b) { /* start from the bodies' motion as they fall */
+        rc_body_vel(c, b, c->rest_v[b]);
+        rc_body_angvel(c, b, c->rest_w[b]);
+    }
     for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
     c->gain_scale = c->params.fallen_gain_scale;
     /* A limp body buckles: with the knees straight on their stops the legs would stay up as
@@ -549,6 +598,7 @@ void rc_controller_post_substep(rc_character* c, float h)
             rc_character_push_event(c, RC_EVENT_KINEMATIC, 0, at);
         }
         break;
+    case RC_PHASE_FALLEN: watch_rest(c, h); break;
     default: break;
     }
 }
@@ -620,9 +670,9 @@ void rc_controller_activate(rc_character* c, int go_limp)
         c->gain_scale = 1.0f;
         memset(&c->state.assist, 0, sizeof c->state.assist);
         memset(c->state.assist_impulse, 0, sizeof c->state.assist_impulse);
-        memset(c->state.helper_momentum, 0, sizeof c->state.helper_momentum);
-        c->state.helper_yaw_momentum = 0.0f;
-        c->state.pin_friction_ratio = 0.0f;
+        memset(c->state_ext.helper_momentum, 0, sizeof c->state_ext.helper_momentum);
+        c->state_ext.helper_yaw_momentum = 0.0f;
+        c->state_ext.pin_friction_ratio = 0.0f;
         c->step.pin_now[0] = c->step.pin_now[1] = 0.0f;
         c->state.last_step_length = 0.0f;
         c->state.step_count = 0;
@@ -669,6 +719,9 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
     c->want_fall = 0;
     c->blend_start = 0;
+    c->rest_time = 0.0f;
+    c->state_ext.lying = RC_LYING_NONE;
+    c->state_ext.lying_heading = 0.0f;
     set_phase(c, RC_PHASE_KINEMATIC);
     c->state.step_phase = RC_STEP_NONE;
     c->state.stepping_leg = -1;

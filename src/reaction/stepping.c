@@ -750,7 +750,7 @@ void rc_stepping_apply(rc_character* c, float h)
         s->pin_now[leg] = sqrtf(f[0] * f[0] + f[2] * f[2]);
     }
     if (!p->torque_only) { /* what the forces from outside the body added to its momentum */
-        rc_character_state* st = &c->state;
+        rc_character_state_ext* st = &c->state_ext;
         for (int k = 0; k < 3; ++k) st->helper_momentum[k] += (as->head_force[k] + as->pin_force[k]) * h;
         st->helper_yaw_momentum += as->yaw_torque * h;
     }
@@ -908,7 +908,7 @@ void rc_stepping_post(rc_character* c, float h)
     for (int leg = 0; leg < 2; ++leg) {
         if (s->pin_now[leg] <= 1e-3f) continue;
         float r = c->foot_grip[leg] > 1e-3f ? fminf(s->pin_now[leg] / c->foot_grip[leg], 1000.0f) : 1000.0f;
-        if (r > c->state.pin_friction_ratio) c->state.pin_friction_ratio = r;
+        if (r > c->state_ext.pin_friction_ratio) c->state_ext.pin_friction_ratio = r;
     }
     s->force_off_time = c->force_count > 0 ? 0.0f : s->force_off_time + h;
     int down[2] = {on_ground(c, 0), on_ground(c, 1)};

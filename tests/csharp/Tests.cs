@@ -377,13 +377,13 @@ static class Tests
             }
         }
         Eq(4, phases, "phase constants");
-        Eq(8, events, "event constants");
+        Eq(9, events, "event constants");
         foreach (int bad in new[] { -1, 4, 99, int.MinValue, int.MaxValue })
         {
             Eq("", ReactCLib.PhaseName(bad), "rc_phase_name out of range " + bad);
             Eq("?", RC.PhaseName(bad), "RC.PhaseName out of range " + bad);
         }
-        foreach (int bad in new[] { 0, -1, 9, int.MaxValue })
+        foreach (int bad in new[] { 0, -1, 10, int.MaxValue })
         {
             Eq("", ReactCLib.EventName(bad), "rc_event_name out of range " + bad);
             Eq("?", RC.EventName(bad), "RC.EventName out of range " + bad);
@@ -686,6 +686,32 @@ static class Tests
 
     const float BodyWeight = 70f * 9.81f; // the default character's weight (N)
 
+    static void TestFallenAtRestSaysHowItLies()
+    {
+        // pushed over backward it comes to rest face up, its head behind (-Z); the event says the same
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            c.ApplyForce(RC.BODY_CHEST, new Vec3(0, 0, -2000f), 0.1f);
+            int restValue = -1, events = 0;
+            for (int i = 0; i < 480 && events == 0; ++i)
+            {
+                w.Step(Dt);
+                foreach (rc_event e in c.PollEvents())
+                    if (e.type == RC.EVENT_AT_REST) { restValue = e.value; events++; }
+            }
+            Eq(RC.PHASE_FALLEN, c.Phase, "fallen");
+            Eq(1, events, "one AT_REST event");
+            Eq(RC.LYING_FACE_UP, restValue, "AT_REST value");
+            rc_character_state_ext x = c.StateExt;
+            Eq(RC.LYING_FACE_UP, x.lying, "state_ext.lying");
+            Assert(Math.Abs(Math.Abs(x.lying_heading) - Math.PI) < 0.8, "head toward -Z: " + x.lying_heading);
+            Eq("AT_REST", RC.EventName(RC.EVENT_AT_REST), "event name");
+            c.Reset();
+            Eq(RC.LYING_NONE, c.StateExt.lying, "reset clears lying");
+        }
+    }
+
     static void TestFootLoadsCarryTheBodyWeight()
     {
         using (var w = new World())
@@ -696,14 +722,14 @@ static class Tests
             for (int i = 0; i < 10; ++i)
             {
                 w.Step(Dt);
-                rc_character_state k = c.State;
-                Eq(RC.PHASE_KINEMATIC, k.phase, "kinematic");
+                Eq(RC.PHASE_KINEMATIC, c.Phase, "kinematic");
+                rc_character_state_ext k = c.StateExt;
                 Assert(k.foot_load.left == 0f && k.foot_load.right == 0f, "no load while KINEMATIC: " + k.foot_load);
             }
             c.Activate(false);
             for (int i = 0; i < 20; ++i) { c.SetTargetPose(ref pose); w.Step(Dt); }
-            rc_character_state s = c.State;
-            Eq(RC.PHASE_REACTING, s.phase, "reacting after activate");
+            Eq(RC.PHASE_REACTING, c.Phase, "reacting after activate");
+            rc_character_state_ext s = c.StateExt;
             Assert(s.foot_load.left > 0f && s.foot_load.right > 0f, "standing on both feet: " + s.foot_load);
             Near(BodyWeight, s.foot_load[RC.LEFT] + s.foot_load[RC.RIGHT], 0.15 * BodyWeight, "foot loads after 20 frames " + s.foot_load);
             // it stays there while it stands, and reads 0 once it blends back to the animation
@@ -712,19 +738,20 @@ static class Tests
             {
                 c.SetTargetPose(ref pose);
                 w.Step(Dt);
-                s = c.State;
-                if (s.phase == RC.PHASE_REACTING)
+                int phase = c.Phase;
+                s = c.StateExt;
+                if (phase == RC.PHASE_REACTING)
                     Near(BodyWeight, s.foot_load.left + s.foot_load.right, 0.15 * BodyWeight, "foot loads while standing " + s.foot_load);
                 else
                 {
-                    Assert(s.phase == RC.PHASE_BLENDING || s.phase == RC.PHASE_KINEMATIC, "phase " + RC.PhaseName(s.phase));
-                    Assert(s.foot_load.left == 0f && s.foot_load.right == 0f, "no load while " + RC.PhaseName(s.phase) + ": " + s.foot_load);
+                    Assert(phase == RC.PHASE_BLENDING || phase == RC.PHASE_KINEMATIC, "phase " + RC.PhaseName(phase));
+                    Assert(s.foot_load.left == 0f && s.foot_load.right == 0f, "no load while " + RC.PhaseName(phase) + ": " + s.foot_load);
                     blended = true;
                 }
             }
             Assert(blended, "the unpushed character handed back");
             c.Reset();
-            Assert(c.State.foot_load.left == 0f && c.State.foot_load.right == 0f, "no load after reset");
+            Assert(c.StateExt.foot_load.left == 0f && c.StateExt.foot_load.right == 0f, "no load after reset");
         }
     }
 
@@ -748,15 +775,16 @@ static class Tests
             {
                 w.Step(Dt);
                 rc_character_state s = c.State;
+                rc_character_state_ext x = c.StateExt;
                 reacted |= s.phase != RC.PHASE_KINEMATIC;
                 for (int k = 0; k < 3; ++k)
                 {
                     pin = Math.Max(pin, Math.Abs(s.assist.pin_force[k]));
-                    momentum = Math.Max(momentum, Math.Abs(s.helper_momentum[k]));
+                    momentum = Math.Max(momentum, Math.Abs(x.helper_momentum[k]));
                 }
                 pin = Math.Max(pin, s.assist.peak_pin);
-                yaw = Math.Max(yaw, Math.Abs(s.helper_yaw_momentum));
-                ratio = Math.Max(ratio, s.pin_friction_ratio);
+                yaw = Math.Max(yaw, Math.Abs(x.helper_yaw_momentum));
+                ratio = Math.Max(ratio, x.pin_friction_ratio);
             }
             Assert(reacted, "the push started the physics");
             return new[] { pin, momentum, yaw, ratio };
@@ -773,6 +801,72 @@ static class Tests
         Eq(0f, only[3], "pin_friction_ratio with torque_only");
         float[] paper = ChestPushHelpers(0);
         Assert(paper[1] > 1e-3f, "the same push with the paper's helpers gives helper_momentum, got " + paper[1]);
+    }
+
+    // rc_character_state_ext: struct_size set by the caller, in [8, sizeof]; only that many bytes written
+
+    static readonly int StateExtSize = Marshal.SizeOf(typeof(rc_character_state_ext));
+
+    /// <summary>rc_character_get_state_ext (the IntPtr overload) with struct_size = size into a
+    /// buffer filled with 0xAB: the result code and the buffer's bytes afterwards.</summary>
+    static byte[] StateExtBytes(Character c, uint size, out int result)
+    {
+        var buf = new byte[StateExtSize];
+        for (int i = 0; i < buf.Length; ++i) buf[i] = 0xAB;
+        BitConverter.GetBytes(size).CopyTo(buf, 0);
+        IntPtr p = Marshal.AllocHGlobal(buf.Length);
+        try
+        {
+            Marshal.Copy(buf, 0, p, buf.Length);
+            result = Native.rc_character_get_state_ext(c.Id, p);
+            Marshal.Copy(p, buf, 0, buf.Length);
+        }
+        finally { Marshal.FreeHGlobal(p); }
+        return buf;
+    }
+
+    static void TestStateExt()
+    {
+        Eq(56, StateExtSize, "sizeof rc_character_state_ext");
+        Eq(172, Marshal.SizeOf(typeof(rc_character_state)), "rc_character_state keeps its 0.1 size");
+        Assert(typeof(rc_character_state).GetField("foot_load") == null, "foot_load moved to rc_character_state_ext");
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_character_state_ext k = c.StateExt;
+            Eq((uint)StateExtSize, k.struct_size, "StateExt sets struct_size");
+            Eq(0, k.absorbing, "not absorbing at start");
+            Assert(k.foot_load.left == 0f && k.helper_momentum.Length == 0f && k.pin_friction_ratio == 0f, "zero at start");
+            // the ref overload with the full size
+            var r = new rc_character_state_ext { struct_size = (uint)StateExtSize };
+            Code(RC.OK, Native.rc_character_get_state_ext(c.Id, ref r), "ref overload");
+            Assert(SameBytes(k, r), "ref overload = StateExt");
+            // refused sizes
+            foreach (uint bad in new uint[] { 0, 4, 7, (uint)StateExtSize + 1, (uint)StateExtSize + 4, uint.MaxValue })
+            {
+                var x = new rc_character_state_ext { struct_size = bad };
+                Code(RC.ERR_INVALID_ARGUMENT, Native.rc_character_get_state_ext(c.Id, ref x), "struct_size " + bad);
+                Assert(ReactCLib.LastError.Contains("struct_size"), "the message names struct_size: " + ReactCLib.LastError);
+            }
+            // pushed and stepped: the fields are not all 0
+            c.ApplyForce(RC.BODY_CHEST, new Vec3(0, 0, 200f), 0.1f);
+            Run(w, 0.5f);
+            int result;
+            byte[] full = StateExtBytes(c, (uint)StateExtSize, out result);
+            Code(RC.OK, result, "full size");
+            Eq((uint)StateExtSize, BitConverter.ToUInt32(full, 0), "struct_size written back");
+            Assert(full.Skip(20).Any(b => b != 0), "foot_load / helper_momentum after the push");
+            for (uint size = 8; size <= (uint)StateExtSize; ++size)
+            {
+                byte[] got = StateExtBytes(c, size, out result);
+                Code(RC.OK, result, "struct_size " + size);
+                Eq(size, BitConverter.ToUInt32(got, 0), "struct_size " + size + " written back");
+                Assert(got.Skip(4).Take((int)size - 4).SequenceEqual(full.Skip(4).Take((int)size - 4)), "the first " + size + " bytes are the state");
+                Assert(got.Skip((int)size).All(b => b == 0xAB), "nothing written past struct_size " + size);
+            }
+            c.Dispose();
+            Throws(RC.ERR_INVALID_HANDLE, () => { var unused = c.StateExt; }, "StateExt of a destroyed character");
+        }
     }
 
     static void TestTorqueOnly2IsRefused()
@@ -810,6 +904,7 @@ static class Tests
             Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_apply_force(c.Id, 0, IntPtr.Zero, IntPtr.Zero, 0, 0.1f), "force NULL");
             Code(RC.ERR_NULL_ARGUMENT, Native.rc_bind_pose(1.75f, IntPtr.Zero), "bind pose NULL");
             Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_get_state(c.Id, IntPtr.Zero), "state NULL");
+            Code(RC.ERR_NULL_ARGUMENT, Native.rc_character_get_state_ext(c.Id, IntPtr.Zero), "state ext NULL");
             Code(RC.ERR_NULL_ARGUMENT, Native.rc_joint_limits(0, null), "limits NULL");
             int body;
             Code(RC.ERR_NULL_ARGUMENT, Native.rc_body_from_name(null, out body), "name NULL");

@@ -48,6 +48,25 @@ def test_a_200_Ns_push_ends_fallen(world, character):
     assert fell_at is not None and fell_at < 2.0
 
 
+def test_a_fallen_ragdoll_at_rest_says_how_it_lies(world, character):
+    # pushed over forward it comes to rest face down, its head ahead (+Z); the event says the same
+    character.apply_force(rc.BODY_CHEST, (0, 0, 2000.0), 0.1)  # 200 N*s forward
+    rest = []
+    for frame in range(int(8.0 / DT)):
+        world.step(DT)
+        rest += [e for e in character.poll_events() if e.type == rc.EVENT_AT_REST]
+        if rest:
+            break
+    assert character.phase == rc.PHASE_FALLEN
+    assert [e.value for e in rest] == [rc.LYING_FACE_DOWN]
+    assert rc.Event.AT_REST == rest[0].type and rc.event_name(rest[0].type) == "AT_REST"
+    x = character.state_ext
+    assert x.lying == rc.LYING_FACE_DOWN
+    assert abs(x.lying_heading) < 0.8  # the head toward +Z
+    character.reset()
+    assert character.state_ext.lying == rc.LYING_NONE
+
+
 def _exact_unit_quats():
     # unit quaternions whose float32 normalisation is exact: pass-through must be bit-exact
     return [(0, 0, 0, 1), (1, 0, 0, 0), (0, 1, 0, 0), (0, 0, -1, 0), (0.5, 0.5, 0.5, 0.5),
@@ -200,18 +219,17 @@ def test_a_moving_animation_absorbs_a_small_push(world, character):
         glide()
     character.apply_impulse(rc.BODY_CHEST, (8.0, 0.0, 0.0))
     glide()
-    s = character.state
-    assert s.phase == rc.PHASE_KINEMATIC and s.absorbing == 1
+    assert character.phase == rc.PHASE_KINEMATIC and character.state_ext.absorbing == 1
     peak = 0.0
     for _ in range(180):
         glide()
         assert character.phase == rc.PHASE_KINEMATIC
-        peak = max(peak, character.state.sway_offset[0])
+        peak = max(peak, character.state_ext.sway_offset[0])
     kinds = [(e.type, e.value) for e in events]
     assert (rc.EVENT_ABSORBED, 1) in kinds and (rc.EVENT_ABSORBED, 0) in kinds
     assert rc.EVENT_REACT not in [t for t, _ in kinds]
     assert 0.005 < peak < 0.02  # 8 N*s on 70 kg, critically damped at 4 rad/s: about 1 cm
-    assert character.state.absorbing == 0
+    assert character.state_ext.absorbing == 0
     # with absorb_limit 0 the same push starts the physics
     character.set_params(absorb_limit=0.0)
     character.apply_impulse(rc.BODY_CHEST, (8.0, 0.0, 0.0))
@@ -229,16 +247,15 @@ def test_foot_loads_carry_the_body_weight(world, character):
     character.set_target_pose(pose)
     for _ in range(10):
         world.step(DT)
-        s = character.state
-        assert s.phase == rc.PHASE_KINEMATIC
-        assert list(s.foot_load) == [0.0, 0.0]  # no solver contact on kinematic feet
+        assert character.phase == rc.PHASE_KINEMATIC
+        assert list(character.state_ext.foot_load) == [0.0, 0.0]  # no solver contact on kinematic feet
     character.activate(go_limp=False)
     for _ in range(20):
         character.set_target_pose(pose)
         world.step(DT)
-    s = character.state
-    assert s.phase == rc.PHASE_REACTING, rc.phase_name(s.phase)
-    left, right = s.foot_load
+    phase = character.phase
+    assert phase == rc.PHASE_REACTING, rc.phase_name(phase)
+    left, right = character.state_ext.foot_load
     assert left > 0.0 and right > 0.0, (left, right)  # standing on both feet
     assert left + right == pytest.approx(BODY_WEIGHT, rel=0.15), (left, right)
     # it stays there while it stands (each reading is one substep's solver force), and reads 0
@@ -247,16 +264,16 @@ def test_foot_loads_carry_the_body_weight(world, character):
     for _ in range(120):
         character.set_target_pose(pose)
         world.step(DT)
-        s = character.state
-        if s.phase == rc.PHASE_REACTING:
-            assert sum(s.foot_load) == pytest.approx(BODY_WEIGHT, rel=0.15), list(s.foot_load)
+        phase, load = character.phase, list(character.state_ext.foot_load)
+        if phase == rc.PHASE_REACTING:
+            assert sum(load) == pytest.approx(BODY_WEIGHT, rel=0.15), load
         else:
-            assert s.phase in (rc.PHASE_BLENDING, rc.PHASE_KINEMATIC), rc.phase_name(s.phase)
-            assert list(s.foot_load) == [0.0, 0.0]
+            assert phase in (rc.PHASE_BLENDING, rc.PHASE_KINEMATIC), rc.phase_name(phase)
+            assert load == [0.0, 0.0]
             blended = True
     assert blended, "the unpushed character never handed back"
     character.reset()
-    assert list(character.state.foot_load) == [0.0, 0.0]
+    assert list(character.state_ext.foot_load) == [0.0, 0.0]
 
 
 def _chest_push_helpers(world, character, torque_only):
@@ -271,12 +288,12 @@ def _chest_push_helpers(world, character, torque_only):
     reacted = False
     for _ in range(int(round(2.0 / DT))):
         world.step(DT)
-        s = character.state
+        s, x = character.state, character.state_ext
         reacted = reacted or s.phase != rc.PHASE_KINEMATIC
         pin = max(pin, max(abs(v) for v in s.assist.pin_force), s.assist.peak_pin)
-        momentum = max(momentum, max(abs(v) for v in s.helper_momentum))
-        yaw = max(yaw, abs(s.helper_yaw_momentum))
-        ratio = max(ratio, s.pin_friction_ratio)
+        momentum = max(momentum, max(abs(v) for v in x.helper_momentum))
+        yaw = max(yaw, abs(x.helper_yaw_momentum))
+        ratio = max(ratio, x.pin_friction_ratio)
     assert reacted, "the push did not start the physics"
     return pin, momentum, yaw, ratio
 

@@ -59,6 +59,7 @@ def test_null_arguments(world, character):
     raises(NULL, N.rc_character_get_params, c, None)
     raises(NULL, N.rc_character_set_params, c, None)
     raises(NULL, N.rc_character_get_state, c, None)
+    raises(NULL, N.rc_character_get_state_ext, c, None)
     raises(NULL, N.rc_character_poll_events, c, None, 4, byref(c_int32()))
     raises(NULL, N.rc_character_poll_events, c, None, 0, None)
 
@@ -103,6 +104,8 @@ def test_closed_character_is_an_invalid_handle(world):
     raises(H, c.get_params)
     raises(H, c.set_params, rc.default_params())
     raises(H, c.get_state)
+    raises(H, c.get_state_ext)
+    raises(H, lambda: c.state_ext)
     raises(H, c.poll_events)
     raises(H, lambda: c.user_data)
     raises(H, c.world_id)
@@ -240,6 +243,17 @@ def test_unknown_name_and_small_buffer_and_bad_def(world, character):
     p.struct_size = 0
     raises(rc.ERR_BAD_DEF, character.set_params, p)
     raises(rc.ERR_BAD_DEF, N.rc_resolve_proportions, byref(cd), byref(N.rc_proportions()))
+
+
+def test_state_ext_struct_size_out_of_range_is_refused(character):
+    full_size = ctypes.sizeof(N.rc_character_state_ext)
+    for size in (0, 4, 7, full_size + 1, full_size + 4, 0xFFFFFFFF):
+        x = N.rc_character_state_ext()
+        x.struct_size = size
+        err = raises(rc.ERR_INVALID_ARGUMENT, N.rc_character_get_state_ext, character.id, byref(x))
+        assert "struct_size" in err.message, err.message
+    # the handle is checked too once the size is right; a bad size on a stale handle is refused
+    raises(rc.ERR_INVALID_HANDLE, N.rc_character_get_state_ext, N.rc_character_id(), byref(N.rc_character_state_ext()))
 
 
 def test_wrong_state(world, character):

@@ -236,6 +236,61 @@ def test_state_and_events_in_kinematic(character):
     assert character.poll_events(0) == []
 
 
+def test_state_ext_in_kinematic(character):
+    x = character.state_ext
+    assert isinstance(x, N.rc_character_state_ext)
+    assert x.struct_size == ctypes.sizeof(N.rc_character_state_ext) == 56
+    assert x.lying == rc.LYING_NONE and x.lying_heading == 0.0
+    assert x.absorbing == 0 and list(x.sway_offset) == [0.0, 0.0, 0.0]
+    assert list(x.foot_load) == [0.0, 0.0] and list(x.helper_momentum) == [0.0, 0.0, 0.0]
+    assert x.helper_yaw_momentum == 0.0 and x.pin_friction_ratio == 0.0
+    # a constructed struct carries its own size; get_state_ext(out) fills it (and sets the size)
+    assert N.rc_character_state_ext().struct_size == ctypes.sizeof(N.rc_character_state_ext)
+    out = N.rc_character_state_ext(struct_size=0)
+    assert character.get_state_ext(out) is out and out.struct_size == ctypes.sizeof(out)
+    # rc_character_state is the 0.1 layout: the moved fields say where they went
+    assert ctypes.sizeof(N.rc_character_state) == rc.struct_size("rc_character_state") == 4 * 43
+    assert [f for f, *_ in N.rc_character_state._fields_][-1] == "last_step_length"
+    for name in ("absorbing", "sway_offset", "foot_load", "helper_momentum", "helper_yaw_momentum", "pin_friction_ratio"):
+        with pytest.raises(AttributeError, match="rc_character_state_ext"):
+            getattr(character.state, name)
+    with pytest.raises(AttributeError):
+        character.state.no_such_field
+
+
+def _ext_bytes(character, size):
+    """rc_character_get_state_ext on the raw function with struct_size = size, into a struct
+    filled with 0xAB: the struct's bytes afterwards."""
+    x = N.rc_character_state_ext()
+    ctypes.memset(ctypes.addressof(x), 0xAB, ctypes.sizeof(x))
+    x.struct_size = size
+    N.rc_character_get_state_ext(character.id, ctypes.byref(x))
+    return bytes(x)
+
+
+def test_state_ext_writes_only_struct_size_bytes(world, character):
+    full_size = ctypes.sizeof(N.rc_character_state_ext)
+    # pushed and stepped for a while so that the fields are not all 0
+    character.apply_force(rc.BODY_CHEST, (0.0, 0.0, 200.0), 0.1)
+    for _ in range(30):
+        world.step(1 / 60)
+    full = _ext_bytes(character, full_size)
+    assert full[:4] == full_size.to_bytes(4, sys.byteorder)
+    assert b"\xab\xab\xab\xab" not in full  # every field was written
+    assert any(full[4 * 5:])  # foot_load / helper_momentum: it was reacting
+    # 8 (struct_size and absorbing): bytes 8.. untouched
+    got = _ext_bytes(character, 8)
+    assert got[:4] == (8).to_bytes(4, sys.byteorder)
+    assert got[4:8] == full[4:8]  # absorbing, written
+    assert got[8:] == b"\xab" * (full_size - 8)
+    # every accepted size: the first size bytes are the state, the rest untouched
+    for size in range(8, full_size + 1):
+        got = _ext_bytes(character, size)
+        assert got[:4] == size.to_bytes(4, sys.byteorder), size
+        assert got[4:size] == full[4:size], size
+        assert got[size:] == b"\xab" * (full_size - size), size
+
+
 def test_bulk_pose_calls(world):
     chars = [world.add_character(position=(i, 0, 0)) for i in range(3)]
     poses = rc.Character.get_poses(chars)

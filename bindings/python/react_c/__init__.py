@@ -32,6 +32,7 @@ from ._native import (
     rc_character_def,
     rc_character_id,
     rc_character_state,
+    rc_character_state_ext,
     rc_contact_def,
     rc_event,
     rc_motion_load_def,

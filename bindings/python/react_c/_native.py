@@ -361,13 +361,42 @@ class rc_character_state(_Struct):
         ("assist_impulse", c_float * 4),
         ("legs_touching", c_int32),
         ("last_step_length", c_float),
+    ]
+
+    def __getattr__(self, name: str) -> Any:
+        # only reached for a name that is not a field: point the fields added since 0.1 at
+        # rc_character_state_ext (rc_character_state keeps its 0.1 layout)
+        if name in _STATE_EXT_FIELDS:
+            raise AttributeError(
+                f"rc_character_state has no field {name!r}: it is in rc_character_state_ext "
+                f"(Character.state_ext, rc_character_get_state_ext)"
+            )
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+
+class rc_character_state_ext(_Struct):
+    """The state's fields added since 0.1. ``struct_size`` is set by the caller (the
+    constructor sets it to ``sizeof``); rc_character_get_state_ext writes that many bytes."""
+
+    _fields_ = [
+        ("struct_size", c_uint32),
         ("absorbing", c_int32),
         ("sway_offset", c_float * 3),
         ("foot_load", c_float * 2),
         ("helper_momentum", Vec3),
         ("helper_yaw_momentum", c_float),
         ("pin_friction_ratio", c_float),
+        ("lying", c_int32),
+        ("lying_heading", c_float),
     ]
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        if not args and "struct_size" not in kwargs:
+            self.struct_size = ctypes.sizeof(type(self))
+
+
+_STATE_EXT_FIELDS = frozenset(f for f, *_ in rc_character_state_ext._fields_) - {"struct_size"}
 
 
 class rc_event(_Struct):
@@ -436,6 +465,7 @@ STRUCTS: Dict[str, Type[Structure]] = {
         rc_character_def,
         rc_assist,
         rc_character_state,
+        rc_character_state_ext,
         rc_event,
         rc_contact_def,
         rc_motion_load_def,
@@ -563,6 +593,7 @@ _PROTOTYPES: Dict[str, Tuple[str, Any, List[Any]]] = {
     "rc_character_get_params": (RESULT, c_int32, [rc_character_id, P(rc_params)]),
     "rc_character_set_params": (RESULT, c_int32, [rc_character_id, P(rc_params)]),
     "rc_character_get_state": (RESULT, c_int32, [rc_character_id, P(rc_character_state)]),
+    "rc_character_get_state_ext": (RESULT, c_int32, [rc_character_id, P(rc_character_state_ext)]),
     "rc_character_poll_events": (RESULT, c_int32, [rc_character_id, P(rc_event), c_int32, P(c_int32)]),
     # ABI layout
     "rc_struct_size": (VALUE, c_int32, [c_char_p]),

@@ -893,7 +893,22 @@ class Character:
 
     @property
     def state(self) -> N.rc_character_state:
+        """The reaction state (rc_character_state, the 0.1 fields; see also :attr:`state_ext`)."""
         return self.get_state()
+
+    def get_state_ext(self, out: Optional[N.rc_character_state_ext] = None) -> N.rc_character_state_ext:
+        """The state's fields added since 0.1 (absorbing, sway_offset, foot_load,
+        helper_momentum, helper_yaw_momentum, pin_friction_ratio): rc_character_get_state_ext.
+        ``out``'s struct_size is set to the full size, so every field is filled."""
+        s = out if out is not None else N.rc_character_state_ext()
+        s.struct_size = ctypes.sizeof(N.rc_character_state_ext)
+        N.rc_character_get_state_ext(self._id, byref(s))
+        return s
+
+    @property
+    def state_ext(self) -> N.rc_character_state_ext:
+        """The state's fields added since 0.1 (an rc_character_state_ext, struct_size set)."""
+        return self.get_state_ext()
 
     @property
     def phase(self) -> Phase:

@@ -114,6 +114,12 @@ EVENT_KINEMATIC = 5
 EVENT_FELL = 6
 EVENT_RESET = 7
 EVENT_ABSORBED = 8
+EVENT_AT_REST = 9
+
+LYING_NONE = 0
+LYING_FACE_UP = 1
+LYING_FACE_DOWN = 2
+LYING_SIDE = 3
 
 # react_c_motion.h
 CHANNEL_XPOSITION = 0
@@ -228,6 +234,7 @@ class Event(_NamedIntEnum):
     FELL = EVENT_FELL
     RESET = EVENT_RESET
     ABSORBED = EVENT_ABSORBED
+    AT_REST = EVENT_AT_REST
 
 
 def _names(prefix: str) -> Dict[int, str]:
@@ -252,6 +259,6 @@ def step_name(step_phase: int) -> str:
 
 
 def event_name(event_type: int) -> str:
-    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', 'ABSORBED', or '?' (a
+    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', 'ABSORBED', 'AT_REST', or '?' (a
     pure-Python mirror of rc_event_name; ``react_c.event_name`` asks the library)."""
     return EVENT_NAMES.get(event_type, "?")
