@@ -89,8 +89,10 @@ def core_targets(cs, stand, line, out):
     run = [c for c in cs if c["motion"] == "run" and not c["name"]]
     wr = sum(c["recovered"] for c in walk)
     rr = sum(c["recovered"] for c in run)
-    line("walk chest 30 N*s, 4 dirs x 3 onsets: >= 90% recovered", walk and wr >= 0.9 * len(walk), "%d of %d" % (wr, len(walk)))
-    line("run chest 20 N*s: >= 75% recovered", run and rr >= 0.75 * len(run), "%d of %d" % (rr, len(run)))
+    if walk:  # (a stand-only report, e.g. --suite balance, has neither)
+        line("walk chest 30 N*s, 4 dirs x 3 onsets: >= 90% recovered", wr >= 0.9 * len(walk), "%d of %d" % (wr, len(walk)))
+    if run:
+        line("run chest 20 N*s: >= 75% recovered", rr >= 0.75 * len(run), "%d of %d" % (rr, len(run)))
     su = [c for c in cs if c["name"] == "sustained"]
     if su:
         s = su[0]
@@ -162,8 +164,8 @@ def balance_targets(every, cs, stand, line, out):
 
 def wild_targets(every, line, out):
     fam = lambda f, m=None: [c for c in every if c.get("family") == f and (m is None or c["motion"] == m)]
-    if not any(c.get("family", "matrix") != "matrix" for c in every):
-        return
+    if not any(c.get("family", "matrix") not in ("matrix", "walk20") for c in every):
+        return  # no wild family (walk20 is the balance suite's)
     act = fam("activation")
     if act:
         fell = [round(c.get("onset_clip_s", -1), 3) for c in act if c["fell"]]

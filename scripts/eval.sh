@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the evaluation report (docs/eval/report.json, report.txt) and the push-matrix
 # picture (docs/eval/push_matrix.png) with the default suite of rc_eval, both placements, and
-# the game's world report (docs/eval/world.json, world.txt, world_targets.txt: --suite world).
+# the game's world report (docs/eval/world.json, world.txt, world_targets.txt: --suite world), and the
+# balance reports (docs/eval/balance.*, torque_only.*: --suite balance, default and torque-only).
 #   bash scripts/eval.sh [BUILD_DIR]      (default: build; builds it first)
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,4 +21,14 @@ python3 scripts/readme_targets.py README.md docs/eval/targets.txt docs/eval/repo
 "$build/tools/rc_eval" --suite world --placement both --jobs "$(nproc)" \
   --json docs/eval/world.json --txt docs/eval/world.txt > /dev/null
 { python3 scripts/check_targets.py docs/eval/world.json paper; python3 scripts/check_targets.py docs/eval/world.json capture_point; } > docs/eval/world_targets.txt
-echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt"
+# honest balance (issue 15): the balance suite (the stand matrix and family walk20) in the default
+# mode and with rc_params.torque_only, that mode's targets, the README's tables; RC_EVAL_SWEEP=1 also
+# reruns the helper sweep (scripts/helper_sweep.py, about 7 minutes) and redraws docs/figures/helpers.png
+"$build/tools/rc_eval" --suite balance --placement both --jobs "$(nproc)" \
+  --json docs/eval/balance.json --txt docs/eval/balance.txt > /dev/null
+"$build/tools/rc_eval" --suite balance --placement both --jobs "$(nproc)" --param torque_only=1 \
+  --json docs/eval/torque_only.json --txt docs/eval/torque_only.txt > /dev/null
+{ python3 scripts/check_targets.py docs/eval/torque_only.json paper; python3 scripts/check_targets.py docs/eval/torque_only.json capture_point; } > docs/eval/torque_only_targets.txt
+if [ "${RC_EVAL_SWEEP:-0}" = 1 ]; then python3 scripts/helper_sweep.py --build "$build" --jobs "$(nproc)"; fi
+python3 scripts/readme_balance.py README.md docs/eval
+echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt, balance.json, balance.txt, torque_only.json, torque_only.txt, torque_only_targets.txt"

@@ -84,7 +84,7 @@ def plot(data, png):
         ax[0].axhline(y, color="#d62728", lw=1, ls=":", label="torque-only (no helper from outside)")
         ax[1].plot([0.0], [y], "*", color="#d62728", ms=12, label="torque-only")
     ax[0].axvline(10, color="#888888", lw=0.8, ls="-.")
-    ax[0].text(10.3, ax[0].get_ylim()[0] + 2, "10% of body weight", fontsize=7, color="#555555")
+    ax[0].text(10.3, ax[0].get_ylim()[1] - 3, "10% of body weight", fontsize=7, color="#555555")
     ax[0].set_xlabel("head-upright force cap (% of body weight)")
     ax[0].set_ylabel("standing push matrix recovered (%)")
     ax[0].set_title("recovered vs the head helper's cap", fontsize=10)
