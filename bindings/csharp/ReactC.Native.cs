@@ -509,9 +509,16 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_user_data(rc_character_id character, out uint out_user_data);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_target_pose(rc_character_id character, ref rc_pose pose);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_target_pose(rc_character_id character, IntPtr pose);
+        // The batched calls take arrays of structs. Mono's P/Invoke marshaller copies an array of
+        // structs element by element, field by field, into a native buffer and back (about 0.7 us
+        // per rc_pose, [In] or [Out] alike), though the structs are blittable; the IntPtr
+        // overloads take the arrays pinned by the caller (GCHandle, see ReactC.cs's
+        // CharacterGroup), with no copy. The array overloads are kept for existing callers.
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_characters_set_target_poses([In] rc_character_id[] characters, [In] rc_pose[] poses, int count);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_characters_set_target_poses(IntPtr characters, IntPtr poses, int count);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_pose(rc_character_id character, out rc_pose out_pose);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_characters_get_poses([In] rc_character_id[] characters, [Out] rc_pose[] out_poses, int count);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_characters_get_poses(IntPtr characters, IntPtr out_poses, int count);
         /// <summary>capacity in bodies; size query: null and 0.</summary>
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_body_transforms(rc_character_id character, [Out] rc_transform[] out_transforms, int capacity, out int out_count);
         /// <summary>capacity in bodies (3 floats each); size query: null and 0.</summary>

@@ -386,6 +386,98 @@ namespace ReactC
         }
     }
 
+    /// <summary>A fixed list of characters for the batched calls, with no allocation per call:
+    /// one native call sets or reads the poses of all of them, from and into caller-owned
+    /// rc_pose arrays (the ids are built once, here). The arrays are pinned for the call and
+    /// handed over as they are (no marshalling copy). A character destroyed after the group was
+    /// made makes the calls fail with the library's RC_ERR_INVALID_HANDLE (characters before it
+    /// in the list have been set or read by then).</summary>
+    public sealed class CharacterGroup
+    {
+        readonly Character[] _characters;
+        readonly rc_character_id[] _ids;
+
+        public CharacterGroup(params Character[] characters)
+        {
+            if (characters == null) throw new ArgumentNullException("characters");
+            _characters = (Character[])characters.Clone();
+            _ids = IdsOf(_characters);
+        }
+
+        public CharacterGroup(IEnumerable<Character> characters) : this(ToArray(characters)) { }
+
+        static Character[] ToArray(IEnumerable<Character> characters)
+        {
+            if (characters == null) throw new ArgumentNullException("characters");
+            return new List<Character>(characters).ToArray();
+        }
+
+        public int Count { get { return _characters.Length; } }
+        public Character this[int i] { get { return _characters[i]; } }
+
+        /// <summary>poses[i] becomes the target of this[i] (rc_characters_set_target_poses).</summary>
+        public void SetTargetPoses(rc_pose[] poses)
+        {
+            if (poses == null) throw new ArgumentNullException("poses");
+            if (poses.Length != _ids.Length) throw new ArgumentException("the poses and the group differ in length");
+            SetTargetPoses(_ids, poses);
+        }
+
+        /// <summary>The output poses of the group's characters into into (reused; its length
+        /// is Count) (rc_characters_get_poses).</summary>
+        public void GetPoses(rc_pose[] into)
+        {
+            if (into == null) throw new ArgumentNullException("into");
+            if (into.Length != _ids.Length) throw new ArgumentException("the poses and the group differ in length");
+            GetPoses(_ids, into);
+        }
+
+        /// <summary>The output poses into a new array.</summary>
+        public rc_pose[] GetPoses()
+        {
+            var poses = new rc_pose[_ids.Length];
+            GetPoses(_ids, poses);
+            return poses;
+        }
+
+        internal static rc_character_id[] IdsOf(Character[] characters)
+        {
+            var ids = new rc_character_id[characters.Length];
+            for (int i = 0; i < ids.Length; ++i)
+            {
+                if (characters[i] == null) throw new ArgumentNullException("characters", "characters[" + i + "] is null");
+                ids[i] = characters[i].Id;
+            }
+            return ids;
+        }
+
+        // Pinned, not marshalled: mono copies an array of structs field by field (see
+        // ReactC.Native.cs); GCHandle pinning (no unsafe code) passes the arrays' memory itself.
+        internal static void SetTargetPoses(rc_character_id[] ids, rc_pose[] poses)
+        {
+            GCHandle hi = GCHandle.Alloc(ids, GCHandleType.Pinned);
+            GCHandle hp = GCHandle.Alloc(poses, GCHandleType.Pinned);
+            try
+            {
+                ReactCLib.Check(Native.rc_characters_set_target_poses(hi.AddrOfPinnedObject(), hp.AddrOfPinnedObject(), ids.Length),
+                                "rc_characters_set_target_poses");
+            }
+            finally { hp.Free(); hi.Free(); }
+        }
+
+        internal static void GetPoses(rc_character_id[] ids, rc_pose[] into)
+        {
+            GCHandle hi = GCHandle.Alloc(ids, GCHandleType.Pinned);
+            GCHandle hp = GCHandle.Alloc(into, GCHandleType.Pinned);
+            try
+            {
+                ReactCLib.Check(Native.rc_characters_get_poses(hi.AddrOfPinnedObject(), hp.AddrOfPinnedObject(), ids.Length),
+                                "rc_characters_get_poses");
+            }
+            finally { hp.Free(); hi.Free(); }
+        }
+    }
+
     /// <summary>A character in a world (rc_character_*).</summary>
     public sealed class Character : IDisposable
     {
@@ -425,21 +517,34 @@ namespace ReactC
             return p;
         }
 
+        /// <summary>poses[i] becomes the target of characters[i], in one native call
+        /// (rc_characters_set_target_poses). Builds the id array on each call; a
+        /// <see cref="CharacterGroup"/> keeps it.</summary>
         public static void SetTargetPoses(Character[] characters, rc_pose[] poses)
         {
+            if (characters == null) throw new ArgumentNullException("characters");
+            if (poses == null) throw new ArgumentNullException("poses");
             if (characters.Length != poses.Length) throw new ArgumentException("characters and poses differ in length");
-            var ids = new rc_character_id[characters.Length];
-            for (int i = 0; i < ids.Length; ++i) ids[i] = characters[i]._id;
-            ReactCLib.Check(Native.rc_characters_set_target_poses(ids, poses, ids.Length), "rc_characters_set_target_poses");
+            CharacterGroup.SetTargetPoses(CharacterGroup.IdsOf(characters), poses);
         }
 
+        /// <summary>The output poses of the characters into a new array (rc_characters_get_poses).</summary>
         public static rc_pose[] GetPoses(Character[] characters)
         {
-            var ids = new rc_character_id[characters.Length];
-            for (int i = 0; i < ids.Length; ++i) ids[i] = characters[i]._id;
-            var poses = new rc_pose[ids.Length];
-            ReactCLib.Check(Native.rc_characters_get_poses(ids, poses, ids.Length), "rc_characters_get_poses");
+            if (characters == null) throw new ArgumentNullException("characters");
+            var poses = new rc_pose[characters.Length];
+            GetPoses(characters, poses);
             return poses;
+        }
+
+        /// <summary>The output poses of the characters into a caller-owned array of the same
+        /// length, reused from frame to frame (rc_characters_get_poses).</summary>
+        public static void GetPoses(Character[] characters, rc_pose[] into)
+        {
+            if (characters == null) throw new ArgumentNullException("characters");
+            if (into == null) throw new ArgumentNullException("into");
+            if (characters.Length != into.Length) throw new ArgumentException("characters and poses differ in length");
+            CharacterGroup.GetPoses(CharacterGroup.IdsOf(characters), into);
         }
 
         /// <summary>The number of bodies (size query).</summary>

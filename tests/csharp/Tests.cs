@@ -614,6 +614,98 @@ static class Tests
         }
     }
 
+    static void ThrowsArgument(Action call, string what)
+    {
+        try { call(); }
+        catch (ArgumentException) { return; }
+        throw new Exception(what + ": no ArgumentException");
+    }
+
+    static rc_pose[] DistinctTargets(Character[] cs)
+    {
+        var poses = new rc_pose[cs.Length];
+        for (int i = 0; i < cs.Length; ++i)
+        {
+            poses[i] = ReactCLib.BindPose(1.6f + 0.05f * i);
+            poses[i].root_position.x += 3f * i;
+            poses[i].root_position.z += 0.125f * i;
+            poses[i].joint_rotations[i % RC.JOINT_COUNT] = new Quat(0f, 0.6f, 0f, 0.8f);
+        }
+        return poses;
+    }
+
+    // CharacterGroup and the caller-owned-array overloads: the same poses as the per-character
+    // calls, the lengths checked, a destroyed character the library's error.
+    static void TestBatchedPosesMatchPerCharacterCalls()
+    {
+        using (var w = new World())
+        {
+            const int n = 5;
+            var cs = new Character[n];
+            for (int i = 0; i < n; ++i) cs[i] = w.AddCharacter();
+            var group = new CharacterGroup(cs);
+            Eq(n, group.Count, "group count");
+            Assert(ReferenceEquals(cs[3], group[3]), "group indexer");
+            rc_pose[] targets = DistinctTargets(cs);
+            group.SetTargetPoses(targets);
+            for (int i = 0; i < n; ++i) Assert(SameBytes(targets[i], cs[i].GetPose()), "group set = per-character get " + i);
+            cs[2].Activate(false);
+            Run(w, 0.5f);
+            var into = new rc_pose[n];
+            var into2 = new rc_pose[n];
+            group.GetPoses(into);
+            Character.GetPoses(cs, into2);
+            rc_pose[] fresh = group.GetPoses();
+            rc_pose[] old = Character.GetPoses(cs);
+            for (int i = 0; i < n; ++i)
+            {
+                rc_pose one = cs[i].GetPose();
+                Assert(SameBytes(one, into[i]), "group get into = per-character get " + i);
+                Assert(SameBytes(one, into2[i]), "Character.GetPoses(into) = per-character get " + i);
+                Assert(SameBytes(one, fresh[i]), "group get (new array) = per-character get " + i);
+                Assert(SameBytes(one, old[i]), "Character.GetPoses = per-character get " + i);
+            }
+            Assert(!SameBytes(into[2], into[0]), "the reacting character's pose differs");
+            // the same targets set through either path give bit-identical worlds
+            for (int i = 0; i < n; ++i) targets[i].root_position.y += 0.01f;
+            Character.SetTargetPoses(cs, targets);
+            Run(w, 0.1f);
+            group.GetPoses(into);
+            for (int i = 0; i < n; ++i) Assert(SameBytes(cs[i].GetPose(), into[i]), "after Character.SetTargetPoses " + i);
+            // the array is reused, not replaced
+            rc_pose[] same = into;
+            group.GetPoses(into);
+            Assert(ReferenceEquals(same, into), "into reused");
+            // lengths
+            ThrowsArgument(() => group.SetTargetPoses(new rc_pose[n - 1]), "group set, short");
+            ThrowsArgument(() => group.GetPoses(new rc_pose[n + 1]), "group get, long");
+            ThrowsArgument(() => Character.GetPoses(cs, new rc_pose[n - 1]), "Character.GetPoses(into), short");
+            ThrowsArgument(() => Character.SetTargetPoses(cs, new rc_pose[n + 1]), "Character.SetTargetPoses, long");
+            ThrowsArgument(() => group.GetPoses((rc_pose[])null), "group get, null");
+            ThrowsArgument(() => new CharacterGroup(new Character[] { cs[0], null }), "null character in group");
+            // a bad pose is the library's error through the group too
+            rc_pose bad = targets[1];
+            bad.root_rotation = new Quat(0, 0, 0, 0);
+            var bads = (rc_pose[])targets.Clone();
+            bads[1] = bad;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => group.SetTargetPoses(bads), "group set with a zero quaternion");
+            // an empty group is fine
+            var empty = new CharacterGroup(new Character[0]);
+            empty.SetTargetPoses(new rc_pose[0]);
+            empty.GetPoses(new rc_pose[0]);
+            Eq(0, Character.GetPoses(new Character[0]).Length, "empty Character.GetPoses");
+            // a stale character (destroyed after the group was made)
+            cs[3].Dispose();
+            Throws(RC.ERR_INVALID_HANDLE, () => group.GetPoses(into), "group get with a destroyed character");
+            Throws(RC.ERR_INVALID_HANDLE, () => group.SetTargetPoses(targets), "group set with a destroyed character");
+            Throws(RC.ERR_INVALID_HANDLE, () => Character.GetPoses(cs, into), "Character.GetPoses with a destroyed character");
+            var rest = new CharacterGroup(new List<Character> { cs[0], cs[4] });
+            var two = new rc_pose[2];
+            rest.GetPoses(two);
+            Assert(SameBytes(cs[4].GetPose(), two[1]), "a new group without it works");
+        }
+    }
+
     static void TestLevelOfDetail()
     {
         using (var w = new World())
