@@ -3,7 +3,8 @@
 //   mcs -optimize+ -out:BenchLoop.exe bench/BenchLoop.cs bindings/csharp/ReactC.Native.cs bindings/csharp/ReactC.cs
 //   cp build/libreact_c.so .  &&  mono BenchLoop.exe [--characters N] [--frames F]   (defaults 100, 600)
 // per_call: Character.SetTargetPose for each character, World.Step(1/60), Character.GetPose for
-// each; batched: Character.SetTargetPoses, World.Step, Character.GetPoses. Prints the same line
+// each; batched: a CharacterGroup made once, group.SetTargetPoses(targets), World.Step,
+// group.GetPoses(outs) into an array made once (no allocation per frame). Prints the same line
 // format as the C one (us_calls: the set/get part alone), binding "csharp". Exit 2 on bad arguments.
 using System;
 using System.Diagnostics;
@@ -30,6 +31,8 @@ static class BenchLoop
                 targets[i].root_position.x += cd.position.x;
                 baseZ[i] = (double)(bind.root_position.z + cd.position.z);
             }
+            var group = new CharacterGroup(cs);
+            var outs = new rc_pose[n];
             double checksum = 0, calls = 0;
             var wall = new Stopwatch();
             var clock = Stopwatch.StartNew();
@@ -43,11 +46,11 @@ static class BenchLoop
                 if (batched)
                 {
                     for (int i = 0; i < n; ++i) targets[i].root_position.z = (float)(baseZ[i] + dz);
-                    Character.SetTargetPoses(cs, targets);
+                    group.SetTargetPoses(targets);
                     t1 = clock.Elapsed.TotalMilliseconds;
                     w.Step(1f / 60f);
                     t2 = clock.Elapsed.TotalMilliseconds;
-                    rc_pose[] outs = Character.GetPoses(cs);
+                    group.GetPoses(outs);
                     for (int i = 0; i < n; ++i) checksum += outs[i].root_position.z;
                 }
                 else
