@@ -523,6 +523,13 @@ typedef struct rc_params {
                                         ///  root yaw torque acts between the pelvis and the stance
                                         ///  foot, and no pin holds the planted feet (their friction
                                         ///  does); 0: the paper's helpers (rc_assist); default 0
+    int32_t protective_arms;            ///< 1: once a fall is certain the arms reach toward where the
+                                        ///  body will land (down and along the fall, elbows a
+                                        ///  little bent; 80% of their gains), the neck holds the
+                                        ///  head away from that side and the legs fold (30%); a
+                                        ///  hand down, the elbows yield for 0.4 s; then, or once the
+                                        ///  head is down (at most 1.5 s), limp; 0: limp at once
+                                        ///  (as rc_character_activate(.., 1) always is); default 1
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4
@@ -731,7 +738,8 @@ RC_API int32_t rc_character_get_state_ext(rc_character_id character, rc_characte
 #define RC_LYING_NONE 0      ///< not fallen, or not at rest
 #define RC_LYING_FACE_UP 1   ///< at rest on its back
 #define RC_LYING_FACE_DOWN 2 ///< at rest on its front
-#define RC_LYING_SIDE 3      ///< at rest on its side (the chest's forward axis within 20 deg of level)
+#define RC_LYING_SIDE 3      ///< at rest on its side (the chest's left-right axis nearer the
+                             ///  vertical than its forward axis)
 
 typedef struct rc_event {
     int32_t type;   ///< RC_EVENT_*

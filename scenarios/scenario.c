@@ -651,6 +651,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
     memset(out, 0, sizeof *out);
     out->first_lift_s = -1.0f;
     out->first_plant_s = -1.0f;
+    out->head_impact_speed = -1.0f;
     out->return_err_deg = -1.0f;
     out->recover_time_s = -1.0f;
     out->walk_on_ratio = -1.0f;
@@ -775,7 +776,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         rc_character_get_body_sizes(c, ext_all, RC_BODY_COUNT, &n);
     }
     rc_transform prev_tr[RC_BODY_COUNT];
-    int have_prev = 0, other_done = 0;
+    int have_prev = 0, other_done = 0, have_head = 0;
+    float head_prev[3] = {0.0f, 0.0f, 0.0f}, head_v_last = 0.0f;
     float drift_from[3] = {0.0f, 0.0f, 0.0f};
     if (sc->terrain) {
         out->max_interpenetration_m = 0.0f;
@@ -1026,6 +1028,24 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         const uint32_t feet_mask = (1u << RC_BODY_L_FOOT) | (1u << RC_BODY_R_FOOT);
         if (st.ground_contacts & ~feet_mask) out->fell = 1;
         if (st.phase == RC_PHASE_FALLEN) out->fell = 1;
+        {
+            /* the head's first ground contact, and whether a forearm (the hands are their tips) was down first */
+            const float* hp = tr[RC_BODY_HEAD].position;
+            float hv = 0.0f;
+            if (have_head) {
+                float d2 = 0.0f;
+                for (int k = 0; k < 3; ++k) d2 += (hp[k] - head_prev[k]) * (hp[k] - head_prev[k]);
+                hv = sqrtf(d2) / dt;
+            }
+            const uint32_t forearms = (1u << RC_BODY_L_FOREARM) | (1u << RC_BODY_R_FOREARM);
+            if (out->head_impact_speed < 0.0f) {
+                if (st.ground_contacts & forearms) out->forearm_touched = 1;
+                if (st.ground_contacts & (1u << RC_BODY_HEAD)) out->head_impact_speed = fmaxf(hv, head_v_last);
+            }
+            memcpy(head_prev, hp, sizeof head_prev);
+            head_v_last = hv;
+            have_head = 1;
+        }
         if (now > onset && st.tilt / DEG > out->max_tilt_deg) out->max_tilt_deg = st.tilt / DEG;
 
         for (int leg = 0; leg < 2; ++leg) {
@@ -1165,6 +1185,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
     }
     if (out->fell) out->recovered = 0;
+    out->hands_first = out->fell && out->forearm_touched;
     out->small_push_fall = out->fell && out->max_push_ns < 20.0f;
     float sum = 0;
     for (int i = 0; i < out->step_length_count; ++i) {
@@ -1188,7 +1209,7 @@ int32_t rc_scn_set_param(rc_params* p, const char* name, float value)
         PF(lift_hip), PF(lift_knee), PF(place_time), PF(foot_force_rate), PF(foot_force_max), PF(head_force_gain),
         PF(head_force_max), PF(pin_force_max), PF(balanced_speed), PF(blend_time), PI(max_steps), PI(placement),
         PF(capture_margin), PF(handback_speed), PF(step_delay), PF(leg_clearance), PI(ground_feet), PI(foot_locks),
-        PF(absorb_limit), PI(torque_only),
+        PF(absorb_limit), PI(torque_only), PI(protective_arms),
 #undef PF
 #undef PI
     };
@@ -1265,7 +1286,14 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
         if (r->push_impulse_ns > 0.0f) fprintf(f, "%.3f", (double)(r->assist_impulse[k] / r->push_impulse_ns));
         else fprintf(f, "null");
     }
-    fprintf(f, "}}, \"first_plant_s\": ");
+    fprintf(f, "}}, ");
+    if (r->fell) {
+        fprintf(f, "\"fall\": {\"head_impact_speed\": ");
+        if (r->head_impact_speed >= 0.0f) fprintf(f, "%.2f", (double)r->head_impact_speed);
+        else fprintf(f, "null");
+        fprintf(f, ", \"hands_first\": %s}, ", r->hands_first ? "true" : "false");
+    }
+    fprintf(f, "\"first_plant_s\": ");
     if (r->first_plant_s >= 0) fprintf(f, "%.3f", (double)r->first_plant_s);
     else fprintf(f, "null");
     fprintf(f, ", \"return_err_deg\": ");

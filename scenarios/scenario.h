@@ -102,6 +102,11 @@ typedef struct rc_scn_result {
     float push_impulse_ns;   /* the pushes' impulses added up (N*s; 0 for an activation) */
     int32_t torque_only;     /* the character ran with rc_params.torque_only */
     float first_plant_s;     /* first push's onset to the first planted step; -1 if none */
+    /* falls (issue 16, protective arms) */
+    float head_impact_speed; /* the head's speed (frame to frame, the larger of the frame before and
+                                the frame of its first ground contact; m/s); -1 if it never touched */
+    int32_t hands_first;     /* a forearm touched the ground before the head did (or the head never did) */
+    int32_t forearm_touched; /* a forearm touched the ground while the head had not */
     float body_weight_n;
     float return_err_deg;    /* -1 if it never returned */
     float recover_time_s;    /* from the force's end to KINEMATIC; -1 if never */

@@ -31,4 +31,9 @@ python3 scripts/readme_targets.py README.md docs/eval/targets.txt docs/eval/repo
 { python3 scripts/check_targets.py docs/eval/torque_only.json paper; python3 scripts/check_targets.py docs/eval/torque_only.json capture_point; } > docs/eval/torque_only_targets.txt
 if [ "${RC_EVAL_SWEEP:-0}" = 1 ]; then python3 scripts/helper_sweep.py --build "$build" --jobs "$(nproc)"; fi
 python3 scripts/readme_balance.py README.md docs/eval
-echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt, balance.json, balance.txt, torque_only.json, torque_only.txt, torque_only_targets.txt"
+# falls with and without the protective arms (issue 16): the stand matrix with protective_arms 0, the
+# head's impact speed and hands-first against the default report's falls
+"$build/tools/rc_eval" --suite stand --placement both --jobs "$(nproc)" --param protective_arms=0 \
+  --json docs/eval/falls_no_arms.json --txt /dev/null > /dev/null
+python3 scripts/falls_table.py docs/eval/report.json docs/eval/falls_no_arms.json --write-readme README.md > docs/eval/falls.txt
+echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt, balance.json, balance.txt, torque_only.json, torque_only.txt, torque_only_targets.txt, falls_no_arms.json, falls.txt"

@@ -297,6 +297,7 @@ RC_API rc_params rc_default_params(void)
     p.ground_feet = 1;
     p.foot_locks = 1;
     p.absorb_limit = 0.10f;
+    p.protective_arms = 1;
     return p;
 }
 
@@ -371,6 +372,8 @@ static int32_t check_params(const char* fn, const rc_params* p)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.foot_locks = %d is not 0 or 1", fn, (int)p->foot_locks);
     if (p->torque_only != 0 && p->torque_only != 1)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.torque_only = %d is not 0 or 1", fn, (int)p->torque_only);
+    if (p->protective_arms != 0 && p->protective_arms != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.protective_arms = %d is not 0 or 1", fn, (int)p->protective_arms);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.placement = %d is not an RC_PLACEMENT_* value", fn,
                        (int)p->placement);

@@ -326,6 +326,7 @@ namespace ReactC
         public float absorb_limit;
         // appended in 0.3
         public int torque_only;             // 1: no external helper force, only joint torques and contacts; default 0
+        public int protective_arms;         // 1: once a fall is certain the arms reach toward the ground ahead of it; default 1
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -192,7 +192,8 @@ void rc_character_apply_pd(rc_character* c, float dt)
         const rc_joint_desc* jd = &c->desc.joints[j];
         float a[2], r[2];
         rc_character_joint_angles(c, j, a, r);
-        float kp = c->kp[j] * c->gain_scale, kv = c->kv[j] * c->gain_scale * c->kv_mult[j], cap = c->max_torque[j];
+        float g = fmaxf(c->gain_scale, c->gain_floor[j]);
+        float kp = c->kp[j] * g, kv = c->kv[j] * g * c->kv_mult[j], cap = c->max_torque[j];
         float d = kv + dt * kp;
         for (int k = 0; k < jd->dof; ++k) {
             if (!(d > 1e-6f)) {

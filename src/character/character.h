@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include "character/humanoid.h"
+#include "reaction/falling.h"
 #include "reaction/foot_lock.h"
 #include "reaction/stepping.h"
 #include "reaction/sway.h"
@@ -83,6 +84,8 @@ struct rc_character {
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
     float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */
+    float gain_floor[RC_JOINT_COUNT]; /* the least gain scale per joint (0 by default; protective arms) */
+    rc_fall_state fall;              /* FALLEN: the protective arms */
 
     rc_timed_force forces[RC_MAX_TIMED_FORCES];
     int32_t force_count;

@@ -432,6 +432,7 @@ void rc_controller_apply(rc_character* c, float h)
         int32_t leg = c->state.step_phase != RC_STEP_NONE ? c->step.leg : -1;
         if (c->params.leg_clearance > 0.0f) rc_legs_clear_hold(c, c->params.leg_clearance, leg);
     }
+    if (c->phase == RC_PHASE_FALLEN) rc_falling_apply(c, h);
     rc_character_apply_pd(c, h);
     apply_external_forces(c, h);
 }
@@ -500,18 +501,21 @@ static void watch_rest(rc_character* c, float h)
     }
     c->rest_time += h;
     if (c->rest_time < 0.5f || ex->lying != RC_LYING_NONE) return;
-    float q[4], fwd[3], z[3] = {0.0f, 0.0f, 1.0f}, pelvis[3], head[3];
+    /* on its side when the chest's left-right axis is nearer the vertical than its forward axis */
+    float q[4], fwd[3], lat[3], z[3] = {0.0f, 0.0f, 1.0f}, x[3] = {1.0f, 0.0f, 0.0f}, pelvis[3], head[3];
     rc_body_rot(c, RC_BODY_CHEST, q);
     rc_qrot(q, z, fwd);
-    const float side = 0.342f; /* sin 20 deg */
-    ex->lying = fwd[1] > side ? RC_LYING_FACE_UP : fwd[1] < -side ? RC_LYING_FACE_DOWN : RC_LYING_SIDE;
+    rc_qrot(q, x, lat);
+    ex->lying = fabsf(lat[1]) > fabsf(fwd[1]) ? RC_LYING_SIDE : fwd[1] > 0.0f ? RC_LYING_FACE_UP : RC_LYING_FACE_DOWN;
     rc_body_pos(c, RC_BODY_PELVIS, pelvis);
     rc_body_pos(c, RC_BODY_HEAD, head);
     ex->lying_heading = atan2f(head[0] - pelvis[0], head[2] - pelvis[2]);
     rc_character_push_event(c, RC_EVENT_AT_REST, ex->lying, pelvis);
 }
 
-static void fall(rc_character* c)
+/* brace: the controller found the fall certain (the protective arms may act); an engine's
+ * rc_character_activate(.., 1) asks for a limp ragdoll and gets one */
+static void fall(rc_character* c, int brace)
 {
     set_phase(c, RC_PHASE_FALLEN);
     c->rest_time = 0.0f;
@@ -530,6 +534,7 @@ static void fall(rc_character* c)
     }
     c->state.step_phase = RC_STEP_NONE;
     c->state.stepping_leg = -1;
+    rc_falling_begin(c, brace);
     rc_character_push_event(c, RC_EVENT_FELL, 0, c->state.com);
 }
 
@@ -575,7 +580,7 @@ void rc_controller_post_substep(rc_character* c, float h)
         /* 4.4: balance is judged from the tilt; a body other than a foot on the ground, or a
          * stepping controller that gives up, also ends in a fall */
         if (c->state.tilt > c->params.fall_tilt || (c->ground_contacts & ~feet) != 0 || c->want_fall) {
-            fall(c);
+            fall(c, 1);
             break;
         }
         rc_stepping_post(c, h);
@@ -683,7 +688,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
         rc_stepping_begin(c);
         rc_character_push_event(c, RC_EVENT_REACT, 0, c->state.com);
     }
-    if (go_limp) fall(c);
+    if (go_limp) fall(c, 0);
 }
 
 void rc_controller_new_force(rc_character* c, const float force[3], float duration)
@@ -720,6 +725,8 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     c->want_fall = 0;
     c->blend_start = 0;
     c->rest_time = 0.0f;
+    memset(c->gain_floor, 0, sizeof c->gain_floor);
+    c->fall.bracing = 0;
     c->state_ext.lying = RC_LYING_NONE;
     c->state_ext.lying_heading = 0.0f;
     set_phase(c, RC_PHASE_KINEMATIC);

@@ -50,6 +50,9 @@ def test_a_200_Ns_push_ends_fallen(world, character):
 
 def test_a_fallen_ragdoll_at_rest_says_how_it_lies(world, character):
     # pushed over forward it comes to rest face down, its head ahead (+Z); the event says the same
+    # (limp at once: with the protective arms this fall ends on its side)
+    assert character.params.protective_arms == 1
+    character.set_params(protective_arms=0)
     character.apply_force(rc.BODY_CHEST, (0, 0, 2000.0), 0.1)  # 200 N*s forward
     rest = []
     for frame in range(int(8.0 / DT)):
@@ -65,6 +68,22 @@ def test_a_fallen_ragdoll_at_rest_says_how_it_lies(world, character):
     assert abs(x.lying_heading) < 0.8  # the head toward +Z
     character.reset()
     assert character.state_ext.lying == rc.LYING_NONE
+
+
+def test_protective_arms_put_a_hand_down_before_the_head(world, character):
+    # falling forward with the protective arms (the default) a forearm touches the ground first
+    first = None
+    character.apply_force(rc.BODY_CHEST, (0, 0, 2000.0), 0.1)
+    head, forearms = 1 << rc.BODY_HEAD, (1 << rc.BODY_L_FOREARM) | (1 << rc.BODY_R_FOREARM)
+    for frame in range(int(4.0 / DT)):
+        world.step(DT)
+        g = character.state.ground_contacts
+        if first is None and g & (head | forearms):
+            first = "forearm" if g & forearms else "head"
+    assert first == "forearm"
+    with pytest.raises(rc.ReactCError) as e:
+        character.set_params(protective_arms=2)
+    assert e.value.code == rc.ERR_INVALID_ARGUMENT and "protective_arms" in str(e.value)
 
 
 def _exact_unit_quats():

@@ -309,6 +309,7 @@ class rc_params(_Struct):
         ("foot_locks", c_int32),
         ("absorb_limit", c_float),
         ("torque_only", c_int32),
+        ("protective_arms", c_int32),
     ]
 
 
