@@ -32,10 +32,8 @@ static push_result push(int torque_only, float impulse_ns)
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_def cd = rc_default_character_def();
     cd.params.torque_only = torque_only;
-    rc_character_id c;
-    CHECK_OK(rc_character_create(w, &cd, &c));
     rc_pose p;
-    CHECK_OK(rc_character_get_pose(c, &p));
+    rc_character_id c = scene_character_def(w, &cd, &p);
     hold(c, &p, 30, w);
     rc_character_state_ext x = scene_state_ext(c);
     CHECK(x.foot_load[0] == 0.0f && x.foot_load[1] == 0.0f); /* kinematic: nothing measured */

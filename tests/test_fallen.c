@@ -30,10 +30,8 @@ static fall_result fall_over(float dir_deg, rc_world_id* out_w, rc_character_id*
     /* limp at once (no protective arms: with them this fall ends on its side, tested below) */
     rc_character_def cd = rc_default_character_def();
     cd.params.protective_arms = 0;
-    rc_character_id c;
-    CHECK_OK(rc_character_create(w, &cd, &c));
     rc_pose p;
-    CHECK_OK(rc_character_get_pose(c, &p));
+    rc_character_id c = scene_character_def(w, &cd, &p);
     for (int f = 0; f < 20; ++f) {
         CHECK_OK(rc_character_set_target_pose(c, &p));
         CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
@@ -81,10 +79,8 @@ static arms_result fall_with_arms(int arms)
     rc_world_id w = scene_world(1, -9.81f);
     rc_character_def cd = rc_default_character_def();
     cd.params.protective_arms = arms;
-    rc_character_id c;
-    CHECK_OK(rc_character_create(w, &cd, &c));
     rc_pose p;
-    CHECK_OK(rc_character_get_pose(c, &p));
+    rc_character_id c = scene_character_def(w, &cd, &p);
     const float force[3] = {0.0f, 0.0f, 2000.0f};
     CHECK_OK(rc_character_apply_force(c, RC_BODY_CHEST, force, NULL, RC_SPACE_LOCAL, 0.1f));
     float prev[3] = {0, 0, 0}, v_last = 0.0f;

@@ -26,6 +26,16 @@ static inline rc_character_id scene_character(rc_world_id w, float x, float z, f
     return c;
 }
 
+/* A character at the origin with its defaults but for the def the caller filled (get it from
+ * rc_default_character_def), and its pose. */
+static inline rc_character_id scene_character_def(rc_world_id w, const rc_character_def* cd, rc_pose* out_pose)
+{
+    rc_character_id c = {0, 0};
+    CHECK_OK(rc_character_create(w, cd, &c));
+    CHECK_OK(rc_character_get_pose(c, out_pose));
+    return c;
+}
+
 static inline void scene_run(rc_world_id w, float seconds)
 {
     int frames = (int)(seconds * 60.0f + 0.5f);
