@@ -76,7 +76,7 @@ int main(void)
         rc_character_virtual_force(c, RC_BODY_HEAD, RC_BODY_L_FOOT, head, fh);
         rc_character_virtual_force(c, RC_BODY_R_FOOT, RC_BODY_PELVIS, foot, ff);
         rc_character_torque_pair(c, RC_BODY_PELVIS, RC_BODY_L_FOOT, ty);
-        dWorldStep(c->ode_world, 1.0 / 480.0);
+        dWorldQuickStep(c->ode_world, 1.0 / 480.0);
     }
     double lin[3], ang[3];
     momentum(c, lin, ang);
@@ -102,7 +102,7 @@ int main(void)
         rc_body_pos(c, RC_BODY_HEAD, head);
         const float fh[3] = {0.0f, 0.0f, 20.0f};
         rc_character_virtual_force(c, RC_BODY_HEAD, RC_BODY_L_FOOT, head, fh);
-        dWorldStep(c->ode_world, 1.0 / 480.0);
+        dWorldQuickStep(c->ode_world, 1.0 / 480.0);
     }
     rc_body_pos(c, RC_BODY_HEAD, head1);
     CHECK(head1[2] - head0[2] > 0.01f);                  /* along +Z */
