@@ -776,8 +776,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         rc_character_get_body_sizes(c, ext_all, RC_BODY_COUNT, &n);
     }
     rc_transform prev_tr[RC_BODY_COUNT];
-    int have_prev = 0, other_done = 0, have_head = 0;
-    float head_prev[3] = {0.0f, 0.0f, 0.0f}, head_v_last = 0.0f;
+    int have_prev = 0, other_done = 0;
+    float head_v_last = 0.0f; /* the head's speed over the frame before */
     float drift_from[3] = {0.0f, 0.0f, 0.0f};
     if (sc->terrain) {
         out->max_interpenetration_m = 0.0f;
@@ -894,6 +894,15 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         rc_transform tr[RC_BODY_COUNT];
         int32_t n;
         rc_character_get_body_transforms(c, tr, RC_BODY_COUNT, &n);
+        /* each body's speed over the frame (0 in the first): the fastest body, the head's impact */
+        float body_speed[RC_BODY_COUNT] = {0.0f};
+        for (int i = 0; i < RC_BODY_COUNT && have_prev; ++i) {
+            float d2 = 0.0f;
+            for (int k = 0; k < 3; ++k) d2 += (tr[i].position[k] - prev_tr[i].position[k]) * (tr[i].position[k] - prev_tr[i].position[k]);
+            body_speed[i] = sqrtf(d2) / dt;
+        }
+        memcpy(prev_tr, tr, sizeof prev_tr);
+        have_prev = 1;
         if (!activated && !reacted) {
             if (hist_n == 3) memmove(hist[0], hist[1], 2 * sizeof hist[0]), hist_n = 2;
             memcpy(hist[hist_n++], tr, sizeof tr);
@@ -941,13 +950,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         if (sc->terrain) {
             /* the world's measures: the fastest body, bodies in the boxes, the wall's face, the crate
              * touched, the second character */
-            for (int i = 0; i < RC_BODY_COUNT && have_prev; ++i) {
-                float d2 = 0.0f;
-                for (int k = 0; k < 3; ++k) d2 += (tr[i].position[k] - prev_tr[i].position[k]) * (tr[i].position[k] - prev_tr[i].position[k]);
-                if (sqrtf(d2) / dt > out->max_body_speed) out->max_body_speed = sqrtf(d2) / dt;
-            }
-            memcpy(prev_tr, tr, sizeof prev_tr);
-            have_prev = 1;
+            for (int i = 0; i < RC_BODY_COUNT; ++i) out->max_body_speed = fmaxf(out->max_body_speed, body_speed[i]);
             for (int bx = 0; bx < tw.box_count; ++bx) {
                 terrain_box box = tw.boxes[bx];
                 if (tw.platform.index1 && tw.box_ids[bx].index1 == tw.platform.index1) {
@@ -1030,21 +1033,13 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         if (st.phase == RC_PHASE_FALLEN) out->fell = 1;
         {
             /* the head's first ground contact, and whether a forearm (the hands are their tips) was down first */
-            const float* hp = tr[RC_BODY_HEAD].position;
-            float hv = 0.0f;
-            if (have_head) {
-                float d2 = 0.0f;
-                for (int k = 0; k < 3; ++k) d2 += (hp[k] - head_prev[k]) * (hp[k] - head_prev[k]);
-                hv = sqrtf(d2) / dt;
-            }
+            float hv = body_speed[RC_BODY_HEAD];
             const uint32_t forearms = (1u << RC_BODY_L_FOREARM) | (1u << RC_BODY_R_FOREARM);
             if (out->head_impact_speed < 0.0f) {
                 if (st.ground_contacts & forearms) out->forearm_touched = 1;
                 if (st.ground_contacts & (1u << RC_BODY_HEAD)) out->head_impact_speed = fmaxf(hv, head_v_last);
             }
-            memcpy(head_prev, hp, sizeof head_prev);
             head_v_last = hv;
-            have_head = 1;
         }
         if (now > onset && st.tilt / DEG > out->max_tilt_deg) out->max_tilt_deg = st.tilt / DEG;
 

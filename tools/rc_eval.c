@@ -803,14 +803,25 @@ static float quantile(float* v, int n, float q)
 /* Issue 15's measures of the helpers, over the core matrix's cases that reacted: each external
  * helper's peak against body weight and impulse against the pushes', the net momentum the
  * helpers added, the pins against the friction the feet could give, and the step timing. */
+/* A case of the core matrix (no named sequence) at this placement. */
+static int matrix_case(const suite* s, int k, int placement)
+{
+    return is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement;
+}
+
+/* ... that reacted and ran (it has a body weight). */
+static int reacted_case(const suite* s, const rc_scn_result* res, int k, int placement)
+{
+    return matrix_case(s, k, placement) && res[k].reacted && res[k].body_weight_n > 0.0f;
+}
+
 static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* res, int placement)
 {
     int n = 0;
-    for (int k = 0; k < s->count; ++k)
-        n += is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
-             res[k].body_weight_n > 0.0f;
+    for (int k = 0; k < s->count; ++k) n += reacted_case(s, res, k, placement);
     if (!n) return;
-    float* v = malloc((size_t)n * sizeof *v);
+    /* room for every case: the impulse ratios also take recovered cases a moving clip's gait absorbed */
+    float* v = malloc((size_t)s->count * sizeof *v);
     if (!v) return;
     const char* pname = placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper";
     int torque_only = 0;
@@ -823,8 +834,7 @@ static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* re
     for (int h = 0; h < 4; ++h) {
         int m = 0, over = 0;
         for (int k = 0; k < s->count; ++k)
-            if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
-                res[k].body_weight_n > 0.0f) {
+            if (reacted_case(s, res, k, placement)) {
                 float x = h < 3 ? res[k].assist_peak[h] / res[k].body_weight_n : res[k].assist_peak[h];
                 v[m++] = x;
                 over += h < 3 && x > 0.10f;
@@ -832,8 +842,7 @@ static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* re
         float p50 = quantile(v, m, 0.5f), p90 = quantile(v, m, 0.9f), mx = quantile(v, m, 1.0f);
         m = 0;
         for (int k = 0; k < s->count; ++k)
-            if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].recovered &&
-                res[k].push_impulse_ns > 0.0f)
+            if (matrix_case(s, k, placement) && res[k].recovered && res[k].push_impulse_ns > 0.0f)
                 v[m++] = res[k].assist_impulse[h] / res[k].push_impulse_ns;
         float i50 = quantile(v, m, 0.5f), i90 = quantile(v, m, 0.9f), imx = quantile(v, m, 1.0f);
         if (h < 3)
@@ -845,8 +854,7 @@ static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* re
     }
     int m = 0;
     for (int k = 0; k < s->count; ++k)
-        if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
-            res[k].push_impulse_ns > 0.0f) {
+        if (matrix_case(s, k, placement) && res[k].reacted && res[k].push_impulse_ns > 0.0f) {
             const float* hm = res[k].helper_momentum;
             v[m++] = sqrtf(hm[0] * hm[0] + hm[1] * hm[1] + hm[2] * hm[2]) / res[k].push_impulse_ns;
         }
@@ -855,8 +863,7 @@ static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* re
     m = 0;
     int over1 = 0, pinned = 0;
     for (int k = 0; k < s->count; ++k)
-        if (is_core(&s->cases[k]) && !s->cases[k].name[0] && s->cases[k].placement == placement && res[k].reacted &&
-            res[k].assist_peak[2] > 0.0f) {
+        if (matrix_case(s, k, placement) && res[k].reacted && res[k].assist_peak[2] > 0.0f) {
             v[m++] = res[k].pin_friction_ratio;
             over1 += res[k].pin_friction_ratio > 1.0f;
             pinned++;
@@ -867,7 +874,7 @@ static void write_helper_tables(FILE* f, const suite* s, const rc_scn_result* re
         m = 0;
         int in = 0;
         for (int k = 0; k < s->count; ++k) {
-            if (!is_core(&s->cases[k]) || s->cases[k].name[0] || s->cases[k].placement != placement) continue;
+            if (!matrix_case(s, k, placement)) continue;
             float x = t ? res[k].first_plant_s : res[k].first_lift_s;
             if (x < 0.0f || res[k].first_lift_s < 0.0f) continue;
             v[m++] = x;

@@ -593,8 +593,7 @@ static void joint_virtual_torque(rc_character* c, int32_t j, int32_t tip_side, c
     glm_vec3_sub((float*)p, a, r);
     glm_vec3_cross(r, (float*)f, t);
     int32_t other = c->desc.joints[j].parent == tip_side ? c->desc.joints[j].child : c->desc.joints[j].parent;
-    dBodyAddTorque(c->body[tip_side], t[0], t[1], t[2]);
-    dBodyAddTorque(c->body[other], -t[0], -t[1], -t[2]);
+    rc_character_torque_pair(c, tip_side, other, t);
 }
 
 void rc_character_virtual_force(rc_character* c, int32_t tip, int32_t base, const float p[3], const float f[3])

@@ -388,8 +388,7 @@ void rc_stepping_new_force(rc_character* c, const float force[3])
     if (c->state.step_phase != RC_STEP_NONE && s->leg >= 0) plan_target(c, s->leg); /* re-plan */
 }
 
-/* A helper force on a body; with `against` >= 0 the opposite force acts on that body, so the
- * pair is internal (like a muscle) and adds no momentum to the character as a whole. */
+/* A helper's force added to what the state reports of it (this substep's sum, its peak). */
 static void note_assist(const float f[3], float* store, float* peak)
 {
     glm_vec3_add(store, (float*)f, store);
@@ -397,6 +396,8 @@ static void note_assist(const float f[3], float* store, float* peak)
     if (m > *peak) *peak = m;
 }
 
+/* A helper force on a body; with `against` >= 0 the opposite force acts on that body, so the
+ * pair is internal (like a muscle) and adds no momentum to the character as a whole. */
 static void add_assist(rc_character* c, int32_t body, const float f[3], float* store, float* peak, int32_t against)
 {
     rc_body_add_force(c, body, f);
@@ -659,7 +660,7 @@ void rc_stepping_apply(rc_character* c, float h)
             int feet[2], nf = 0;
             for (int leg = 0; leg < 2; ++leg)
                 if (on_ground(c, leg) && !(stepping && leg == s->leg)) feet[nf++] = leg;
-            if (nf == 0) tq = 0.0f, t[1] = 0.0f;
+            if (nf == 0) tq = 0.0f;
             for (int i = 0; i < nf; ++i) {
                 float ti[3] = {0.0f, tq / (float)nf, 0.0f};
                 rc_character_torque_pair(c, RC_BODY_PELVIS, k_foot[feet[i]], ti);
