@@ -564,6 +564,8 @@ RC_API int32_t rc_resolve_proportions(const rc_character_def* def, rc_proportion
 #define RC_PHASE_REACTING 1  ///< physics: PD drives hold the pre-force posture, steps are taken
 #define RC_PHASE_BLENDING 2  ///< balanced: blending from the simulated pose back to the target
 #define RC_PHASE_FALLEN 3    ///< limp ragdoll
+#define RC_PHASE_GETTING_UP 4 ///< physics: following a get-up motion from the ground to standing
+                             ///  (rc_character_get_up); then BLENDING back to the target
 
 #define RC_STEP_NONE 0  ///< not stepping (standing on both feet, or not reacting)
 #define RC_STEP_LIFT 1  ///< 4.3: lifting the stepping foot
@@ -626,6 +628,23 @@ RC_API int32_t rc_character_reset(rc_character_id character);
 /// Switches to physics now (REACTING) without a force, e.g. to let a character go limp with
 /// go_limp = 1 (FALLEN), or to start reacting with go_limp = 0.
 RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp);
+/// Gets a FALLEN character up (GETTING_UP), from wherever and however it lies, best once it is at
+/// rest (RC_EVENT_AT_REST says face up or down, for choosing a clip). poses (count of them,
+/// frame_time s apart; count in [2, 4096], frame_time in [0.001, 1]) is a get-up animation
+/// retargeted to this ragdoll (rc_motion_get_poses, or the engine's own sampling), lying at its
+/// first pose and standing at its last: it is aligned to the body (its first pose's heading from
+/// the pelvis to the head turned onto the body's, its pelvis over the body's pelvis, its y = 0 on
+/// the ground there) and blended in from the body over 0.4 s at most. NULL poses (count 0): the
+/// built-in get-up (rolls onto its front if needed, pushes up onto hands and knees, rocks back
+/// into a crouch, stands; about 2.5-3.5 s). The motion is followed physically: the joints' drives
+/// at full gain with gravity and contacts, and a force and torque on the trunk pulling it along
+/// the motion's root path (an external helper; rc_character_state_ext.get_up_force). Standing
+/// still at the end it is handed back (RC_EVENT_RECOVERED, BLENDING, then KINEMATIC with the new
+/// alignment, as after a recovery). A push while it is on its feet starts a reaction
+/// (REACTING); earlier, or if the body cannot follow the motion, it falls again (RC_EVENT_FELL).
+/// The poses are copied. RC_ERR_WRONG_STATE unless FALLEN (or frozen by level of detail 0).
+RC_API int32_t rc_character_get_up(rc_character_id character, const rc_pose* poses, int32_t count,
+                                   float frame_time);
 /// Level of detail, for crowds. 1 (the default) simulates the character every substep. k in
 /// [2, 8] simulates it every k-th substep with a k times longer step: about k times cheaper, and
 /// coarser (README: the recovery rates measured at those steps). 0 freezes it: not simulated at
@@ -716,6 +735,9 @@ typedef struct rc_character_state_ext {
                               ///  and 1 rad/s for 0.5 s); RC_LYING_NONE otherwise
     float lying_heading;      ///< at rest: the direction from the pelvis to the head on the ground
                               ///  (rad about +Y, 0 = +Z), for aligning a get-up; 0 otherwise
+    float get_up_progress;    ///< GETTING_UP: how far along the get-up motion (0..1); 0 otherwise
+    float get_up_force;       ///< since the get-up began: the largest force the trunk's pull (an
+                              ///  external helper) applied, over the body weight; 0 before any
 } rc_character_state_ext;
 
 /// Fills out_ext (its struct_size bytes; struct_size in [8, sizeof(rc_character_state_ext)]).
@@ -734,6 +756,8 @@ RC_API int32_t rc_character_get_state_ext(rc_character_id character, rc_characte
                              ///  position: the COM), or the sway it caused has settled (value 0)
 #define RC_EVENT_AT_REST 9   ///< a fallen ragdoll has come to rest (value: RC_LYING_*; position:
                              ///  the pelvis), or has been moved off its rest again (value 0)
+#define RC_EVENT_GET_UP 10   ///< a get-up began (value: 0 the built-in motion, 1 a clip; position:
+                             ///  the pelvis); it ends with RECOVERED and KINEMATIC, or FELL
 
 #define RC_LYING_NONE 0      ///< not fallen, or not at rest
 #define RC_LYING_FACE_UP 1   ///< at rest on its back

@@ -21,7 +21,7 @@ _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2
 _Static_assert(sizeof(rc_character_def) == offsetof(rc_character_def, params) + sizeof(rc_params), "rc_character_def");
 _Static_assert(sizeof(rc_assist) == 4 * 14, "rc_assist");
 _Static_assert(sizeof(rc_character_state) == 4 * (4 + 3 + 3 + 3 + 3 + 2 + 1 + 14 + 4 + 4 + 1 + 1), "rc_character_state");
-_Static_assert(sizeof(rc_character_state_ext) == 4 * (1 + 1 + 3 + 2 + 3 + 1 + 1 + 1 + 1), "rc_character_state_ext");
+_Static_assert(sizeof(rc_character_state_ext) == 4 * (1 + 1 + 3 + 2 + 3 + 1 + 1 + 1 + 1 + 1 + 1), "rc_character_state_ext");
 _Static_assert(sizeof(rc_event) == 32 && offsetof(rc_event, time) == 8, "rc_event");
 
 typedef struct field { const char* s; const char* f; int32_t off; } field;
@@ -80,7 +80,8 @@ static const field k_fields[] = {
     F(rc_character_state_ext, struct_size), F(rc_character_state_ext, absorbing), F(rc_character_state_ext, sway_offset),
     F(rc_character_state_ext, foot_load), F(rc_character_state_ext, helper_momentum),
     F(rc_character_state_ext, helper_yaw_momentum), F(rc_character_state_ext, pin_friction_ratio),
-    F(rc_character_state_ext, lying), F(rc_character_state_ext, lying_heading),
+    F(rc_character_state_ext, lying), F(rc_character_state_ext, lying_heading), F(rc_character_state_ext, get_up_progress),
+    F(rc_character_state_ext, get_up_force),
     F(rc_event, type), F(rc_event, value), F(rc_event, time), F(rc_event, position), F(rc_event, pad_),
     F(rc_contact_def, struct_size), F(rc_contact_def, height_on), F(rc_contact_def, height_off),
     F(rc_contact_def, speed_on), F(rc_contact_def, speed_off), F(rc_contact_def, min_frames),

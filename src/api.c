@@ -134,6 +134,7 @@ RC_API const char* rc_phase_name(int32_t phase)
     case RC_PHASE_REACTING: return "REACTING";
     case RC_PHASE_BLENDING: return "BLENDING";
     case RC_PHASE_FALLEN: return "FALLEN";
+    case RC_PHASE_GETTING_UP: return "GETTING_UP";
     default: return "";
     }
 }
@@ -150,6 +151,7 @@ RC_API const char* rc_event_name(int32_t type)
     case RC_EVENT_RESET: return "RESET";
     case RC_EVENT_ABSORBED: return "ABSORBED";
     case RC_EVENT_AT_REST: return "AT_REST";
+    case RC_EVENT_GET_UP: return "GET_UP";
     default: return "";
     }
 }
@@ -1169,6 +1171,35 @@ RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp)
                        __func__);
     rc_controller_activate(c, go_limp);
     return rc_ok();
+}
+
+RC_API int32_t rc_character_get_up(rc_character_id character, const rc_pose* poses, int32_t count, float frame_time)
+{
+    CHARACTER_LIVE_OR_FAIL(c, character);
+    TRY(refuse_while_stepping(c->world, __func__));
+    if (!poses && count != 0)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: poses is NULL but count = %d (0 for the built-in get-up)", __func__, (int)count);
+    if (poses) {
+        if (count < 2 || count > RC_GETUP_MAX_POSES)
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: count = %d is not in [2, %d]", __func__, (int)count, RC_GETUP_MAX_POSES);
+        if (!isfinite(frame_time) || frame_time < 0.001f || frame_time > 1.0f)
+            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: frame_time = %g s is not in [0.001, 1]", __func__, (double)frame_time);
+        for (int32_t i = 0; i < count; ++i) {
+            rc_pose p;
+            int32_t r = check_pose(__func__, &poses[i], &p);
+            if (r != RC_OK) {
+                char why[256];
+                snprintf(why, sizeof why, "%s", rc_last_error());
+                return rc_fail(r, "%s (pose %d of %d)", why, (int)i, (int)count);
+            }
+        }
+    }
+    if (c->phase != RC_PHASE_FALLEN)
+        return rc_fail(RC_ERR_WRONG_STATE, "%s: the character is %s, not FALLEN", __func__, rc_phase_name(c->phase));
+    if (c->lod == 0)
+        return rc_fail(RC_ERR_WRONG_STATE, "%s: the character is frozen (level of detail 0); rc_character_set_lod it to 1 or more first",
+                       __func__);
+    return rc_controller_get_up(c, poses, count, frame_time) == RC_OK ? rc_ok() : RC_ERR_OUT_OF_MEMORY;
 }
 
 RC_API int32_t rc_character_set_lod(rc_character_id character, int32_t lod)

@@ -522,6 +522,7 @@ void rc_character_teardown(rc_character* c)
     memset(c->body, 0, sizeof c->body);
     if (c->home_slot >= 0 && c->world) rc_world_release_slot(c->world, c->home_slot);
     c->home_slot = -1;
+    rc_getting_up_free(c);
 }
 
 void rc_body_pos(const rc_character* c, int32_t body, float out[3])

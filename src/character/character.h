@@ -7,6 +7,7 @@
 
 #include "character/humanoid.h"
 #include "reaction/falling.h"
+#include "reaction/getting_up.h"
 #include "reaction/foot_lock.h"
 #include "reaction/stepping.h"
 #include "reaction/sway.h"
@@ -86,6 +87,7 @@ struct rc_character {
     float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */
     float gain_floor[RC_JOINT_COUNT]; /* the least gain scale per joint (0 by default; protective arms) */
     rc_fall_state fall;              /* FALLEN: the protective arms */
+    rc_getup_state getup;            /* GETTING_UP: the motion it follows */
 
     rc_timed_force forces[RC_MAX_TIMED_FORCES];
     int32_t force_count;

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "math/pose_math.h"
 #include "reaction/foot_lock.h"
+#include "reaction/getting_up.h"
 #include "reaction/ground.h"
 #include "reaction/leg_clearance.h"
 #include "reaction/stepping.h"
@@ -433,6 +434,7 @@ void rc_controller_apply(rc_character* c, float h)
         if (c->params.leg_clearance > 0.0f) rc_legs_clear_hold(c, c->params.leg_clearance, leg);
     }
     if (c->phase == RC_PHASE_FALLEN) rc_falling_apply(c, h);
+    if (c->phase == RC_PHASE_GETTING_UP) rc_getting_up_apply(c, h);
     rc_character_apply_pd(c, h);
     apply_external_forces(c, h);
 }
@@ -458,6 +460,8 @@ void rc_controller_update_state(rc_character* c)
     ex->foot_load[0] = c->dynamic ? c->foot_load[0] : 0.0f;
     ex->foot_load[1] = c->dynamic ? c->foot_load[1] : 0.0f;
     ex->absorbing = c->sway.active;
+    ex->get_up_progress = c->phase == RC_PHASE_GETTING_UP ? rc_getting_up_progress(c) : 0.0f;
+    ex->get_up_force = c->getup.peak_force;
     ex->sway_offset[0] = c->sway.offset[0], ex->sway_offset[1] = 0.0f, ex->sway_offset[2] = c->sway.offset[2];
 }
 
@@ -567,6 +571,35 @@ static void start_blending(rc_character* c)
     set_phase(c, RC_PHASE_BLENDING);
 }
 
+/* After a get-up the animation is aligned to the standing body: its heading turned onto the one
+ * the get-up faces, its feet's midpoint onto the body's, raised by the ground's rise from under
+ * the animation's feet to under the body's. */
+static void align_after_get_up(rc_character* c)
+{
+    static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+    const float up[3] = {0.0f, 1.0f, 0.0f};
+    float yaw = rc_getting_up_heading(c) - rc_heading_of(c->target.root_rotation), q[4];
+    rc_quat_axis_angle(up, yaw, q);
+    rc_transform tb[RC_BODY_COUNT];
+    rc_character_pose_to_bodies(c, &c->target, tb);
+    float anim[3] = {0}, body[3] = {0};
+    for (int leg = 0; leg < 2; ++leg) {
+        float r[3], p[3];
+        rc_qrot(q, tb[feet[leg]].position, r);
+        rc_body_pos(c, feet[leg], p);
+        for (int k = 0; k < 3; ++k) anim[k] += 0.5f * r[k], body[k] += 0.5f * p[k];
+    }
+    const float reach = 0.5f * c->def.height;
+    /* the ground under the body's feet and under the animation's own (unaligned) feet */
+    float g_body = rc_ground_y_from(c, body[0], body[2], body[1] + reach, NULL);
+    float g_anim = rc_ground_y_from(c, 0.5f * (tb[feet[0]].position[0] + tb[feet[1]].position[0]),
+                                    0.5f * (tb[feet[0]].position[2] + tb[feet[1]].position[2]), anim[1] + reach, NULL);
+    c->align_yaw = yaw;
+    c->align_pos[0] = body[0] - anim[0];
+    c->align_pos[1] = g_body > RC_GROUND_NONE && g_anim > RC_GROUND_NONE ? g_body - g_anim : 0.0f;
+    c->align_pos[2] = body[2] - anim[2];
+}
+
 void rc_controller_post_substep(rc_character* c, float h)
 {
     rc_controller_update_state(c);
@@ -604,6 +637,17 @@ void rc_controller_post_substep(rc_character* c, float h)
         }
         break;
     case RC_PHASE_FALLEN: watch_rest(c, h); break;
+    case RC_PHASE_GETTING_UP: {
+        int32_t r = rc_getting_up_post(c, h);
+        if (r < 0) fall(c, 1);
+        if (r > 0) { /* standing: handed back like after a recovery */
+            align_after_get_up(c);
+            rc_character_bodies_to_pose(c, &c->step.blend_from);
+            rc_character_push_event(c, RC_EVENT_RECOVERED, 0, c->state.com);
+            start_blending(c);
+        }
+        break;
+    }
     default: break;
     }
 }
@@ -612,6 +656,26 @@ void rc_controller_end_step(rc_character* c)
 {
     /* A kinematic (or blending) character ends the step exactly on its goal. */
     if (!c->dynamic) rc_character_place(c, c->target_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
+}
+
+/* The dynamic body (hold already set) starts REACTING from where it is. */
+static void begin_reacting(rc_character* c)
+{
+    c->gain_scale = 1.0f;
+    memset(&c->state.assist, 0, sizeof c->state.assist);
+    memset(c->state.assist_impulse, 0, sizeof c->state.assist_impulse);
+    memset(c->state_ext.helper_momentum, 0, sizeof c->state_ext.helper_momentum);
+    c->state_ext.helper_yaw_momentum = 0.0f;
+    c->state_ext.pin_friction_ratio = 0.0f;
+    c->step.pin_now[0] = c->step.pin_now[1] = 0.0f;
+    c->state.last_step_length = 0.0f;
+    c->state.step_count = 0;
+    c->want_fall = 0;
+    c->blend_start = 0;
+    set_phase(c, RC_PHASE_REACTING);
+    rc_controller_update_state(c);
+    rc_stepping_begin(c);
+    rc_character_push_event(c, RC_EVENT_REACT, 0, c->state.com);
 }
 
 void rc_controller_activate(rc_character* c, int go_limp)
@@ -672,21 +736,7 @@ void rc_controller_activate(rc_character* c, int go_limp)
         rc_character_set_dynamic(c, 1);
         rc_character_place(c, t, (const float(*)[3])lin, (const float(*)[3])ang);
         rc_character_mark_overlaps(c);
-        c->gain_scale = 1.0f;
-        memset(&c->state.assist, 0, sizeof c->state.assist);
-        memset(c->state.assist_impulse, 0, sizeof c->state.assist_impulse);
-        memset(c->state_ext.helper_momentum, 0, sizeof c->state_ext.helper_momentum);
-        c->state_ext.helper_yaw_momentum = 0.0f;
-        c->state_ext.pin_friction_ratio = 0.0f;
-        c->step.pin_now[0] = c->step.pin_now[1] = 0.0f;
-        c->state.last_step_length = 0.0f;
-        c->state.step_count = 0;
-        c->want_fall = 0;
-        c->blend_start = 0;
-        set_phase(c, RC_PHASE_REACTING);
-        rc_controller_update_state(c);
-        rc_stepping_begin(c);
-        rc_character_push_event(c, RC_EVENT_REACT, 0, c->state.com);
+        begin_reacting(c);
     }
     if (go_limp) fall(c, 0);
 }
@@ -697,8 +747,43 @@ void rc_controller_new_force(rc_character* c, const float force[3], float durati
         rc_sway_take(c);
         return;
     }
+    if (c->phase == RC_PHASE_GETTING_UP) {
+        /* on its feet, the stepping controller takes the push from the pose it stands in;
+         * earlier it falls again */
+        if (!rc_getting_up_on_feet(c) || !c->state.foot_contact[0] || !c->state.foot_contact[1]) {
+            fall(c, 1);
+            return;
+        }
+        rc_pose now;
+        rc_character_bodies_to_pose(c, &now);
+        rc_character_pose_angles(c, &now, c->hold);
+        for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
+        memset(c->gain_floor, 0, sizeof c->gain_floor);
+        begin_reacting(c);
+    }
     if (c->phase == RC_PHASE_KINEMATIC || c->phase == RC_PHASE_BLENDING) rc_controller_activate(c, 0);
     if (c->phase == RC_PHASE_REACTING) rc_stepping_new_force(c, force);
+}
+
+int32_t rc_controller_get_up(rc_character* c, const rc_pose* poses, int32_t count, float frame_time)
+{
+    int32_t r = rc_getting_up_begin(c, poses, count, frame_time);
+    if (r != RC_OK) return r;
+    c->gain_scale = 1.0f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
+    memset(c->gain_floor, 0, sizeof c->gain_floor);
+    c->fall.bracing = 0;
+    c->rest_time = 0.0f;
+    c->state_ext.lying = RC_LYING_NONE;
+    c->state_ext.lying_heading = 0.0f;
+    c->want_fall = 0;
+    c->blend_start = 0;
+    set_phase(c, RC_PHASE_GETTING_UP);
+    rc_controller_update_state(c);
+    float p[3];
+    rc_body_pos(c, RC_BODY_PELVIS, p);
+    rc_character_push_event(c, RC_EVENT_GET_UP, poses ? 1 : 0, p);
+    return RC_OK;
 }
 
 void rc_controller_reset(rc_character* c, int nonfinite)
@@ -727,6 +812,7 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     c->rest_time = 0.0f;
     memset(c->gain_floor, 0, sizeof c->gain_floor);
     c->fall.bracing = 0;
+    c->getup.peak_force = 0.0f;
     c->state_ext.lying = RC_LYING_NONE;
     c->state_ext.lying_heading = 0.0f;
     set_phase(c, RC_PHASE_KINEMATIC);
