@@ -184,8 +184,6 @@ static void build_procedural(rc_character* c, rc_getup_state* g, float heading)
     yaw_pitch(heading, DEG(90), 0.0f, k->root_rotation);
     k->anchor = BIT(RC_BODY_PELVIS), k->support = TRUNK;
     place_key(c, k, k->anchor, pelvis, k->support);
-    key_bodies(c, k, t);
-    mask_mean(t, HANDS, anchor);
     /* onto hands and knees: the trunk pitched so that both touch the ground */
     k = add_key(g, RC_GETUP_PUSH_TIME);
     set_angles(c, k, k_fours);
@@ -197,15 +195,15 @@ static void build_procedural(rc_character* c, rc_getup_state* g, float heading)
         if (d < best) best = d, best_pitch = pitch;
     }
     yaw_pitch(heading, best_pitch, 0.0f, k->root_rotation);
-    k->anchor = HANDS, k->support = HANDS | SHINS;
-    place_key(c, k, k->anchor, anchor, k->support);
+    k->anchor = BIT(RC_BODY_PELVIS), k->support = HANDS | SHINS;
+    place_key(c, k, k->anchor, pelvis, k->support);
     key_bodies(c, k, t);
-    mask_mean(t, FEET, anchor);
-    /* rock back onto the feet into a crouch, then stand */
+    mask_mean(t, SHINS, anchor);
+    /* back into a crouch over the knees, then stand */
     k = add_key(g, RC_GETUP_CROUCH_TIME);
     set_angles(c, k, k_crouch);
     yaw_pitch(heading, RC_CROUCH_PITCH, 0.0f, k->root_rotation);
-    k->anchor = FEET, k->support = FEET;
+    k->anchor = SHINS, k->support = FEET;
     place_key(c, k, k->anchor, anchor, k->support);
     k->feet_down = 1;
     key_bodies(c, k, t);

@@ -4,10 +4,11 @@
  * The motion is a list of keys (root placement and joint angles over time): the engine's clip
  * (poses, aligned to where and how the body lies: its heading from the pelvis to the head, its
  * pelvis over the same spot, the clip's ground on the world's), or the built-in one: roll onto
- * the front (if it lies on its back or side), push up onto hands and knees, rock back into a
- * crouch, stand. The built-in keys are placed from the body's own dimensions: each key stands its
- * supporting bodies on the ground (the world's ground query) and keeps one body where the key
- * before had it (the hands while pushing up, the feet while rising).
+ * the front (if it lies on its back or side), push up onto hands and knees, sit back into a
+ * crouch over the knees, stand. The built-in keys are placed from the body's own dimensions: each
+ * key stands its supporting bodies on the ground (the world's ground query) and puts its anchor
+ * where the simulated body has it as the key before is reached (the pelvis while pushing up, the
+ * knees into the crouch, the feet while standing), so the plan follows the body, not the reverse.
  *
  * Tracking is physical (gravity, contacts, joint limits): the joints' PD drives take the key's
  * angles at full gain, and a force and a torque on the trunk pull the pelvis along the key's root
