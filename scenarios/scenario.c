@@ -766,6 +766,11 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         out->push_impulse_ns += imp;
     }
     double t_end = last_end + (env->after_s > 0 ? env->after_s : 6.0);
+    if (sc->get_up) t_end = last_end + 16.0; /* to rest (a few s), then up to 8 s to stand */
+    double getup_rest_t = -1.0, getup_done_t = -1.0;
+    float getup_rest_pelvis[3] = {0.0f, 0.0f, 0.0f};
+    out->getup_time_s = -1.0f;
+    out->getup_tilt_deg = -1.0f;
 
     rc_pose target;
     rc_character_get_pose(c, &target);
@@ -946,7 +951,35 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 }
             }
             if (ev[i].type == RC_EVENT_ABSORBED && ev[i].value == 1) absorbed = 1, out->absorbed += 1;
+            if (!sc->get_up || getup_done_t >= 0.0) continue;
+            /* getting up: at rest it is asked to, then timed to KINEMATIC */
+            if (ev[i].type == RC_EVENT_AT_REST && ev[i].value != RC_LYING_NONE && !out->getup_tried) {
+                const rc_pose* poses = NULL;
+                int32_t count = 0;
+                float ft = 0.0f;
+                if (sc->get_up == RC_SCN_GET_UP_CLIP) {
+                    int side = ev[i].value == RC_LYING_FACE_UP ? 0 : 1;
+                    poses = env->get_up_poses[side], count = env->get_up_count[side], ft = env->get_up_frame_time[side];
+                }
+                if ((r = rc_character_get_up(c, poses, count, ft)) != RC_OK) break;
+                out->getup_tried = 1;
+                out->getup_lying = ev[i].value;
+                getup_rest_t = ev[i].time;
+                memcpy(getup_rest_pelvis, tr[RC_BODY_PELVIS].position, sizeof getup_rest_pelvis);
+            }
+            if (!out->getup_tried) continue;
+            if (ev[i].type == RC_EVENT_FELL) out->getup_fell_again = 1, getup_done_t = now;
+            if (ev[i].type == RC_EVENT_RECOVERED) out->getup_tilt_deg = st.tilt / DEG;
+            if (ev[i].type == RC_EVENT_KINEMATIC) {
+                out->getup_stood = 1;
+                out->getup_time_s = (float)(ev[i].time - getup_rest_t);
+                out->getup_moved_m = hypotf(tr[RC_BODY_PELVIS].position[0] - getup_rest_pelvis[0],
+                                            tr[RC_BODY_PELVIS].position[2] - getup_rest_pelvis[2]);
+                getup_done_t = now;
+            }
         }
+        if (r != RC_OK) break;
+        if (out->getup_tried) out->getup_force_bw = fmaxf(out->getup_force_bw, stx.get_up_force);
         if (sc->terrain) {
             /* the world's measures: the fastest body, bodies in the boxes, the wall's face, the crate
              * touched, the second character */
@@ -1152,6 +1185,8 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
         if (fn) fn(user, now, c, &st);
         if (out->recovered && out->return_err_deg >= 0 && (!other.index1 || other_done)) break; /* all measured */
+        if (sc->get_up && getup_done_t >= 0.0 && now >= getup_done_t + 0.5) break; /* stood (or fell again), shown */
+        if (sc->get_up && getup_rest_t >= 0.0 && now >= getup_rest_t + 8.0) break;  /* did not stand in 8 s */
     }
     if (!out->recovered) {
         rc_character_state st;
@@ -1316,6 +1351,19 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
                     (double)r->max_interpenetration_m, r->other_reacted ? "true" : "false", r->other_recovered ? "true" : "false",
                     r->other_fell ? "true" : "false");
         if (sc->terrain == RC_SCN_TERRAIN_PLATFORM) fprintf(f, ", \"platform_drift_m\": %.3f", (double)r->platform_drift_m);
+    }
+    if (sc->get_up) {
+        static const char* lying[4] = {"none", "face_up", "face_down", "side"};
+        fprintf(f, ", \"get_up\": {\"motion\": \"%s\", \"tried\": %s, \"lying\": \"%s\", \"stood\": %s, \"fell_again\": %s, "
+                   "\"time_s\": ", sc->get_up == RC_SCN_GET_UP_CLIP ? "clip" : "built_in", r->getup_tried ? "true" : "false",
+                lying[r->getup_lying >= 0 && r->getup_lying < 4 ? r->getup_lying : 0], r->getup_stood ? "true" : "false",
+                r->getup_fell_again ? "true" : "false");
+        if (r->getup_time_s >= 0.0f) fprintf(f, "%.2f", (double)r->getup_time_s);
+        else fprintf(f, "null");
+        fprintf(f, ", \"tilt_deg\": ");
+        if (r->getup_tilt_deg >= 0.0f) fprintf(f, "%.2f", (double)r->getup_tilt_deg);
+        else fprintf(f, "null");
+        fprintf(f, ", \"force_bw\": %.3f, \"moved_m\": %.2f}", (double)r->getup_force_bw, (double)r->getup_moved_m);
     }
     if (timings) fprintf(f, ", \"cpu_us_per_step\": %.2f", (double)r->cpu_us_per_step);
     fprintf(f, ", \"error\": %d}", (int)r->error);

@@ -59,7 +59,12 @@ typedef struct rc_scn_case {
     int32_t terrain_levels; /* step/stair: steps (1: a kerb) */
     int32_t terrain_down;   /* step/stair: 1 = the character stands on the upper level, the drop ahead */
     float terrain_speed;    /* platform: m/s */
+    int32_t get_up;         /* after a fall at rest: 0 nothing; RC_SCN_GET_UP_BUILT_IN or
+                               RC_SCN_GET_UP_CLIP (the env's clips, by how it lies) */
 } rc_scn_case;
+
+#define RC_SCN_GET_UP_BUILT_IN 1
+#define RC_SCN_GET_UP_CLIP 2
 
 typedef enum {
     RC_SCN_TERRAIN_NONE = 0,
@@ -137,6 +142,15 @@ typedef struct rc_scn_result {
                                 stood on the terrain) */
     float min_sim_feet_gap_m; /* the most sunk sole corner (m) over the frames the bodies are simulated
                                  (REACTING, FALLEN); 0 if never below the ground */
+    /* getting up (rc_scn_case.get_up; all 0 / -1 otherwise) */
+    int32_t getup_tried;     /* it fell, came to rest and rc_character_get_up was called */
+    int32_t getup_lying;     /* RC_LYING_* at rest */
+    int32_t getup_stood;     /* handed back (KINEMATIC again) */
+    int32_t getup_fell_again; /* RC_EVENT_FELL during the get-up */
+    float getup_time_s;      /* from coming to rest to KINEMATIC; -1 if never */
+    float getup_tilt_deg;    /* the body's lean (pelvis to head) when handed back; -1 if never */
+    float getup_force_bw;    /* the largest trunk force of the get-up over the body weight */
+    float getup_moved_m;     /* the pelvis from where it lay to where it stands (along the ground) */
 } rc_scn_result;
 
 /* Per-frame callback (Nullable) for pictures and BVH recordings: called after every frame. A
@@ -160,6 +174,11 @@ typedef struct rc_scn_env {
     char param_names[RC_SCN_MAX_PARAMS][32];
     float param_values[RC_SCN_MAX_PARAMS];
     int32_t param_count;
+    /* RC_SCN_GET_UP_CLIP: the get-up clips for a body lying [0] on its back, [1] on its front or
+     * side (retargeted poses, count, frame time) */
+    const rc_pose* get_up_poses[2];
+    int32_t get_up_count[2];
+    float get_up_frame_time[2];
 } rc_scn_env;
 
 /* Sets a scalar field of rc_params by its name (as in react_c.h: "head_force_max",

@@ -39,6 +39,7 @@ typedef struct options {
     const char* timings_path;
     const char* clip;     /* the wild families run on this clip instead of the CMU walk and run */
     const char* map;
+    const char* getup_bvh_dir; /* --getup-bvh DIR: where the get-up clips are written */
     int jobs;
     int randoms;          /* random sequences per motion and family */
     int sweep_onsets;     /* onsets per gait cycle */
@@ -726,7 +727,9 @@ static void usage(FILE* f)
             "                       random sequences, activations), world (the game's world: family terrain),\n"
             "                       quick (a small core), stand (the stand matrix), balance (the stand matrix and\n"
             "                       a walk pushed at the chest with 20 N*s, 8 directions x 3 gait phases:\n"
-            "                       family walk20; for --param torque_only=1 and scripts/helper_sweep.py)\n"
+            "                       family walk20; for --param torque_only=1 and scripts/helper_sweep.py),\n"
+            "                       getup (the stand matrix at 100-200 N*s; each fall at rest gets up with the\n"
+            "                       built-in motion, family getup, and with a recorded clip, family getup_clip)\n"
             "  --family LIST        only these families, comma-separated: matrix, sweep, random, random_small,\n"
             "                       activation (the sequences 'successive' and 'sustained' belong to matrix),\n"
             "                       terrain (slopes, stairs, kerbs, walls, a crate, bumps, a moving platform,\n"
@@ -738,6 +741,7 @@ static void usage(FILE* f)
             "  --clip FILE.bvh      the wild families on this clip (any BVH) instead of the CMU walk and run\n"
             "  --map FILE           a skeleton map for --clip: lines 'slot = joint' (slot: a body name, or\n"
             "                       left_hand, right_hand, left_toe, right_toe, neck; '#' comments)\n"
+            "  --getup-bvh DIR      getup: write the clips (getup_clip_face_up.bvh, getup_clip_face_down.bvh) there\n"
             "  --height M --mass KG another body (default 1.75 m, 70 kg)\n"
             "  --substep S          the world's substep (s); --iterations N: the solver's iterations\n"
             "  --lod K              the pushed character's level of detail (rc_character_set_lod, 2..8)\n"
@@ -916,6 +920,170 @@ static void write_walk20_table(FILE* f, const suite* s, const rc_scn_result* res
 }
 
 /* One line per family, motion and placement: the counts a reader looks for first. */
+
+/* Getting up (issue 16, --suite getup): every case of the stand matrix at 100-200 N*s, and when
+ * it falls and comes to rest it is asked to get up: with the built-in motion (family getup) and
+ * with a clip (family getup_clip). The clips are the built-in get-up recorded from one fall onto
+ * the back and one onto the front, written as BVH on the CMU skeleton with their frame time a
+ * tenth longer (an edit: slower), loaded back and retargeted, as an engine would supply them. */
+static void build_getup(suite* s, int placement)
+{
+    for (int g = RC_SCN_GET_UP_BUILT_IN; g <= RC_SCN_GET_UP_CLIP; ++g)
+        for (int p = 0; p < N_PARTS; ++p)
+            for (int d = 0; d < N_DIR; ++d)
+                for (int i = N_IMP - 3; i < N_IMP; ++i) {
+                    rc_scn_case c = rc_scn_make(RC_SCN_STAND, k_parts[p], 45.0f * (float)d, k_impulses[i], RC_ONSET_NONE, placement);
+                    c.get_up = g;
+                    snprintf(c.family, sizeof c.family, "%s", g == RC_SCN_GET_UP_CLIP ? "getup_clip" : "getup");
+                    add(s, c);
+                }
+}
+
+typedef struct getup_record {
+    rc_pose* poses;
+    int32_t count, cap, done;
+} getup_record;
+
+static void record_getup(void* user, double t, rc_character_id c, const rc_character_state* st)
+{
+    (void)t;
+    getup_record* r = user;
+    if (r->done) return;
+    if (st->phase == RC_PHASE_GETTING_UP) {
+        if (r->count == r->cap) {
+            r->cap = r->cap ? 2 * r->cap : 256;
+            rc_pose* n = realloc(r->poses, (size_t)r->cap * sizeof *n);
+            if (!n) exit(2);
+            r->poses = n;
+        }
+        rc_character_get_pose(c, &r->poses[r->count++]);
+    } else if (r->count > 0) {
+        r->done = 1;
+    }
+}
+
+/* One get-up clip: the built-in get-up of the first of the cases that comes to rest lying as
+ * wanted, through BVH and back (slowed by a tenth). 0 if none did. bvh_out (Nullable): the
+ * edited BVH's path. */
+static int make_getup_clip(rc_scn_env* env, int placement, float height, int32_t want, int side, const char* bvh_out)
+{
+    static const struct { const char* part; float dir; float imp; } tries[] = {
+        {"chest", 0, 200}, {"chest", 180, 200}, {"chest", 45, 200}, {"chest", 315, 200}, {"belly", 180, 200},
+        {"head", 0, 200}, {"pelvis", 0, 200}, {"chest", 135, 200}, {"head", 180, 150}, {"belly", 0, 150}};
+    for (size_t k = 0; k < sizeof tries / sizeof tries[0]; ++k) {
+        rc_scn_case c = rc_scn_make(RC_SCN_STAND, tries[k].part, tries[k].dir, tries[k].imp, RC_ONSET_NONE, placement);
+        c.get_up = RC_SCN_GET_UP_BUILT_IN;
+        c.height = height;
+        getup_record rec = {NULL, 0, 0, 0};
+        rc_scn_result res;
+        rc_scn_env plain = *env;
+        if (rc_scn_run(&plain, &c, &res, record_getup, &rec) != RC_OK || !res.getup_stood || res.getup_lying != want || rec.count < 2) {
+            free(rec.poses);
+            continue;
+        }
+        rc_motion_id skel, m, back;
+        int ok = rc_scn_load_clip(env, RC_SCN_WALK, NULL, NULL, height, &skel) == RC_OK;
+        ok = ok && rc_motion_create_recording(skel, env->frame_dt, &m) == RC_OK;
+        for (int32_t i = 0; ok && i < rec.count; ++i) ok = rc_motion_append_pose(m, &rec.poses[i]) == RC_OK;
+        free(rec.poses);
+        int32_t len = 0;
+        ok = ok && rc_motion_save_bvh_memory(m, 1.0f, NULL, 0, &len) == RC_OK;
+        char* text = ok ? malloc((size_t)len + 64) : NULL;
+        ok = ok && text && rc_motion_save_bvh_memory(m, 1.0f, text, len + 1, &len) == RC_OK;
+        char* ft = ok ? strstr(text, "Frame Time:") : NULL;
+        ok = ok && ft;
+        if (ok) { /* the edit: a tenth slower */
+            char* eol = strchr(ft, '\n');
+            char line[64];
+            int n = snprintf(line, sizeof line, "Frame Time: %.6f", (double)(env->frame_dt * 1.1f));
+            memmove(ft + n, eol, strlen(eol) + 1);
+            memcpy(ft, line, (size_t)n);
+            if (bvh_out) {
+                FILE* f = fopen(bvh_out, "w");
+                if (f) fputs(text, f), fclose(f);
+            }
+        }
+        ok = ok && rc_motion_load_bvh_memory(text, (int32_t)strlen(text), NULL, &back) == RC_OK;
+        free(text);
+        int32_t n = 0;
+        float frame_time = 0.0f;
+        ok = ok && rc_motion_set_target(back, height, NULL) == RC_OK && rc_motion_get_poses(back, NULL, NULL, 0, &n) == RC_OK &&
+             rc_motion_get_frame_time(back, &frame_time) == RC_OK;
+        rc_pose* poses = ok ? calloc((size_t)n, sizeof *poses) : NULL;
+        ok = ok && poses && rc_motion_get_poses(back, poses, NULL, n, &n) == RC_OK;
+        if (!ok) {
+            fprintf(stderr, "rc_eval: the get-up clip: %s\n", rc_last_error());
+            free(poses);
+            return 0;
+        }
+        rc_motion_destroy(back);
+        rc_motion_destroy(m);
+        rc_motion_destroy(skel);
+        env->get_up_poses[side] = poses;
+        env->get_up_count[side] = n;
+        env->get_up_frame_time[side] = frame_time;
+        fprintf(stderr, "rc_eval: get-up clip for lying %s: %d frames (stand %s %.0f %.0f)\n", side ? "face down" : "face up", (int)n,
+                tries[k].part, (double)tries[k].dir, (double)tries[k].imp);
+        return 1;
+    }
+    return 0;
+}
+
+/* A get-up counts when it stood (KINEMATIC) within 4 s of coming to rest, upright within 5 deg. */
+static int getup_ok(const rc_scn_result* r) { return r->getup_stood && r->getup_time_s <= 4.0f && r->getup_tilt_deg <= 5.0f; }
+
+static void write_getup_tables(FILE* f, const suite* s, const rc_scn_result* res, int placement)
+{
+    const char* pname = placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper";
+    static const char* fams[2] = {"getup", "getup_clip"};
+    static const char* lying[4] = {"-", "face up", "face down", "side"};
+    for (int fi = 0; fi < 2; ++fi) {
+        int any = 0;
+        for (int k = 0; k < s->count && !any; ++k) any = s->cases[k].placement == placement && !strcmp(s->cases[k].family, fams[fi]);
+        if (!any) continue;
+        fprintf(f, "\nget up (%s), stand matrix at 100-200 N*s, placement %s: of the falls that came to rest, stood\n"
+                   "(KINEMATIC) within 4 s of rest and upright within 5 deg at the hand-back\n",
+                fi ? "a recorded clip, slowed by a tenth" : "built-in motion", pname);
+        fprintf(f, "%8s %6s %6s %6s %6s %9s %9s %9s %11s %9s\n", "from", "falls", "stood", "<=4 s", "again", "t p50 s", "t max s",
+                "tilt max", "force p50", "moved p50");
+        float* tv = malloc(sizeof(float) * (size_t)(s->count + 1));
+        float* fv = malloc(sizeof(float) * (size_t)(s->count + 1));
+        float* mv = malloc(sizeof(float) * (size_t)(s->count + 1));
+        int tot[4] = {0};
+        for (int d = 0; d <= N_DIR; ++d) {
+            int falls = 0, stood = 0, ok = 0, again = 0, nt = 0, nf = 0, nm = 0;
+            float tmax = 0.0f, tilt = 0.0f;
+            for (int k = 0; k < s->count; ++k) {
+                const rc_scn_case* c = &s->cases[k];
+                const rc_scn_result* r = &res[k];
+                if (c->placement != placement || strcmp(c->family, fams[fi]) || !r->getup_tried) continue;
+                if (d < N_DIR && (int)c->pushes[0].dir_deg != 45 * d) continue;
+                falls++, stood += r->getup_stood, ok += getup_ok(r), again += r->getup_fell_again;
+                if (r->getup_stood) tv[nt++] = r->getup_time_s, tmax = fmaxf(tmax, r->getup_time_s), tilt = fmaxf(tilt, r->getup_tilt_deg),
+                                    mv[nm++] = r->getup_moved_m;
+                fv[nf++] = r->getup_force_bw;
+            }
+            if (d == N_DIR) fprintf(f, "%8s", "all"), tot[0] = falls, tot[1] = ok;
+            else fprintf(f, "%8d", 45 * d);
+            fprintf(f, " %6d %6d %6d %6d %9.2f %9.2f %9.1f %11.2f %9.2f\n", falls, stood, ok, again, (double)quantile(tv, nt, 0.5f),
+                    (double)tmax, (double)tilt, (double)quantile(fv, nf, 0.5f), (double)quantile(mv, nm, 0.5f));
+        }
+        fprintf(f, "  by how it lay:");
+        for (int l = 1; l < 4; ++l) {
+            int n = 0, ok = 0;
+            for (int k = 0; k < s->count; ++k) {
+                const rc_scn_case* c = &s->cases[k];
+                if (c->placement != placement || strcmp(c->family, fams[fi]) || !res[k].getup_tried || res[k].getup_lying != l) continue;
+                n++, ok += getup_ok(&res[k]);
+            }
+            fprintf(f, "  %s %d of %d", lying[l], ok, n);
+        }
+        fprintf(f, "\n  stood within 4 s, upright: %d of %d falls (%.1f%%; target 95%%)\n", tot[1], tot[0],
+                tot[0] ? 100.0 * tot[1] / tot[0] : 0.0);
+        free(tv), free(fv), free(mv);
+    }
+}
+
 static void summary(FILE* f, const suite* s, const rc_scn_result* res)
 {
     const char* fams[] = {"matrix", "sweep", "random_small", "random", "activation", "terrain", "walk20"};
@@ -948,7 +1116,7 @@ int main(int argc, char** argv)
     o.randoms = 200;
     o.sweep_onsets = 16;
     o.activations = 200;
-    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0, {{0}}, {0}, 0};
+    rc_scn_env env = {RC_SHARED_DIR_DEFAULT, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0, {{0}}, {0}, 0, {NULL, NULL}, {0, 0}, {0.0f, 0.0f}};
     for (int i = 1; i < argc; ++i)
         if (!strcmp(argv[i], "--shared") && i + 1 < argc) env.shared_dir = argv[i + 1];
     for (int i = 1; i < argc; ++i)
@@ -983,6 +1151,7 @@ int main(int argc, char** argv)
         else if (!strcmp(a, "--activations") && more) o.activations = atoi(argv[++i]);
         else if (!strcmp(a, "--clip") && more) o.clip = argv[++i];
         else if (!strcmp(a, "--map") && more) o.map = argv[++i];
+        else if (!strcmp(a, "--getup-bvh") && more) o.getup_bvh_dir = argv[++i];
         else if (!strcmp(a, "--quiet")) o.quiet = 1;
         else if (!strcmp(a, "--param") && more) {
             if (!parse_param(&env, argv[++i])) return 2;
@@ -993,11 +1162,12 @@ int main(int argc, char** argv)
             return 2;
         }
     }
-    int core = strcmp(o.suite, "wild") != 0 && strcmp(o.suite, "world") != 0;
+    int getup = !strcmp(o.suite, "getup");
+    int core = strcmp(o.suite, "wild") != 0 && strcmp(o.suite, "world") != 0 && !getup;
     int wild = !strcmp(o.suite, "default") || !strcmp(o.suite, "wild");
     int world = !strcmp(o.suite, "world") || (o.families && family_wanted(&o, "terrain"));
     if (strcmp(o.suite, "default") && strcmp(o.suite, "core") && strcmp(o.suite, "wild") && strcmp(o.suite, "quick") &&
-        strcmp(o.suite, "stand") && strcmp(o.suite, "world") && strcmp(o.suite, "balance")) {
+        strcmp(o.suite, "stand") && strcmp(o.suite, "world") && strcmp(o.suite, "balance") && strcmp(o.suite, "getup")) {
         fprintf(stderr, "rc_eval: unknown suite '%s'\n", o.suite);
         return 2;
     }
@@ -1007,12 +1177,27 @@ int main(int argc, char** argv)
         if (core) build_core(&all, !strcmp(o.suite, "default") ? "core" : o.suite, pl);
         if (wild) build_wild(&all, &o, &env, pl);
         if (world) build_terrain_suite(&all, pl);
+        if (getup) build_getup(&all, pl);
     }
     for (int k = 0; k < all.count; ++k) {
         all.cases[k].height = o.height, all.cases[k].mass = o.mass;
         if (family_wanted(&o, all.cases[k].family)) add(&s, all.cases[k]);
     }
     free(all.cases);
+    /* the get-up clips, made before the cases that use them (both placements use the paper's) */
+    for (int k = 0; k < s.count; ++k) {
+        if (s.cases[k].get_up != RC_SCN_GET_UP_CLIP) continue;
+        float h = o.height > 0 ? o.height : 1.75f;
+        char up[1024], down[1024];
+        snprintf(up, sizeof up, "%s/getup_clip_face_up.bvh", o.getup_bvh_dir ? o.getup_bvh_dir : ".");
+        snprintf(down, sizeof down, "%s/getup_clip_face_down.bvh", o.getup_bvh_dir ? o.getup_bvh_dir : ".");
+        if (!make_getup_clip(&env, RC_PLACEMENT_PAPER, h, RC_LYING_FACE_UP, 0, o.getup_bvh_dir ? up : NULL) ||
+            !make_getup_clip(&env, RC_PLACEMENT_PAPER, h, RC_LYING_FACE_DOWN, 1, o.getup_bvh_dir ? down : NULL)) {
+            fprintf(stderr, "rc_eval: no fall came to rest lying as the get-up clips need\n");
+            return 1;
+        }
+        break;
+    }
     size_t bytes = (size_t)s.count * sizeof(rc_scn_result);
     rc_scn_result* res = NULL;
     int errors = 0, jobs = o.jobs < 1 ? 1 : o.jobs;
@@ -1095,6 +1280,7 @@ int main(int argc, char** argv)
         write_helper_tables(tf, &s, res, pl);
         write_wild_tables(tf, &s, res, pl);
         write_terrain_tables(tf, &s, res, pl);
+        write_getup_tables(tf, &s, res, pl);
     }
     if (tf != stdout) fclose(tf);
     if (!o.quiet) {
