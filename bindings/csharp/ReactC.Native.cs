@@ -396,6 +396,8 @@ namespace ReactC
         public float pin_friction_ratio;    // largest |pin force| / (mu * that foot's normal force); 0 when no pin acted, capped at 1000
         public int lying;                   // FALLEN and at rest: RC_LYING_* (0 none, 1 face up, 2 face down, 3 side)
         public float lying_heading;         // at rest: pelvis-to-head direction on the ground (rad about +Y)
+        public float get_up_progress;       // GETTING_UP: how far along the get-up motion (0..1); 0 otherwise
+        public float get_up_force;          // since the get-up began: the largest trunk helper force over the body weight
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -544,6 +546,10 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_alignment(rc_character_id character, out rc_transform out_alignment);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_alignment(rc_character_id character, ref rc_transform alignment);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_activate(rc_character_id character, int go_limp);
+        /// <summary>poses: count rc_pose, frame_time s apart (count in [2, 4096]); IntPtr.Zero with count 0 for
+        /// the built-in get-up. The IntPtr overload also takes an array pinned by the caller (no marshalling copy).</summary>
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_up(rc_character_id character, [In] rc_pose[] poses, int count, float frame_time);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_up(rc_character_id character, IntPtr poses, int count, float frame_time);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_lod(rc_character_id character, int lod);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_lod(rc_character_id character, out int lod);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, out rc_params out_params);

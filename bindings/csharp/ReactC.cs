@@ -57,11 +57,11 @@ namespace ReactC
         public const int LEFT = 0, RIGHT = 1;
         public const int CONTACT_UNKNOWN = -1, CONTACT_OFF = 0, CONTACT_ON = 1;
         public const int PLACEMENT_PAPER = 0, PLACEMENT_CAPTURE_POINT = 1;
-        public const int PHASE_KINEMATIC = 0, PHASE_REACTING = 1, PHASE_BLENDING = 2, PHASE_FALLEN = 3;
+        public const int PHASE_KINEMATIC = 0, PHASE_REACTING = 1, PHASE_BLENDING = 2, PHASE_FALLEN = 3, PHASE_GETTING_UP = 4;
         public const int STEP_NONE = 0, STEP_LIFT = 1, STEP_PLACE = 2;
         public const int SPACE_WORLD = 0, SPACE_LOCAL = 1;
         public const int EVENT_REACT = 1, EVENT_LIFT = 2, EVENT_PLANT = 3, EVENT_RECOVERED = 4;
-        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8, EVENT_AT_REST = 9;
+        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8, EVENT_AT_REST = 9, EVENT_GET_UP = 10;
         public const int LYING_NONE = 0, LYING_FACE_UP = 1, LYING_FACE_DOWN = 2, LYING_SIDE = 3;
 
         // react_c_motion.h
@@ -127,10 +127,10 @@ namespace ReactC
         public static string BodyName(int body) { return Str(Native.rc_body_name(body)); }
         public static string JointName(int joint) { return Str(Native.rc_joint_name(joint)); }
         public static int JointDof(int joint) { return Native.rc_joint_dof(joint); }
-        /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", or "".</summary>
+        /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", "GETTING_UP", or "".</summary>
         public static string PhaseName(int phase) { return Str(Native.rc_phase_name(phase)); }
         /// <summary>rc_event_name: "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL",
-        /// "RESET", "ABSORBED", "AT_REST", or "".</summary>
+        /// "RESET", "ABSORBED", "AT_REST", "GET_UP", or "".</summary>
         public static string EventName(int type) { return Str(Native.rc_event_name(type)); }
         public static int BodyFromName(string name)
         {
@@ -633,6 +633,35 @@ namespace ReactC
             ReactCLib.Check(Native.rc_character_activate(_id, goLimp ? 1 : 0), "rc_character_activate");
         }
 
+        /// <summary>Gets a FALLEN character up with the built-in get-up (rc_character_get_up with
+        /// no poses): onto its front, hands and knees, a crouch, standing (about 2.5-3.5 s), best
+        /// once it is at rest (RC.EVENT_AT_REST). Phase GETTING_UP (RC.EVENT_GET_UP, value 0), then
+        /// RECOVERED, BLENDING and KINEMATIC; StateExt.get_up_progress and get_up_force follow it.
+        /// Throws ReactCException RC_ERR_WRONG_STATE unless FALLEN (or frozen, Lod 0).</summary>
+        public void GetUp()
+        {
+            ReactCLib.Check(Native.rc_character_get_up(_id, IntPtr.Zero, 0, 0f), "rc_character_get_up");
+        }
+
+        /// <summary>Gets a FALLEN character up along a get-up animation retargeted to this ragdoll
+        /// (e.g. Motion.Poses, or poses recorded with GetPose), lying at its first pose and standing
+        /// at its last, frameTime seconds apart: 2 to 4096 poses, frameTime in [0.001, 1]. The
+        /// library aligns it to the lying body and copies it; the array is pinned for the call (no
+        /// marshalling copy). RC.EVENT_GET_UP has value 1. Throws ReactCException:
+        /// RC_ERR_WRONG_STATE unless FALLEN, RC_ERR_INVALID_ARGUMENT for a bad length or frameTime,
+        /// RC_ERR_NOT_FINITE for a pose that is not finite; ArgumentNullException for null poses
+        /// (GetUp() is the built-in get-up).</summary>
+        public void GetUp(rc_pose[] poses, float frameTime)
+        {
+            if (poses == null) throw new ArgumentNullException("poses");
+            GCHandle hp = GCHandle.Alloc(poses, GCHandleType.Pinned);
+            try
+            {
+                ReactCLib.Check(Native.rc_character_get_up(_id, hp.AddrOfPinnedObject(), poses.Length, frameTime), "rc_character_get_up");
+            }
+            finally { hp.Free(); }
+        }
+
         /// <summary>Level of detail: 1 every substep, 2..8 every k-th substep with a k times longer
         /// step, 0 frozen (rc_character_set_lod).</summary>
         public int Lod
@@ -654,7 +683,8 @@ namespace ReactC
         }
 
         /// <summary>The state's fields added since 0.1 (absorbing, sway_offset, foot_load,
-        /// helper_momentum, helper_yaw_momentum, pin_friction_ratio): rc_character_get_state_ext
+        /// helper_momentum, helper_yaw_momentum, pin_friction_ratio, lying, lying_heading,
+        /// get_up_progress, get_up_force): rc_character_get_state_ext
         /// with struct_size = Marshal.SizeOf(typeof(rc_character_state_ext)).</summary>
         public rc_character_state_ext StateExt
         {

@@ -376,14 +376,14 @@ static class Tests
                 events++;
             }
         }
-        Eq(4, phases, "phase constants");
-        Eq(9, events, "event constants");
-        foreach (int bad in new[] { -1, 4, 99, int.MinValue, int.MaxValue })
+        Eq(5, phases, "phase constants");
+        Eq(10, events, "event constants");
+        foreach (int bad in new[] { -1, 5, 99, int.MinValue, int.MaxValue })
         {
             Eq("", ReactCLib.PhaseName(bad), "rc_phase_name out of range " + bad);
             Eq("?", RC.PhaseName(bad), "RC.PhaseName out of range " + bad);
         }
-        foreach (int bad in new[] { 0, -1, 10, int.MaxValue })
+        foreach (int bad in new[] { 0, -1, 11, int.MaxValue })
         {
             Eq("", ReactCLib.EventName(bad), "rc_event_name out of range " + bad);
             Eq("?", RC.EventName(bad), "RC.EventName out of range " + bad);
@@ -919,7 +919,7 @@ static class Tests
 
     static void TestStateExt()
     {
-        Eq(56, StateExtSize, "sizeof rc_character_state_ext");
+        Eq(64, StateExtSize, "sizeof rc_character_state_ext");
         Eq(172, Marshal.SizeOf(typeof(rc_character_state)), "rc_character_state keeps its 0.1 size");
         Assert(typeof(rc_character_state).GetField("foot_load") == null, "foot_load moved to rc_character_state_ext");
         using (var w = new World())
@@ -929,6 +929,7 @@ static class Tests
             Eq((uint)StateExtSize, k.struct_size, "StateExt sets struct_size");
             Eq(0, k.absorbing, "not absorbing at start");
             Assert(k.foot_load.left == 0f && k.helper_momentum.Length == 0f && k.pin_friction_ratio == 0f, "zero at start");
+            Assert(k.get_up_progress == 0f && k.get_up_force == 0f, "no get-up at start");
             // the ref overload with the full size
             var r = new rc_character_state_ext { struct_size = (uint)StateExtSize };
             Code(RC.OK, Native.rc_character_get_state_ext(c.Id, ref r), "ref overload");
@@ -959,6 +960,235 @@ static class Tests
             c.Dispose();
             Throws(RC.ERR_INVALID_HANDLE, () => { var unused = c.StateExt; }, "StateExt of a destroyed character");
         }
+    }
+
+    // getting up (issue 16): rc_character_get_up, RC.PHASE_GETTING_UP, RC.EVENT_GET_UP,
+    // StateExt.get_up_progress and get_up_force
+
+    /// <summary>A chest push of push / 10 N*s along +Z, stepped until RC.EVENT_AT_REST (with a
+    /// RC.LYING_* value) or 8 s: that event's value.</summary>
+    static int PushOver(World w, Character c, float push)
+    {
+        c.ApplyForce(RC.BODY_CHEST, new Vec3(0, 0, push), 0.1f);
+        for (int i = 0; i < (int)Math.Round(8.0 / Dt); ++i)
+        {
+            w.Step(Dt);
+            foreach (rc_event e in c.PollEvents())
+                if (e.type == RC.EVENT_AT_REST && e.value != RC.LYING_NONE)
+                {
+                    Eq(RC.PHASE_FALLEN, c.Phase, "fallen at rest");
+                    return e.value;
+                }
+        }
+        throw new Exception("no AT_REST within 8 s after a " + push / 10 + " N*s push (phase " + RC.PhaseName(c.Phase) + ")");
+    }
+
+    /// <summary>Steps until KINEMATIC (at most seconds): the phases gone through (each once, in
+    /// order), the events, and the largest get_up_progress and get_up_force read while GETTING_UP
+    /// (smallest progress too, and whether every progress was in [0, 1]). With record the output
+    /// pose of every frame before KINEMATIC is added to it, the lying pose first.</summary>
+    static List<int> FollowGetUp(World w, Character c, float seconds, List<rc_event> events, List<rc_pose> record,
+                                 out float maxProgress, out float maxForce, out bool progressInRange)
+    {
+        var phases = new List<int> { c.Phase };
+        maxProgress = 0f; maxForce = 0f; progressInRange = true;
+        if (record != null) record.Add(c.GetPose());
+        for (int i = 0; i < (int)Math.Round(seconds / Dt); ++i)
+        {
+            w.Step(Dt);
+            int phase = c.Phase;
+            if (phase != phases[phases.Count - 1]) phases.Add(phase);
+            events.AddRange(c.PollEvents());
+            if (phase == RC.PHASE_GETTING_UP)
+            {
+                rc_character_state_ext x = c.StateExt;
+                progressInRange &= x.get_up_progress >= 0f && x.get_up_progress <= 1f;
+                maxProgress = Math.Max(maxProgress, x.get_up_progress);
+                maxForce = Math.Max(maxForce, x.get_up_force);
+            }
+            if (phase == RC.PHASE_KINEMATIC) break;
+            if (record != null) record.Add(c.GetPose());
+        }
+        return phases;
+    }
+
+    static string Phases(List<int> phases) { return string.Join(",", phases.Select(p => RC.PhaseName(p))); }
+
+    static int[] ReachedKinematic = { RC.PHASE_GETTING_UP, RC.PHASE_BLENDING, RC.PHASE_KINEMATIC };
+
+    static void TestGetUpNamesAndStateExtFields()
+    {
+        Eq("GETTING_UP", ReactCLib.PhaseName(RC.PHASE_GETTING_UP), "rc_phase_name GETTING_UP");
+        Eq("GETTING_UP", RC.PhaseName(4), "RC.PhaseName 4");
+        Eq("GET_UP", ReactCLib.EventName(RC.EVENT_GET_UP), "rc_event_name GET_UP");
+        Eq("GET_UP", RC.EventName(10), "RC.EventName 10");
+        Eq(56, (int)Marshal.OffsetOf(typeof(rc_character_state_ext), "get_up_progress"), "offsetof get_up_progress");
+        Eq(60, (int)Marshal.OffsetOf(typeof(rc_character_state_ext), "get_up_force"), "offsetof get_up_force");
+        Eq(ReactCLib.StructOffset("rc_character_state_ext", "get_up_force"), (int)Marshal.OffsetOf(typeof(rc_character_state_ext), "get_up_force"),
+           "the library's offsetof get_up_force");
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_character_state_ext x = c.StateExt;
+            Assert(x.get_up_progress == 0f && x.get_up_force == 0f, "zero before any get-up");
+            // an older caller's size (56, through lying_heading) leaves the new fields unwritten
+            var old = new rc_character_state_ext { struct_size = 56, get_up_progress = 7f, get_up_force = 8f };
+            Code(RC.OK, Native.rc_character_get_state_ext(c.Id, ref old), "struct_size 56");
+            Assert(old.get_up_progress == 7f && old.get_up_force == 8f, "nothing written past 56 bytes");
+        }
+    }
+
+    static void TestBuiltInGetUpAfterAFall()
+    {
+        foreach (float push in new[] { 2000f, -1500f }) // 200 N*s forward, 150 N*s backward
+        {
+            using (var w = new World())
+            {
+                Character c = w.AddCharacter();
+                int lying = PushOver(w, c, push);
+                Assert(lying == RC.LYING_FACE_UP || lying == RC.LYING_FACE_DOWN || lying == RC.LYING_SIDE, "lying " + lying);
+                c.GetUp();
+                Eq(RC.PHASE_GETTING_UP, c.Phase, "GetUp starts GETTING_UP");
+                var events = new List<rc_event>();
+                float maxProgress, maxForce;
+                bool inRange;
+                List<int> phases = FollowGetUp(w, c, 6f, events, null, out maxProgress, out maxForce, out inRange);
+                string what = " (push " + push / 10 + " N*s)";
+                Assert(phases.SequenceEqual(ReachedKinematic), "phases " + Phases(phases) + what);
+                var types = events.Select(e => e.type).ToList();
+                Eq(1, types.Count(t => t == RC.EVENT_GET_UP), "one GET_UP event" + what);
+                Assert(!types.Contains(RC.EVENT_FELL), "no FELL" + what);
+                Assert(types.IndexOf(RC.EVENT_GET_UP) < types.IndexOf(RC.EVENT_RECOVERED) &&
+                       types.IndexOf(RC.EVENT_RECOVERED) < types.IndexOf(RC.EVENT_KINEMATIC), "GET_UP, RECOVERED, KINEMATIC in order" + what);
+                rc_event g = events[types.IndexOf(RC.EVENT_GET_UP)];
+                Eq(0, g.value, "GET_UP value: the built-in motion");
+                Assert(g.position.y < 0.5f, "GET_UP at the pelvis, on the ground: " + g.position);
+                Assert(inRange && maxProgress > 0.5f, "get_up_progress in [0, 1], reaching " + maxProgress + what);
+                Assert(maxForce > 0f && !float.IsNaN(maxForce) && !float.IsInfinity(maxForce), "get_up_force " + maxForce + what);
+                Assert(c.State.com.y > 0.8f && c.State.com.y < 1.2f, "standing: " + c.State.com);
+                Eq(0f, c.StateExt.get_up_progress, "get_up_progress 0 once KINEMATIC");
+            }
+        }
+    }
+
+    static void TestGetUpIsRefusedUnlessFallen()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            Throws(RC.ERR_WRONG_STATE, () => c.GetUp(), "GetUp while KINEMATIC");
+            Eq(RC.PHASE_KINEMATIC, c.Phase, "still KINEMATIC");
+            rc_pose p = c.GetPose();
+            Throws(RC.ERR_WRONG_STATE, () => c.GetUp(new[] { p, p }, Dt), "GetUp(poses) while KINEMATIC");
+            c.Activate(false);
+            Throws(RC.ERR_WRONG_STATE, () => c.GetUp(), "GetUp while REACTING");
+            c.Reset();
+            c.Activate(true);
+            c.GetUp();
+            Eq(RC.PHASE_GETTING_UP, c.Phase, "GetUp from FALLEN");
+            Throws(RC.ERR_WRONG_STATE, () => c.GetUp(), "GetUp while GETTING_UP");
+            Assert(c.PollEvents().Any(e => e.type == RC.EVENT_GET_UP), "GET_UP event");
+            c.Reset();
+            c.Activate(true);
+            c.Lod = 0;
+            Throws(RC.ERR_WRONG_STATE, () => c.GetUp(), "GetUp while frozen");
+            c.Lod = 1;
+            c.GetUp();
+            Eq(RC.PHASE_GETTING_UP, c.Phase, "GetUp after unfreezing");
+            c.Dispose();
+            Throws(RC.ERR_INVALID_HANDLE, () => c.GetUp(), "GetUp of a destroyed character");
+        }
+    }
+
+    static void TestGetUpBadArguments()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            c.Activate(true);
+            w.Step(Dt);
+            rc_pose p = c.GetPose();
+            rc_pose bad = p;
+            bad.root_position.x = float.NaN;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(new[] { p }, Dt), "count 1");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(new rc_pose[0], Dt), "count 0 with poses");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(Enumerable.Repeat(p, 4097).ToArray(), Dt), "count 4097");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(new[] { p, p }, 0f), "frame_time 0");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(new[] { p, p }, float.NaN), "frame_time NaN");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(new[] { p, p }, 0.0009f), "frame_time below 0.001");
+            Throws(RC.ERR_INVALID_ARGUMENT, () => c.GetUp(new[] { p, p }, 1.5f), "frame_time above 1");
+            ReactCException e = Throws(RC.ERR_NOT_FINITE, () => c.GetUp(new[] { p, bad }, Dt), "a NaN pose");
+            Assert(e.NativeMessage.Contains("pose 1 of 2"), "the message names the pose: " + e.NativeMessage);
+            Assert(e.Function == "rc_character_get_up", "function name " + e.Function);
+            try { c.GetUp(null, Dt); throw new Exception("GetUp(null) did not throw"); }
+            catch (ArgumentNullException) { }
+            // the raw overloads: NULL with a count, and the marshalled array
+            Code(RC.ERR_INVALID_ARGUMENT, Native.rc_character_get_up(c.Id, IntPtr.Zero, 3, Dt), "NULL poses, count 3");
+            Code(RC.ERR_INVALID_ARGUMENT, Native.rc_character_get_up(c.Id, new[] { p }, 1, Dt), "array overload, count 1");
+            Code(RC.ERR_INVALID_ARGUMENT, Native.rc_character_get_up(c.Id, new[] { p, p }, 2, float.NaN), "array overload, frame_time NaN");
+            // nothing was started by the refusals; the bounds themselves are accepted
+            Eq(RC.PHASE_FALLEN, c.Phase, "still FALLEN after the refusals");
+            Assert(!c.PollEvents().Any(ev => ev.type == RC.EVENT_GET_UP), "no GET_UP from a refusal");
+            c.GetUp(Enumerable.Repeat(p, 4096).ToArray(), 0.001f);
+            Eq(RC.PHASE_GETTING_UP, c.Phase, "4096 poses, frame_time 0.001");
+            c.Reset();
+            c.Activate(true);
+            Code(RC.OK, Native.rc_character_get_up(c.Id, new[] { p, p }, 2, 1f), "array overload, frame_time 1");
+            Eq(RC.PHASE_GETTING_UP, c.Phase, "GETTING_UP through the array overload");
+        }
+    }
+
+    static void TestGetUpFromARecordedClip()
+    {
+        // the output pose of every frame of a built-in get-up, recorded
+        var record = new List<rc_pose>();
+        using (var w = new World())
+        {
+            Character a = w.AddCharacter();
+            PushOver(w, a, 2000f);
+            a.GetUp();
+            float mp, mf;
+            bool inRange;
+            List<int> phases = FollowGetUp(w, a, 6f, new List<rc_event>(), record, out mp, out mf, out inRange);
+            Assert(phases.SequenceEqual(ReachedKinematic), "the recorded get-up: " + Phases(phases));
+        }
+        rc_pose[] clip = record.ToArray();
+        Assert(clip.Length > 60 && clip.Length <= 4096, "recorded " + clip.Length + " poses");
+        Assert(clip[0].root_position.y < 0.5f && clip[clip.Length - 1].root_position.y > 0.5f, "lying first, standing last");
+        // the same clip through a Motion recording read back with Motion.Poses (rc_motion_get_poses)
+        rc_pose[] fromMotion;
+        using (Motion skeleton = Motion.FromText(Motion.HumanoidSkeletonBvh(ReactCLib.ResolveProportions(ReactCLib.DefaultCharacterDef()), Dt)))
+        using (Motion rec = Motion.Recording(skeleton, Dt))
+        {
+            foreach (rc_pose p in clip) rec.AppendPose(p);
+            rc_retarget_error[] errors;
+            fromMotion = rec.Poses(out errors);
+        }
+        Eq(clip.Length, fromMotion.Length, "Motion.Poses length");
+        // a second character falls (the same way, then the other way) and gets up along it
+        foreach (var poses in new[] { clip, fromMotion })
+            foreach (float push in new[] { 2000f, -1500f })
+            {
+                using (var w = new World())
+                {
+                    rc_character_def def = ReactCLib.DefaultCharacterDef();
+                    def.position = new Vec3(3f, 0f, 0f);
+                    Character b = w.AddCharacter(def);
+                    PushOver(w, b, push);
+                    b.GetUp(poses, Dt);
+                    Eq(RC.PHASE_GETTING_UP, b.Phase, "GetUp(clip) starts GETTING_UP");
+                    var events = new List<rc_event>();
+                    float maxProgress, maxForce;
+                    bool inRange;
+                    List<int> phases = FollowGetUp(w, b, 7f, events, null, out maxProgress, out maxForce, out inRange);
+                    string what = " (" + (poses == clip ? "recorded poses" : "Motion.Poses") + ", push " + push / 10 + " N*s)";
+                    Assert(phases.SequenceEqual(ReachedKinematic), "phases " + Phases(phases) + what);
+                    Assert(events.Where(e => e.type == RC.EVENT_GET_UP).Select(e => e.value).SequenceEqual(new[] { 1 }), "one GET_UP, value 1 (a clip)" + what);
+                    Assert(!events.Any(e => e.type == RC.EVENT_FELL), "no FELL" + what);
+                    Assert(inRange && maxProgress > 0.5f && maxForce > 0f, "progress " + maxProgress + ", force " + maxForce + what);
+                    Assert(b.State.com.y > 0.8f && b.State.com.y < 1.2f, "standing: " + b.State.com + what);
+                }
+            }
     }
 
     static void TestTorqueOnly2IsRefused()

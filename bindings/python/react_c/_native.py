@@ -389,6 +389,8 @@ class rc_character_state_ext(_Struct):
         ("pin_friction_ratio", c_float),
         ("lying", c_int32),
         ("lying_heading", c_float),
+        ("get_up_progress", c_float),
+        ("get_up_force", c_float),
     ]
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
@@ -587,6 +589,7 @@ _PROTOTYPES: Dict[str, Tuple[str, Any, List[Any]]] = {
     "rc_character_apply_impulse": (RESULT, c_int32, [rc_character_id, c_int32, P(c_float), P(c_float), c_int32]),
     "rc_character_reset": (RESULT, c_int32, [rc_character_id]),
     "rc_character_activate": (RESULT, c_int32, [rc_character_id, c_int32]),
+    "rc_character_get_up": (RESULT, c_int32, [rc_character_id, P(rc_pose), c_int32, c_float]),
     "rc_character_set_lod": (RESULT, c_int32, [rc_character_id, c_int32]),
     "rc_character_get_lod": (RESULT, c_int32, [rc_character_id, POINTER(c_int32)]),
     "rc_character_get_alignment": (RESULT, c_int32, [rc_character_id, P(rc_transform)]),

@@ -135,13 +135,14 @@ def set_log_callback(fn: Optional[LogFn], max_level: int = LOG_WARNING) -> None:
 
 def phase_name(phase: int) -> str:
     """The library's name of a phase (rc_phase_name): "KINEMATIC", "REACTING", "BLENDING",
-    "FALLEN"; "?" for a value that is not a phase (the C function returns "")."""
+    "FALLEN", "GETTING_UP"; "?" for a value that is not a phase (the C function returns "")."""
     return _decode(N.rc_phase_name(int(phase))) or "?"
 
 
 def event_name(event_type: int) -> str:
     """The library's name of an event type (rc_event_name): "REACT", "LIFT", "PLANT",
-    "RECOVERED", "KINEMATIC", "FELL", "RESET"; "?" for any other value (C: "")."""
+    "RECOVERED", "KINEMATIC", "FELL", "RESET", "ABSORBED", "AT_REST", "GET_UP"; "?" for any
+    other value (C: "")."""
     return _decode(N.rc_event_name(int(event_type))) or "?"
 
 
@@ -857,6 +858,42 @@ class Character:
         """Switches to physics now: REACTING, or FALLEN with go_limp."""
         N.rc_character_activate(self._id, 1 if go_limp else 0)
 
+    def get_up(
+        self,
+        poses: Union[None, PoseBatch, ctypes.Array, Sequence[Union[Pose, N.rc_pose]]] = None,
+        frame_time: float = 1 / 60,
+    ) -> None:
+        """Gets a FALLEN character up (GETTING_UP; rc_character_get_up), best once it is at rest
+        (EVENT_AT_REST, ``state_ext.lying``). ``poses`` None: the built-in get-up (onto its front,
+        hands and knees, a crouch, standing; about 2.5-3.5 s). Otherwise a get-up animation
+        retargeted to this ragdoll, lying at its first pose and standing at its last, frame_time
+        seconds apart (2 to 4096 poses, frame_time in [0.001, 1]): a sequence of :class:`Pose` or
+        ``rc_pose`` (e.g. ``Motion.poses()``), a :class:`PoseBatch`, or a ctypes ``rc_pose``
+        array (frame_time is not used for the built-in get-up). The library aligns the clip to the
+        lying body and copies it. Standing still at the end the character is handed back
+        (EVENT_RECOVERED, BLENDING, KINEMATIC); EVENT_GET_UP marks the start (value 0 the built-in
+        motion, 1 a clip), ``state_ext.get_up_progress`` and ``get_up_force`` follow it.
+
+        Raises ReactCError: RC_ERR_WRONG_STATE unless FALLEN (or frozen, lod 0),
+        RC_ERR_INVALID_ARGUMENT for a bad count or frame_time, RC_ERR_NOT_FINITE for a pose
+        that is not finite. TypeError for an element that is not a pose."""
+        if poses is None:
+            N.rc_character_get_up(self._id, None, 0, frame_time)
+            return
+        if isinstance(poses, PoseBatch):
+            raws: Any = poses.raw
+        elif isinstance(poses, ctypes.Array) and getattr(poses, "_type_", None) is N.rc_pose:
+            raws = poses
+        else:
+            items = []
+            for i, p in enumerate(poses):
+                raw = p.raw if isinstance(p, Pose) else p
+                if not isinstance(raw, N.rc_pose):
+                    raise TypeError(f"poses[{i}]: expected a Pose or rc_pose, got {type(p).__name__}")
+                items.append(raw)
+            raws = (N.rc_pose * len(items))(*items)
+        N.rc_character_get_up(self._id, raws, len(raws), frame_time)
+
     @property
     def lod(self) -> int:
         """Level of detail: 1 every substep, 2..8 every k-th substep with a k times longer step,
@@ -898,7 +935,8 @@ class Character:
 
     def get_state_ext(self, out: Optional[N.rc_character_state_ext] = None) -> N.rc_character_state_ext:
         """The state's fields added since 0.1 (absorbing, sway_offset, foot_load,
-        helper_momentum, helper_yaw_momentum, pin_friction_ratio): rc_character_get_state_ext.
+        helper_momentum, helper_yaw_momentum, pin_friction_ratio, lying, lying_heading,
+        get_up_progress, get_up_force): rc_character_get_state_ext.
         ``out``'s struct_size is set to the full size, so every field is filled."""
         s = out if out is not None else N.rc_character_state_ext()
         s.struct_size = ctypes.sizeof(N.rc_character_state_ext)

@@ -98,6 +98,7 @@ PHASE_KINEMATIC = 0
 PHASE_REACTING = 1
 PHASE_BLENDING = 2
 PHASE_FALLEN = 3
+PHASE_GETTING_UP = 4
 
 STEP_NONE = 0
 STEP_LIFT = 1
@@ -115,6 +116,7 @@ EVENT_FELL = 6
 EVENT_RESET = 7
 EVENT_ABSORBED = 8
 EVENT_AT_REST = 9
+EVENT_GET_UP = 10
 
 LYING_NONE = 0
 LYING_FACE_UP = 1
@@ -213,6 +215,7 @@ class Phase(_NamedIntEnum):
     REACTING = PHASE_REACTING
     BLENDING = PHASE_BLENDING
     FALLEN = PHASE_FALLEN
+    GETTING_UP = PHASE_GETTING_UP
 
 
 class StepPhase(_NamedIntEnum):
@@ -235,6 +238,7 @@ class Event(_NamedIntEnum):
     RESET = EVENT_RESET
     ABSORBED = EVENT_ABSORBED
     AT_REST = EVENT_AT_REST
+    GET_UP = EVENT_GET_UP
 
 
 def _names(prefix: str) -> Dict[int, str]:
@@ -248,7 +252,7 @@ EVENT_NAMES: Dict[int, str] = _names("EVENT_")
 
 
 def phase_name(phase: int) -> str:
-    """'KINEMATIC', 'REACTING', 'BLENDING', 'FALLEN', or '?' (a pure-Python mirror of the
+    """'KINEMATIC', 'REACTING', 'BLENDING', 'FALLEN', 'GETTING_UP', or '?' (a pure-Python mirror of the
     library's rc_phase_name; ``react_c.phase_name`` asks the library)."""
     return PHASE_NAMES.get(phase, "?")
 
@@ -259,6 +263,7 @@ def step_name(step_phase: int) -> str:
 
 
 def event_name(event_type: int) -> str:
-    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', 'ABSORBED', 'AT_REST', or '?' (a
-    pure-Python mirror of rc_event_name; ``react_c.event_name`` asks the library)."""
+    """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', 'ABSORBED', 'AT_REST',
+    'GET_UP', or '?' (a pure-Python mirror of rc_event_name; ``react_c.event_name`` asks the
+    library)."""
     return EVENT_NAMES.get(event_type, "?")
