@@ -530,6 +530,13 @@ typedef struct rc_params {
                                         ///  hand down, the elbows yield for 0.4 s; then, or once the
                                         ///  head is down (at most 1.5 s), limp; 0: limp at once
                                         ///  (as rc_character_activate(.., 1) always is); default 1
+    int32_t upper_body_hits;            ///< 1: a push on the abdomen, chest, head or an arm that the
+                                        ///  moving animation's gait absorbs (absorb_limit) is also
+                                        ///  taken physically by the upper body for 0.6 s (its joints'
+                                        ///  drives holding the animation, the pelvis and legs
+                                        ///  going on with it), then blended back over 0.3 s:
+                                        ///  RC_EVENT_HIT, rc_character_state_ext.hit_bodies; 0:
+                                        ///  the gait's sway only; default 1
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4
@@ -667,6 +674,10 @@ RC_API int32_t rc_character_get_alignment(rc_character_id character, rc_transfor
 /// heading (about +Y) is used; position in metres, |x|, |y|, |z| <= 1e5.
 RC_API int32_t rc_character_set_alignment(rc_character_id character, const rc_transform* alignment);
 
+/// The character's parameters. A caller that sets out_params->struct_size to a size the library
+/// knows (sizeof(rc_params) of its header; rc_default_params() sets it) gets that many bytes
+/// written, so a caller built against an older, smaller rc_params is not written past; any other
+/// struct_size gets the whole struct (as before 0.2).
 RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out_params);
 /// Replaces the character's parameters at run time (validated; gains unscaled as in the def).
 RC_API int32_t rc_character_set_params(rc_character_id character, const rc_params* params);
@@ -738,6 +749,9 @@ typedef struct rc_character_state_ext {
     float get_up_progress;    ///< GETTING_UP: how far along the get-up motion (0..1); 0 otherwise
     float get_up_force;       ///< since the get-up began: the largest force the trunk's pull (an
                               ///  external helper) applied, over the body weight; 0 before any
+    uint32_t hit_bodies;      ///< the bodies simulated for an upper-body hit (bit per RC_BODY_*:
+                              ///  abdomen, chest, head, arms) while the rest follows the
+                              ///  animation; 0 otherwise (rc_params.upper_body_hits)
 } rc_character_state_ext;
 
 /// Fills out_ext (its struct_size bytes; struct_size in [8, sizeof(rc_character_state_ext)]).
@@ -758,6 +772,9 @@ RC_API int32_t rc_character_get_state_ext(rc_character_id character, rc_characte
                              ///  the pelvis), or has been moved off its rest again (value 0)
 #define RC_EVENT_GET_UP 10   ///< a get-up began (value: 0 the built-in motion, 1 a clip; position:
                              ///  the pelvis); it ends with RECOVERED and KINEMATIC, or FELL
+#define RC_EVENT_HIT 11      ///< the upper body takes a push physically over the walking legs
+                             ///  (value: the body hit; position: that body; see
+                             ///  rc_params.upper_body_hits); the phase stays KINEMATIC
 
 #define RC_LYING_NONE 0      ///< not fallen, or not at rest
 #define RC_LYING_FACE_UP 1   ///< at rest on its back

@@ -10,6 +10,7 @@
 #include "core/handles.h"
 #include "math/pose_math.h"
 #include "reaction/controller.h"
+#include "reaction/hit.h"
 #include "world/world.h"
 
 #ifndef RC_ODE_VERSION_TEXT
@@ -152,6 +153,7 @@ RC_API const char* rc_event_name(int32_t type)
     case RC_EVENT_ABSORBED: return "ABSORBED";
     case RC_EVENT_AT_REST: return "AT_REST";
     case RC_EVENT_GET_UP: return "GET_UP";
+    case RC_EVENT_HIT: return "HIT";
     default: return "";
     }
 }
@@ -300,6 +302,7 @@ RC_API rc_params rc_default_params(void)
     p.foot_locks = 1;
     p.absorb_limit = 0.10f;
     p.protective_arms = 1;
+    p.upper_body_hits = 1;
     return p;
 }
 
@@ -376,6 +379,8 @@ static int32_t check_params(const char* fn, const rc_params* p)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.torque_only = %d is not 0 or 1", fn, (int)p->torque_only);
     if (p->protective_arms != 0 && p->protective_arms != 1)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.protective_arms = %d is not 0 or 1", fn, (int)p->protective_arms);
+    if (p->upper_body_hits != 0 && p->upper_body_hits != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.upper_body_hits = %d is not 0 or 1", fn, (int)p->upper_body_hits);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.placement = %d is not an RC_PLACEMENT_* value", fn,
                        (int)p->placement);
@@ -1104,7 +1109,7 @@ static int32_t add_timed_force(rc_character* c, const char* fn, int32_t body, co
         return rc_fail(RC_ERR_WRONG_STATE, "%s: the character is frozen (level of detail 0); rc_character_set_lod it to 1 or more first", fn);
     if (c->force_count == RC_MAX_TIMED_FORCES)
         return rc_fail(RC_ERR_CAPACITY, "%s: %d forces are pending on this character already", fn, RC_MAX_TIMED_FORCES);
-    rc_controller_new_force(c, force, duration);
+    rc_controller_new_force(c, body, force, duration);
     rc_timed_force* f = &c->forces[c->force_count++];
     f->body = body;
     memcpy(f->force, force, sizeof f->force);
@@ -1119,6 +1124,7 @@ static int32_t add_timed_force(rc_character* c, const char* fn, int32_t body, co
             f->local_point[0] = (float)local[0], f->local_point[1] = (float)local[1], f->local_point[2] = (float)local[2];
         }
     }
+    rc_hit_force_added(c, body, f->force, f->local_point, f->remaining);
     return RC_OK;
 }
 
@@ -1257,6 +1263,13 @@ RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out
 {
     REQUIRE_PTR(out_params);
     CHARACTER_OR_FAIL(c, character);
+    uint32_t size = out_params->struct_size;
+    if (size >= PARAMS_MIN_SIZE && size < (uint32_t)sizeof(rc_params) && size % 4u == 0u) {
+        /* an older caller's smaller struct: only its fields */
+        memcpy(out_params, &c->params, size);
+        out_params->struct_size = size;
+        return rc_ok();
+    }
     *out_params = c->params;
     return rc_ok();
 }

@@ -10,12 +10,12 @@
 static void names(void)
 {
     PHASE(KINEMATIC); PHASE(REACTING); PHASE(BLENDING); PHASE(FALLEN); PHASE(GETTING_UP);
-    EVENT(REACT); EVENT(LIFT); EVENT(PLANT); EVENT(RECOVERED); EVENT(KINEMATIC); EVENT(FELL); EVENT(RESET); EVENT(ABSORBED); EVENT(AT_REST); EVENT(GET_UP);
+    EVENT(REACT); EVENT(LIFT); EVENT(PLANT); EVENT(RECOVERED); EVENT(KINEMATIC); EVENT(FELL); EVENT(RESET); EVENT(ABSORBED); EVENT(AT_REST); EVENT(GET_UP); EVENT(HIT);
     const int32_t bad[] = {-1, 5, 99, INT32_MIN, INT32_MAX};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
         CHECK(rc_phase_name(bad[i]) != NULL && rc_phase_name(bad[i])[0] == '\0');
     }
-    const int32_t bad_event[] = {0, -1, 11, 99, INT32_MIN, INT32_MAX};
+    const int32_t bad_event[] = {0, -1, 12, 99, INT32_MIN, INT32_MAX};
     for (size_t i = 0; i < sizeof bad_event / sizeof bad_event[0]; ++i) {
         CHECK(rc_event_name(bad_event[i]) != NULL && rc_event_name(bad_event[i])[0] == '\0');
     }

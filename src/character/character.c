@@ -147,6 +147,7 @@ void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], co
                         const float (*ang)[3])
 {
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
+        if (!c->dynamic && ((c->sim_bodies >> i) & 1u)) continue; /* simulated by an upper-body hit */
         dQuaternion q;
         to_dq(t[i].rotation, q);
         dBodySetPosition(c->body[i], t[i].position[0], t[i].position[1], t[i].position[2]);
@@ -174,6 +175,7 @@ void rc_character_set_dynamic(rc_character* c, int dynamic)
         }
     }
     c->dynamic = dynamic;
+    c->sim_bodies = 0u;
 }
 
 /* eq. 2, tau = kp (theta_d - theta) - kv dtheta, on every axis, realised by the joint's angular

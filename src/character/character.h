@@ -8,6 +8,7 @@
 #include "character/humanoid.h"
 #include "reaction/falling.h"
 #include "reaction/getting_up.h"
+#include "reaction/hit.h"
 #include "reaction/foot_lock.h"
 #include "reaction/stepping.h"
 #include "reaction/sway.h"
@@ -88,6 +89,9 @@ struct rc_character {
     float gain_floor[RC_JOINT_COUNT]; /* the least gain scale per joint (0 by default; protective arms) */
     rc_fall_state fall;              /* FALLEN: the protective arms */
     rc_getup_state getup;            /* GETTING_UP: the motion it follows */
+    rc_hit hit;                      /* KINEMATIC: an upper-body hit (reaction/hit.h) */
+    uint32_t sim_bodies;             /* bodies simulated while the character is otherwise kinematic (an
+                                        upper-body hit): rc_character_place leaves them alone */
 
     rc_timed_force forces[RC_MAX_TIMED_FORCES];
     int32_t force_count;

@@ -8,6 +8,7 @@
 #include "math/pose_math.h"
 #include "reaction/foot_lock.h"
 #include "reaction/getting_up.h"
+#include "reaction/hit.h"
 #include "reaction/ground.h"
 #include "reaction/leg_clearance.h"
 #include "reaction/stepping.h"
@@ -247,6 +248,7 @@ void rc_controller_output_pose(const rc_character* c, rc_pose* out)
         /* a swaying gait keeps its legs apart (with room for the motion within a frame) */
         if (c->sway.active && blend_leg_gap(c) > 0.0f && locked != 3)
             rc_legs_clear_pose((rc_character*)c, out, 5.0f * blend_leg_gap(c), locked == 1 ? RC_RIGHT : locked == 2 ? RC_LEFT : -1);
+        rc_hit_output(c, out); /* an upper-body hit's simulated (or blending) upper joints */
         break;
     }
     case RC_PHASE_BLENDING: {
@@ -310,6 +312,12 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         return;
     }
     memcpy(c->prev_bodies, c->target_bodies, sizeof c->prev_bodies);
+    if (c->hit.active) { /* an upper-body hit: its clock, its targets, its blend back */
+        rc_pose anim;
+        target_pose(c, &anim);
+        rc_hit_begin_step(c, &anim, dt);
+        c->target_changed = 1;
+    }
     /* the animation's ground correction, a sway and the foot locks move on once per frame */
     if (c->sway.active) {
         rc_sway_advance(c, dt);
@@ -326,6 +334,13 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     if (c->target_changed) {
         rc_pose goal;
         rc_controller_output_pose(c, &goal);
+        /* the upper body a hit simulates is not placed: its goal (and so its kinematic velocity,
+         * the one it would have, for an activation) stays the animation's */
+        if (c->hit.active && !c->hit.releasing) {
+            rc_pose anim;
+            target_pose(c, &anim);
+            for (int j = 0; j <= RC_JOINT_R_ELBOW; ++j) memcpy(goal.joint_rotations[j], anim.joint_rotations[j], sizeof anim.joint_rotations[j]);
+        }
         if (have_nb && memcmp(&goal, &tp, sizeof goal) == 0) memcpy(c->target_bodies, nb, sizeof nb);
         else rc_character_pose_to_bodies(c, &goal, c->target_bodies);
     }
@@ -427,7 +442,10 @@ static void apply_external_forces(rc_character* c, float h)
 
 void rc_controller_apply(rc_character* c, float h)
 {
-    if (!c->dynamic) return;
+    if (!c->dynamic) {
+        if (c->hit.active && !c->hit.releasing) rc_hit_apply(c, h);
+        return;
+    }
     if (c->phase == RC_PHASE_REACTING) {
         rc_stepping_apply(c, h);
         int32_t leg = c->state.step_phase != RC_STEP_NONE ? c->step.leg : -1;
@@ -460,6 +478,7 @@ void rc_controller_update_state(rc_character* c)
     ex->foot_load[0] = c->dynamic ? c->foot_load[0] : 0.0f;
     ex->foot_load[1] = c->dynamic ? c->foot_load[1] : 0.0f;
     ex->absorbing = c->sway.active;
+    ex->hit_bodies = c->dynamic ? 0u : c->sim_bodies;
     ex->get_up_progress = c->phase == RC_PHASE_GETTING_UP ? rc_getting_up_progress(c) : 0.0f;
     ex->get_up_force = c->getup.peak_force;
     ex->sway_offset[0] = c->sway.offset[0], ex->sway_offset[1] = 0.0f, ex->sway_offset[2] = c->sway.offset[2];
@@ -697,6 +716,14 @@ void rc_controller_activate(rc_character* c, int go_limp)
         rc_controller_output_pose(c, &from);
         rc_foot_locks_clear(c); /* the stepping controller's pins hold planted feet from here */
         rc_sway_clear(c);       /* the physics carries on from the swaying body */
+        /* a hit's upper body goes on from where it is with the animation's velocities: its own
+         * motion is the hit's, which the sway has given the whole body already */
+        for (int i = 0; c->hit.active && i < RC_BODY_COUNT; ++i) {
+            if (!((c->sim_bodies >> i) & 1u)) continue;
+            memcpy(lin[i], c->kin_lin[i], sizeof lin[i]);
+            memcpy(ang[i], c->kin_ang[i], sizeof ang[i]);
+        }
+        rc_hit_clear(c);
         rc_character_pose_angles(c, &from, c->hold);
         rc_pose held = from;
         int32_t down = 0; /* bit per leg: its foot is on the ground */
@@ -741,10 +768,11 @@ void rc_controller_activate(rc_character* c, int go_limp)
     if (go_limp) fall(c, 0);
 }
 
-void rc_controller_new_force(rc_character* c, const float force[3], float duration)
+void rc_controller_new_force(rc_character* c, int32_t body, const float force[3], float duration)
 {
     if (rc_sway_absorbs(c, force, duration)) {
         rc_sway_take(c);
+        if (rc_hit_wanted(c, body)) rc_hit_begin(c, body); /* the upper body takes it too */
         return;
     }
     if (c->phase == RC_PHASE_GETTING_UP) {
@@ -788,6 +816,7 @@ int32_t rc_controller_get_up(rc_character* c, const rc_pose* poses, int32_t coun
 
 void rc_controller_reset(rc_character* c, int nonfinite)
 {
+    rc_hit_clear(c);
     rc_character_set_dynamic(c, 0);
     rc_character_release_drives(c);
     memset(c->kin_lin, 0, sizeof c->kin_lin);

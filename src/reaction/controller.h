@@ -17,9 +17,10 @@ void rc_controller_end_step(rc_character* c);
 
 /* Physics takes over now (a force, an impulse, a collision, or activate). */
 void rc_controller_activate(rc_character* c, int go_limp);
-/* An external force arrives, to act for duration s (horizontal part used for planning): a moving
- * animation absorbs it (sway.h), or the physics reacts, or re-plans. */
-void rc_controller_new_force(rc_character* c, const float force[3], float duration);
+/* An external force arrives on body, to act for duration s (horizontal part used for planning): a
+ * moving animation absorbs it (sway.h; the upper body takes a hit on it, hit.h), or the physics
+ * reacts, or re-plans. */
+void rc_controller_new_force(rc_character* c, int32_t body, const float force[3], float duration);
 /* FALLEN -> GETTING_UP along poses (NULL: the built-in motion); RC_OK or an error (message set). */
 int32_t rc_controller_get_up(rc_character* c, const rc_pose* poses, int32_t count, float frame_time);
 /* Back to KINEMATIC at the target pose; nonfinite = 1 when caused by a bad simulation state. */

@@ -691,7 +691,7 @@ static int box_overlap(const rc_box* a, const rc_box* b)
 
 static int idle_candidate(const rc_character* c)
 {
-    return c->lod > 0 && !c->dynamic && c->phase == RC_PHASE_KINEMATIC && c->force_count == 0 && !c->sway.active &&
+    return c->lod > 0 && !c->dynamic && c->phase == RC_PHASE_KINEMATIC && c->force_count == 0 && !c->sway.active && !c->hit.active &&
            !rc_foot_locks_any(c) && c->kinematic_push <= 0.0f;
 }
 
