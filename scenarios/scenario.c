@@ -951,6 +951,7 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
                 }
             }
             if (ev[i].type == RC_EVENT_ABSORBED && ev[i].value == 1) absorbed = 1, out->absorbed += 1;
+            if (ev[i].type == RC_EVENT_HIT) out->hit_events += 1;
             if (!sc->get_up || getup_done_t >= 0.0) continue;
             /* getting up: at rest it is asked to, then timed to KINEMATIC */
             if (ev[i].type == RC_EVENT_AT_REST && ev[i].value != RC_LYING_NONE && !out->getup_tried) {
@@ -980,6 +981,16 @@ int32_t rc_scn_run(const rc_scn_env* env, const rc_scn_case* sc, rc_scn_result* 
         }
         if (r != RC_OK) break;
         if (out->getup_tried) out->getup_force_bw = fmaxf(out->getup_force_bw, stx.get_up_force);
+        if (clip.index1 && now + 1e-9 >= onset && !strcmp(sc->family, "hits")) {
+            /* the walk goes on: the shown root against the clip's, and how far the upper body
+             * moves from the clip's */
+            rc_pose o;
+            rc_character_get_pose(c, &o);
+            out->root_dev_m = fmaxf(out->root_dev_m, hypotf(o.root_position[0] - target.root_position[0],
+                                                            o.root_position[2] - target.root_position[2]));
+            for (int j = 0; j <= RC_JOINT_R_ELBOW; ++j)
+                out->upper_dev_deg = fmaxf(out->upper_dev_deg, quat_angle(o.joint_rotations[j], target.joint_rotations[j]) / DEG);
+        }
         if (sc->terrain) {
             /* the world's measures: the fastest body, bodies in the boxes, the wall's face, the crate
              * touched, the second character */
@@ -1239,7 +1250,7 @@ int32_t rc_scn_set_param(rc_params* p, const char* name, float value)
         PF(lift_hip), PF(lift_knee), PF(place_time), PF(foot_force_rate), PF(foot_force_max), PF(head_force_gain),
         PF(head_force_max), PF(pin_force_max), PF(balanced_speed), PF(blend_time), PI(max_steps), PI(placement),
         PF(capture_margin), PF(handback_speed), PF(step_delay), PF(leg_clearance), PI(ground_feet), PI(foot_locks),
-        PF(absorb_limit), PI(torque_only), PI(protective_arms),
+        PF(absorb_limit), PI(torque_only), PI(protective_arms), PI(upper_body_hits),
 #undef PF
 #undef PI
     };
@@ -1352,6 +1363,9 @@ void rc_scn_write_json(FILE* f, const rc_scn_case* sc, const rc_scn_result* r, i
                     r->other_fell ? "true" : "false");
         if (sc->terrain == RC_SCN_TERRAIN_PLATFORM) fprintf(f, ", \"platform_drift_m\": %.3f", (double)r->platform_drift_m);
     }
+    if (!strcmp(sc->family, "hits"))
+        fprintf(f, ", \"hits\": {\"events\": %d, \"root_dev_m\": %.4f, \"upper_dev_deg\": %.1f}", (int)r->hit_events,
+                (double)r->root_dev_m, (double)r->upper_dev_deg);
     if (sc->get_up) {
         static const char* lying[4] = {"none", "face_up", "face_down", "side"};
         fprintf(f, ", \"get_up\": {\"motion\": \"%s\", \"tried\": %s, \"lying\": \"%s\", \"stood\": %s, \"fell_again\": %s, "

@@ -151,6 +151,12 @@ typedef struct rc_scn_result {
     float getup_tilt_deg;    /* the body's lean (pelvis to head) when handed back; -1 if never */
     float getup_force_bw;    /* the largest trunk force of the get-up over the body weight */
     float getup_moved_m;     /* the pelvis from where it lay to where it stands (along the ground) */
+    /* upper-body hits (family "hits": written for it only) */
+    int32_t hit_events;      /* RC_EVENT_HIT */
+    float root_dev_m;        /* clips: the largest horizontal distance of the output pose's root from
+                                the clip's, from the first push on */
+    float upper_dev_deg;     /* the largest angle of an upper-body joint (waist, back, neck, shoulders,
+                                elbows) of the output pose from the clip's, from the first push on */
 } rc_scn_result;
 
 /* Per-frame callback (Nullable) for pictures and BVH recordings: called after every frame. A

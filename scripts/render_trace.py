@@ -21,7 +21,7 @@ BODIES = ["pelvis", "abdomen", "chest", "head", "left_upper_arm", "left_forearm"
           "right_forearm", "left_thigh", "left_shin", "left_foot", "right_thigh", "right_shin", "right_foot"]
 CAPSULES = {"left_upper_arm", "left_forearm", "right_upper_arm", "right_forearm", "left_thigh", "left_shin",
             "right_thigh", "right_shin"}
-PHASES = ["kinematic", "reacting", "blending", "fallen"]
+PHASES = ["kinematic", "reacting", "blending", "fallen", "getting up"]
 COLOURS = {"left": "#1f77b4", "right": "#d62728", "": "#555555"}
 
 

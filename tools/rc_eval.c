@@ -641,7 +641,7 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     int placement = RC_PLACEMENT_PAPER, onset = m == RC_SCN_STAND ? RC_ONSET_NONE : RC_ONSET_MID_STANCE;
     float height = 0.0f, mass = 0.0f;
     double onset_clip = -1.0;
-    int random = -1, small = 0, activate = 0;
+    int random = -1, small = 0, activate = 0, get_up = 0;
     const char* map = NULL;
     const char* terrain_spec = NULL;
     int k = i + 2;
@@ -661,6 +661,7 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
         else if (!strcmp(argv[k], "--activate") && k + 1 < argc) activate = 1, onset_clip = atof(argv[++k]);
         else if (!strcmp(argv[k], "--map") && k + 1 < argc) map = argv[++k];
         else if (!strcmp(argv[k], "--terrain") && k + 1 < argc) terrain_spec = argv[++k];
+        else if (!strcmp(argv[k], "--get-up")) get_up = RC_SCN_GET_UP_BUILT_IN;
         else if (!strcmp(argv[k], "--param") && k + 1 < argc) {
             if (!parse_param(env, argv[++k])) return 2;
         } else onset = atoi(argv[k]);
@@ -682,6 +683,7 @@ static int run_trace(int argc, char** argv, int i, rc_scn_env* env)
     else sc = rc_scn_make(m, part, dir, imp, onset, placement);
     if (onset_clip >= 0.0) sc.onset_clip_s = onset_clip;
     sc.height = height, sc.mass = mass;
+    sc.get_up = get_up;
     if (m == RC_SCN_CLIP) snprintf(sc.clip, sizeof sc.clip, "%s", motion + 5);
     if (map) snprintf(sc.map, sizeof sc.map, "%s", map);
     trace_ctx tc = {0}, tb = {0};
@@ -729,7 +731,9 @@ static void usage(FILE* f)
             "                       a walk pushed at the chest with 20 N*s, 8 directions x 3 gait phases:\n"
             "                       family walk20; for --param torque_only=1 and scripts/helper_sweep.py),\n"
             "                       getup (the stand matrix at 100-200 N*s; each fall at rest gets up with the\n"
-            "                       built-in motion, family getup, and with a recorded clip, family getup_clip)\n"
+            "                       built-in motion, family getup, and with a recorded clip, family getup_clip),\n"
+            "                       hits (the walk hit at the chest, a shoulder or the head with 5-20 N*s, 8\n"
+            "                       directions x 4 gait moments: family hits)\n"
             "  --family LIST        only these families, comma-separated: matrix, sweep, random, random_small,\n"
             "                       activation (the sequences 'successive' and 'sustained' belong to matrix),\n"
             "                       terrain (slopes, stairs, kerbs, walls, a crate, bumps, a moving platform,\n"
@@ -742,7 +746,8 @@ static void usage(FILE* f)
             "  --map FILE           a skeleton map for --clip: lines 'slot = joint' (slot: a body name, or\n"
             "                       left_hand, right_hand, left_toe, right_toe, neck; '#' comments)\n"
             "  --getup-bvh DIR      getup: write the clips (getup_clip_face_up.bvh, getup_clip_face_down.bvh) there\n"
-            "  --height M --mass KG another body (default 1.75 m, 70 kg)\n"
+            "  --height M --mass KG another body (default 1.75 m, 70 kg)\n");
+    fprintf(f,
             "  --substep S          the world's substep (s); --iterations N: the solver's iterations\n"
             "  --lod K              the pushed character's level of detail (rc_character_set_lod, 2..8)\n"
             "  --sor W --erp E --cfm C --contact-erp E --contact-cfm C   the solver's SOR and the world's\n"
@@ -757,7 +762,8 @@ static void usage(FILE* f)
             "  --param NAME=VALUE   a controller parameter on every character (rc_params' names, e.g.\n"
             "                       torque_only=1, head_force_max=60; up to 8)\n"
             "\n"
-            "trace options: --out FILE.csv, --placement P, --height M, --mass KG, --param NAME=VALUE, --onset-clip S (clip time at\n"
+            "trace options: --out FILE.csv, --placement P, --height M, --mass KG, --param NAME=VALUE, --get-up (a fall gets up\n"
+            "  with the built-in motion once at rest), --onset-clip S (clip time at\n"
             "  the onset), --random SEED / --random-small SEED (a random sequence), --activate CLIP_S (a bare\n"
             "  activation), --map FILE. MOTION: stand, walk, run, successive, sustained, clip:FILE.bvh\n"
             "  --terrain SPEC (MOTION stand): the case on terrain, SPEC one of slope:ANGLE[:UPHILL_DIR],\n"
@@ -1084,6 +1090,75 @@ static void write_getup_tables(FILE* f, const suite* s, const rc_scn_result* res
     }
 }
 
+/* Upper-body hits (issue 16, --suite hits): a walk (35_01) hit at the chest, a shoulder or the
+ * head with 5, 10 and 20 N*s from 8 directions at 4 moments of its gait cycle (family hits). The
+ * walk must go on: no reaction of the whole body (the phase stays KINEMATIC), no fall, the shown
+ * root within 5 cm of the clip's. */
+static const char* k_hit_parts[] = {"chest", "left_shoulder", "right_shoulder", "head"};
+static const float k_hit_impulses[] = {5, 10, 20};
+
+static void build_hits(suite* s, const options* o, const rc_scn_env* env, int placement)
+{
+    rc_motion_id clip;
+    if (rc_scn_load_clip(env, RC_SCN_WALK, "", NULL, o->height > 0 ? o->height : 1.75f, &clip) != RC_OK) {
+        fprintf(stderr, "rc_eval: cannot load the walk: %s\n", rc_last_error());
+        exit(2);
+    }
+    double lhs, cycle, dur;
+    rc_scn_gait_cycle(clip, &lhs, &cycle, &dur);
+    rc_motion_destroy(clip);
+    for (int p = 0; p < 4; ++p)
+        for (int i = 0; i < 3; ++i)
+            for (int d = 0; d < N_DIR; ++d)
+                for (int k = 0; k < 4; ++k) {
+                    rc_scn_case c = rc_scn_make(RC_SCN_WALK, k_hit_parts[p], 45.0f * (float)d, k_hit_impulses[i], RC_ONSET_NONE, placement);
+                    snprintf(c.family, sizeof c.family, "hits");
+                    c.onset_clip_s = fmod(lhs + cycle * (double)k / 4.0, dur);
+                    add(s, c);
+                }
+}
+
+/* The walk went on: never REACTING (no RC_EVENT_REACT), no fall, and the shown root within 5 cm of
+ * the clip's. */
+static int hit_walk_on(const rc_scn_result* r) { return !r->reacted && !r->fell && r->root_dev_m <= 0.05f; }
+
+static void write_hit_tables(FILE* f, const suite* s, const rc_scn_result* res, int placement)
+{
+    const char* pname = placement == RC_PLACEMENT_CAPTURE_POINT ? "capture_point" : "paper";
+    int any = 0;
+    for (int k = 0; k < s->count && !any; ++k) any = s->cases[k].placement == placement && !strcmp(s->cases[k].family, "hits");
+    if (!any) return;
+    fprintf(f, "\nupper-body hits on the walk (35_01), 8 directions x 4 moments of the gait, placement %s: the walk goes on\n"
+               "(no whole-body reaction, no fall, the shown root within 5 cm of the clip's); root and upper-body joints'\n"
+               "largest distance from the clip's\n", pname);
+    fprintf(f, "%16s %6s %6s %8s %7s %6s %11s %11s %12s %12s\n", "part", "N*s", "cases", "walk on", "reacted", "fell", "root p50 cm",
+            "root max cm", "upper p50 deg", "upper max deg");
+    float* rv = malloc(sizeof(float) * (size_t)(s->count + 1));
+    float* uv = malloc(sizeof(float) * (size_t)(s->count + 1));
+    int tot = 0, ok = 0;
+    for (int p = 0; p < 4; ++p)
+        for (int i = 0; i < 3; ++i) {
+            int n = 0, on = 0, reacted = 0, fell = 0;
+            float rmax = 0.0f, umax = 0.0f;
+            for (int k = 0; k < s->count; ++k) {
+                const rc_scn_case* c = &s->cases[k];
+                const rc_scn_result* r = &res[k];
+                if (c->placement != placement || strcmp(c->family, "hits") || strcmp(c->pushes[0].part, k_hit_parts[p]) ||
+                    c->impulse_ns != k_hit_impulses[i])
+                    continue;
+                rv[n] = r->root_dev_m * 100.0f, uv[n] = r->upper_dev_deg;
+                rmax = fmaxf(rmax, rv[n]), umax = fmaxf(umax, uv[n]);
+                n++, on += hit_walk_on(r), reacted += r->reacted, fell += r->fell;
+            }
+            if (!n) continue;
+            tot += n, ok += on;
+            fprintf(f, "%16s %6.0f %6d %8d %7d %6d %11.1f %11.1f %12.1f %12.1f\n", k_hit_parts[p], (double)k_hit_impulses[i], n, on,
+                    reacted, fell, (double)quantile(rv, n, 0.5f), (double)rmax, (double)quantile(uv, n, 0.5f), (double)umax);
+        }
+    fprintf(f, "  the walk went on in %d of %d (target: all)\n", ok, tot);
+    free(rv), free(uv);
+}
+
 static void summary(FILE* f, const suite* s, const rc_scn_result* res)
 {
     const char* fams[] = {"matrix", "sweep", "random_small", "random", "activation", "terrain", "walk20"};
@@ -1162,12 +1237,13 @@ int main(int argc, char** argv)
             return 2;
         }
     }
-    int getup = !strcmp(o.suite, "getup");
-    int core = strcmp(o.suite, "wild") != 0 && strcmp(o.suite, "world") != 0 && !getup;
+    int getup = !strcmp(o.suite, "getup"), hits = !strcmp(o.suite, "hits");
+    int core = strcmp(o.suite, "wild") != 0 && strcmp(o.suite, "world") != 0 && !getup && !hits;
     int wild = !strcmp(o.suite, "default") || !strcmp(o.suite, "wild");
     int world = !strcmp(o.suite, "world") || (o.families && family_wanted(&o, "terrain"));
     if (strcmp(o.suite, "default") && strcmp(o.suite, "core") && strcmp(o.suite, "wild") && strcmp(o.suite, "quick") &&
-        strcmp(o.suite, "stand") && strcmp(o.suite, "world") && strcmp(o.suite, "balance") && strcmp(o.suite, "getup")) {
+        strcmp(o.suite, "stand") && strcmp(o.suite, "world") && strcmp(o.suite, "balance") && strcmp(o.suite, "getup") &&
+        strcmp(o.suite, "hits")) {
         fprintf(stderr, "rc_eval: unknown suite '%s'\n", o.suite);
         return 2;
     }
@@ -1178,6 +1254,7 @@ int main(int argc, char** argv)
         if (wild) build_wild(&all, &o, &env, pl);
         if (world) build_terrain_suite(&all, pl);
         if (getup) build_getup(&all, pl);
+        if (hits) build_hits(&all, &o, &env, pl);
     }
     for (int k = 0; k < all.count; ++k) {
         all.cases[k].height = o.height, all.cases[k].mass = o.mass;
@@ -1281,6 +1358,7 @@ int main(int argc, char** argv)
         write_wild_tables(tf, &s, res, pl);
         write_terrain_tables(tf, &s, res, pl);
         write_getup_tables(tf, &s, res, pl);
+        write_hit_tables(tf, &s, res, pl);
     }
     if (tf != stdout) fclose(tf);
     if (!o.quiet) {
