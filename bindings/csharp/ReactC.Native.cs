@@ -327,6 +327,7 @@ namespace ReactC
         // appended in 0.3
         public int torque_only;             // 1: no external helper force, only joint torques and contacts; default 0
         public int protective_arms;         // 1: once a fall is certain the arms reach toward the ground ahead of it; default 1
+        public int upper_body_hits;         // 1: a push the walking gait absorbs on the abdomen, chest, head or an arm is also taken physically by the upper body (RC_EVENT_HIT); 0 or 1, default 1
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -398,6 +399,7 @@ namespace ReactC
         public float lying_heading;         // at rest: pelvis-to-head direction on the ground (rad about +Y)
         public float get_up_progress;       // GETTING_UP: how far along the get-up motion (0..1); 0 otherwise
         public float get_up_force;          // since the get-up began: the largest trunk helper force over the body weight
+        public uint hit_bodies;             // the bodies simulated for an upper-body hit (bit per RC_BODY_*: 0xFE while one acts); 0 otherwise
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -552,7 +554,10 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_up(rc_character_id character, IntPtr poses, int count, float frame_time);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_lod(rc_character_id character, int lod);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_lod(rc_character_id character, out int lod);
-        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, out rc_params out_params);
+        /// <summary>out_params.struct_size: a smaller size the library knows (an older rc_params) gets
+        /// only that many bytes written; any other gets the whole struct (Character.Params sets it
+        /// to Marshal.SizeOf(typeof(rc_params))).</summary>
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, ref rc_params out_params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_params(rc_character_id character, ref rc_params @params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, out rc_character_state out_state);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, IntPtr out_state);

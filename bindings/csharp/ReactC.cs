@@ -61,7 +61,7 @@ namespace ReactC
         public const int STEP_NONE = 0, STEP_LIFT = 1, STEP_PLACE = 2;
         public const int SPACE_WORLD = 0, SPACE_LOCAL = 1;
         public const int EVENT_REACT = 1, EVENT_LIFT = 2, EVENT_PLANT = 3, EVENT_RECOVERED = 4;
-        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8, EVENT_AT_REST = 9, EVENT_GET_UP = 10;
+        public const int EVENT_KINEMATIC = 5, EVENT_FELL = 6, EVENT_RESET = 7, EVENT_ABSORBED = 8, EVENT_AT_REST = 9, EVENT_GET_UP = 10, EVENT_HIT = 11;
         public const int LYING_NONE = 0, LYING_FACE_UP = 1, LYING_FACE_DOWN = 2, LYING_SIDE = 3;
 
         // react_c_motion.h
@@ -130,7 +130,7 @@ namespace ReactC
         /// <summary>rc_phase_name: "KINEMATIC", "REACTING", "BLENDING", "FALLEN", "GETTING_UP", or "".</summary>
         public static string PhaseName(int phase) { return Str(Native.rc_phase_name(phase)); }
         /// <summary>rc_event_name: "REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL",
-        /// "RESET", "ABSORBED", "AT_REST", "GET_UP", or "".</summary>
+        /// "RESET", "ABSORBED", "AT_REST", "GET_UP", "HIT", or "".</summary>
         public static string EventName(int type) { return Str(Native.rc_event_name(type)); }
         public static int BodyFromName(string name)
         {
@@ -670,9 +670,17 @@ namespace ReactC
             set { ReactCLib.Check(Native.rc_character_set_lod(_id, value), "rc_character_set_lod"); }
         }
 
+        /// <summary>The controller parameters: get is rc_character_get_params with struct_size =
+        /// Marshal.SizeOf(typeof(rc_params)) (every field filled); set is rc_character_set_params
+        /// (validated: e.g. upper_body_hits other than 0 or 1 throws RC_ERR_INVALID_ARGUMENT).</summary>
         public rc_params Params
         {
-            get { rc_params p; ReactCLib.Check(Native.rc_character_get_params(_id, out p), "rc_character_get_params"); return p; }
+            get
+            {
+                var p = new rc_params { struct_size = (uint)Marshal.SizeOf(typeof(rc_params)) };
+                ReactCLib.Check(Native.rc_character_get_params(_id, ref p), "rc_character_get_params");
+                return p;
+            }
             set { ReactCLib.Check(Native.rc_character_set_params(_id, ref value), "rc_character_set_params"); }
         }
 
@@ -684,7 +692,7 @@ namespace ReactC
 
         /// <summary>The state's fields added since 0.1 (absorbing, sway_offset, foot_load,
         /// helper_momentum, helper_yaw_momentum, pin_friction_ratio, lying, lying_heading,
-        /// get_up_progress, get_up_force): rc_character_get_state_ext
+        /// get_up_progress, get_up_force, hit_bodies): rc_character_get_state_ext
         /// with struct_size = Marshal.SizeOf(typeof(rc_character_state_ext)).</summary>
         public rc_character_state_ext StateExt
         {

@@ -377,13 +377,13 @@ static class Tests
             }
         }
         Eq(5, phases, "phase constants");
-        Eq(10, events, "event constants");
+        Eq(11, events, "event constants");
         foreach (int bad in new[] { -1, 5, 99, int.MinValue, int.MaxValue })
         {
             Eq("", ReactCLib.PhaseName(bad), "rc_phase_name out of range " + bad);
             Eq("?", RC.PhaseName(bad), "RC.PhaseName out of range " + bad);
         }
-        foreach (int bad in new[] { 0, -1, 11, int.MaxValue })
+        foreach (int bad in new[] { 0, -1, 12, int.MaxValue })
         {
             Eq("", ReactCLib.EventName(bad), "rc_event_name out of range " + bad);
             Eq("?", RC.EventName(bad), "RC.EventName out of range " + bad);
@@ -919,7 +919,7 @@ static class Tests
 
     static void TestStateExt()
     {
-        Eq(64, StateExtSize, "sizeof rc_character_state_ext");
+        Eq(68, StateExtSize, "sizeof rc_character_state_ext");
         Eq(172, Marshal.SizeOf(typeof(rc_character_state)), "rc_character_state keeps its 0.1 size");
         Assert(typeof(rc_character_state).GetField("foot_load") == null, "foot_load moved to rc_character_state_ext");
         using (var w = new World())
@@ -930,6 +930,7 @@ static class Tests
             Eq(0, k.absorbing, "not absorbing at start");
             Assert(k.foot_load.left == 0f && k.helper_momentum.Length == 0f && k.pin_friction_ratio == 0f, "zero at start");
             Assert(k.get_up_progress == 0f && k.get_up_force == 0f, "no get-up at start");
+            Eq(0u, k.hit_bodies, "no upper-body hit at start");
             // the ref overload with the full size
             var r = new rc_character_state_ext { struct_size = (uint)StateExtSize };
             Code(RC.OK, Native.rc_character_get_state_ext(c.Id, ref r), "ref overload");
@@ -1208,6 +1209,182 @@ static class Tests
             Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddCharacter(d), "a def with torque_only 2");
             Eq(1, w.CharacterCount, "no character made from it");
         }
+    }
+
+    // upper-body hits (issue 16): rc_params.upper_body_hits, RC.EVENT_HIT, StateExt.hit_bodies
+
+    static string CmuWalkPath()
+    {
+        string path = Path.Combine(Path.Combine(Path.Combine(Path.Combine(Repo, "data"), "mocap"), "cmu"), "35_01.bvh");
+        if (!File.Exists(path)) throw new SkipException("no " + path + " (pass --repo)");
+        return path;
+    }
+
+    /// <summary>The CMU walk 35_01 (scale 0.056444, its reference frame dropped) retargeted to a
+    /// 1.75 m ragdoll.</summary>
+    static Motion LoadCmuWalk()
+    {
+        rc_motion_load_def ld = ReactCLib.DefaultMotionLoadDef();
+        ld.scale = 0.056444f;
+        ld.first_frame = 1;
+        Motion m = Motion.Load(CmuWalkPath(), ld);
+        m.SetTarget(1.75f);
+        return m;
+    }
+
+    static double QuatAngleDeg(Quat a, Quat b)
+    {
+        double d = Math.Abs((double)a.x * b.x + (double)a.y * b.y + (double)a.z * b.z + (double)a.w * b.w);
+        return 2.0 * Math.Acos(Math.Min(1.0, d)) * 180.0 / Math.PI;
+    }
+
+    /// <summary>A default character (upperBodyHits &lt; 0: its default params; else set through
+    /// Params) driven by the walk every frame for 1 s, then 20 N*s at the head from the front
+    /// (against its heading), then 2 s more of the walk. Per frame after the push: the events
+    /// (with the frame they were polled in), StateExt.hit_bodies, the phase, and the neck's angle
+    /// from the clip's neck (degrees).</summary>
+    static void WalkAndHitTheHead(int upperBodyHits, List<KeyValuePair<int, rc_event>> events, List<uint> bodies,
+                                  List<int> phases, List<double> neck)
+    {
+        using (Motion m = LoadCmuWalk())
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            if (upperBodyHits >= 0)
+            {
+                rc_params p = c.Params;
+                p.upper_body_hits = upperBodyHits;
+                c.Params = p;
+                Eq(upperBodyHits, c.Params.upper_body_hits, "upper_body_hits round trip");
+            }
+            double t = 0.0;
+            for (int f = 0; f < 60; ++f)
+            {
+                rc_pose clip = m.SamplePose(t + Dt, RC.LOOP_ADVANCE);
+                c.SetTargetPose(ref clip);
+                w.Step(Dt);
+                t += Dt;
+            }
+            Eq(RC.PHASE_KINEMATIC, c.Phase, "walking");
+            c.PollEvents();
+            float h = c.State.heading;
+            c.ApplyImpulse(RC.BODY_HEAD, new Vec3(-20f * (float)Math.Sin(h), 0f, -20f * (float)Math.Cos(h)));
+            for (int f = 0; f < 120; ++f)
+            {
+                rc_pose clip = m.SamplePose(t + Dt, RC.LOOP_ADVANCE);
+                c.SetTargetPose(ref clip);
+                w.Step(Dt);
+                t += Dt;
+                foreach (rc_event e in c.PollEvents()) events.Add(new KeyValuePair<int, rc_event>(f, e));
+                bodies.Add(c.StateExt.hit_bodies);
+                phases.Add(c.Phase);
+                neck.Add(QuatAngleDeg(c.GetPose().joint_rotations[RC.JOINT_NECK], clip.joint_rotations[RC.JOINT_NECK]));
+            }
+        }
+    }
+
+    static void TestHitNamesParamsAndStateExtFields()
+    {
+        Eq(11, RC.EVENT_HIT, "RC.EVENT_HIT");
+        Eq("HIT", ReactCLib.EventName(RC.EVENT_HIT), "rc_event_name HIT");
+        Eq("HIT", RC.EventName(11), "RC.EventName 11");
+        Eq(1, ReactCLib.DefaultParams().upper_body_hits, "default upper_body_hits");
+        Eq(1, ReactCLib.DefaultCharacterDef().@params.upper_body_hits, "def params upper_body_hits");
+        int paramsSize = Marshal.SizeOf(typeof(rc_params));
+        Eq(paramsSize - 4, (int)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), "upper_body_hits appended at the end");
+        Eq(ReactCLib.StructOffset("rc_params", "upper_body_hits"), (int)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"),
+           "the library's offsetof upper_body_hits");
+        Eq(64, (int)Marshal.OffsetOf(typeof(rc_character_state_ext), "hit_bodies"), "offsetof hit_bodies");
+        Eq(ReactCLib.StructOffset("rc_character_state_ext", "hit_bodies"), (int)Marshal.OffsetOf(typeof(rc_character_state_ext), "hit_bodies"),
+           "the library's offsetof hit_bodies");
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            Eq(0u, c.StateExt.hit_bodies, "no hit at start");
+            // an older caller's size (64, through get_up_force) leaves hit_bodies unwritten
+            var old = new rc_character_state_ext { struct_size = 64, hit_bodies = 0x1234u };
+            Code(RC.OK, Native.rc_character_get_state_ext(c.Id, ref old), "struct_size 64");
+            Eq(0x1234u, old.hit_bodies, "nothing written past 64 bytes");
+        }
+    }
+
+    static void TestParamsGetterFillsTheWholeStruct()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_params p = c.Params;
+            Eq((uint)Marshal.SizeOf(typeof(rc_params)), p.struct_size, "Params: struct_size is the binding's sizeof");
+            Eq(ReactCLib.StructSize("rc_params"), (int)p.struct_size, "the library's sizeof rc_params");
+            Eq(1, p.upper_body_hits, "upper_body_hits 1 by default");
+            Eq(1, p.protective_arms, "protective_arms 1 by default");
+            // a raw caller with an older, smaller rc_params (through protective_arms): nothing past it
+            var old = new rc_params { struct_size = (uint)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), upper_body_hits = 7 };
+            Code(RC.OK, Native.rc_character_get_params(c.Id, ref old), "an older struct_size");
+            Eq(7, old.upper_body_hits, "nothing written past the older struct_size");
+            Eq((uint)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), old.struct_size, "older struct_size kept");
+            Eq(1, old.protective_arms, "the older fields are written");
+            Eq(p.max_steps, old.max_steps, "max_steps");
+            // struct_size 0 (not a size the library knows): the whole struct, as before
+            var zero = new rc_params { upper_body_hits = 7 };
+            Code(RC.OK, Native.rc_character_get_params(c.Id, ref zero), "struct_size 0");
+            Assert(SameBytes(p, zero), "struct_size 0 gets the whole struct");
+        }
+    }
+
+    static void TestUpperBodyHits2IsRefused()
+    {
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_params before = c.Params;
+            foreach (int v in new[] { 2, -1 })
+            {
+                rc_params bad = before;
+                bad.upper_body_hits = v;
+                ReactCException e = Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Params = bad; }, "upper_body_hits " + v);
+                Assert(e.NativeMessage.Contains("upper_body_hits"), "the message names the field: " + e.NativeMessage);
+            }
+            Assert(SameBytes(before, c.Params), "params unchanged after the refused set");
+            Eq(1, c.Params.upper_body_hits, "upper_body_hits still 1");
+            rc_character_def d = ReactCLib.DefaultCharacterDef();
+            d.@params.upper_body_hits = 2;
+            Throws(RC.ERR_INVALID_ARGUMENT, () => w.AddCharacter(d), "a def with upper_body_hits 2");
+            Eq(1, w.CharacterCount, "no character made from it");
+        }
+    }
+
+    static void TestUpperBodyHitOnTheWalk()
+    {
+        var events = new List<KeyValuePair<int, rc_event>>();
+        var bodies = new List<uint>();
+        var phases = new List<int>();
+        var neck = new List<double>();
+        WalkAndHitTheHead(-1, events, bodies, phases, neck);
+        var hits = events.Where(e => e.Value.type == RC.EVENT_HIT).ToList();
+        Eq(1, hits.Count, "one HIT event");
+        Eq(RC.BODY_HEAD, hits[0].Value.value, "HIT value: the head");
+        Assert(hits[0].Key <= 2, "HIT within the first frames, at frame " + hits[0].Key);
+        Assert(hits[0].Value.position.y > 1.2f && hits[0].Value.position.y < 2f, "HIT at the head: " + hits[0].Value.position);
+        Assert(bodies.Take(5).Contains(0xFEu), "hit_bodies 0xFE within 5 frames: " + string.Join(",", bodies.Take(5).Select(b => b.ToString("X"))));
+        Assert(phases.All(p => p == RC.PHASE_KINEMATIC), "KINEMATIC for 2 s: " + string.Join(",", phases.Distinct().Select(p => RC.PhaseName(p))));
+        Assert(!events.Any(e => e.Value.type == RC.EVENT_REACT || e.Value.type == RC.EVENT_FELL), "no REACT or FELL");
+        double peak = neck.Take(36).Max();
+        Assert(peak >= 10.0, "the neck turned " + peak + " deg from the clip's within 0.6 s (want >= 10)");
+        Eq(0u, bodies[bodies.Count - 1], "hit_bodies 0 once it is over");
+        Assert(neck[neck.Count - 1] < 1.0, "the neck the clip's again 2 s after: " + neck[neck.Count - 1] + " deg");
+    }
+
+    static void TestNoUpperBodyHitWithUpperBodyHits0()
+    {
+        var events = new List<KeyValuePair<int, rc_event>>();
+        var bodies = new List<uint>();
+        var phases = new List<int>();
+        var neck = new List<double>();
+        WalkAndHitTheHead(0, events, bodies, phases, neck);
+        Assert(!events.Any(e => e.Value.type == RC.EVENT_HIT), "no HIT with upper_body_hits 0");
+        Assert(bodies.All(b => b == 0u), "hit_bodies stays 0 with upper_body_hits 0");
+        Assert(phases.All(p => p == RC.PHASE_KINEMATIC), "the gait absorbs it: KINEMATIC");
     }
 
     static void TestErrors()

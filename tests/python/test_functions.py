@@ -239,12 +239,13 @@ def test_state_and_events_in_kinematic(character):
 def test_state_ext_in_kinematic(character):
     x = character.state_ext
     assert isinstance(x, N.rc_character_state_ext)
-    assert x.struct_size == ctypes.sizeof(N.rc_character_state_ext) == 64
+    assert x.struct_size == ctypes.sizeof(N.rc_character_state_ext) == 68
     assert x.lying == rc.LYING_NONE and x.lying_heading == 0.0
     assert x.absorbing == 0 and list(x.sway_offset) == [0.0, 0.0, 0.0]
     assert list(x.foot_load) == [0.0, 0.0] and list(x.helper_momentum) == [0.0, 0.0, 0.0]
     assert x.helper_yaw_momentum == 0.0 and x.pin_friction_ratio == 0.0
     assert x.get_up_progress == 0.0 and x.get_up_force == 0.0
+    assert x.hit_bodies == 0
     # a constructed struct carries its own size; get_state_ext(out) fills it (and sets the size)
     assert N.rc_character_state_ext().struct_size == ctypes.sizeof(N.rc_character_state_ext)
     out = N.rc_character_state_ext(struct_size=0)

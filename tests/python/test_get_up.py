@@ -72,9 +72,10 @@ def test_names_and_constants():
 
 
 def test_state_ext_get_up_fields(character):
-    # appended at the end: the library's layout and the compiler's, and zero before any get-up
+    # appended after lying_heading: the library's layout and the compiler's, and zero before any
+    # get-up (68 bytes: hit_bodies follows them, test_hits.py)
     x = character.state_ext
-    assert x.struct_size == ctypes.sizeof(N.rc_character_state_ext) == rc.struct_size("rc_character_state_ext") == 64
+    assert x.struct_size == ctypes.sizeof(N.rc_character_state_ext) == rc.struct_size("rc_character_state_ext") == 68
     assert N.rc_character_state_ext.get_up_progress.offset == rc.struct_offset("rc_character_state_ext", "get_up_progress") == 56
     assert N.rc_character_state_ext.get_up_force.offset == rc.struct_offset("rc_character_state_ext", "get_up_force") == 60
     assert x.get_up_progress == 0.0 and x.get_up_force == 0.0

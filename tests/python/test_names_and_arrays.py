@@ -17,7 +17,7 @@ def test_phase_and_event_names_come_from_the_library():
     for value, name in ((0, "KINEMATIC"), (1, "REACTING"), (2, "BLENDING"), (3, "FALLEN"), (4, "GETTING_UP")):
         assert N.rc_phase_name(value) == name.encode()
         assert rc.phase_name(value) == name == rc.Phase(value).name
-    events = ["REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL", "RESET", "ABSORBED", "AT_REST", "GET_UP"]
+    events = ["REACT", "LIFT", "PLANT", "RECOVERED", "KINEMATIC", "FELL", "RESET", "ABSORBED", "AT_REST", "GET_UP", "HIT"]
     for value, name in enumerate(events, start=1):
         assert N.rc_event_name(value) == name.encode()
         assert rc.event_name(value) == name == rc.Event(value).name
@@ -25,11 +25,11 @@ def test_phase_and_event_names_come_from_the_library():
     for bad in (-1, 5, 99, -(2 ** 31), 2 ** 31 - 1):
         assert N.rc_phase_name(bad) == b""
         assert rc.phase_name(bad) == "?"
-    for bad in (0, -1, 11, 2 ** 31 - 1):
+    for bad in (0, -1, 12, 2 ** 31 - 1):
         assert N.rc_event_name(bad) == b""
         assert rc.event_name(bad) == "?"
     # the pure-Python mirrors in constants agree with the library
-    for v in range(-2, 12):
+    for v in range(-2, 13):
         assert rc.constants.phase_name(v) == rc.phase_name(v)
         assert rc.constants.event_name(v) == rc.event_name(v)
 
@@ -37,7 +37,7 @@ def test_phase_and_event_names_come_from_the_library():
 def test_enums_equal_the_header_ints():
     assert [int(p) for p in rc.Phase] == [rc.PHASE_KINEMATIC, rc.PHASE_REACTING, rc.PHASE_BLENDING, rc.PHASE_FALLEN, rc.PHASE_GETTING_UP]
     assert [int(s) for s in rc.StepPhase] == [rc.STEP_NONE, rc.STEP_LIFT, rc.STEP_PLACE]
-    assert rc.Event.RECOVERED == rc.EVENT_RECOVERED == 4 and rc.Event.RESET == 7 and rc.Event.ABSORBED == 8 and rc.Event.AT_REST == 9 and rc.Event.GET_UP == 10 and len(rc.Event) == 10
+    assert rc.Event.RECOVERED == rc.EVENT_RECOVERED == 4 and rc.Event.RESET == 7 and rc.Event.ABSORBED == 8 and rc.Event.AT_REST == 9 and rc.Event.GET_UP == 10 and rc.Event.HIT == 11 and len(rc.Event) == 11
     assert rc.Phase.FALLEN == 3 and {3: "x"}[rc.Phase.FALLEN] == "x" and hash(rc.Phase.FALLEN) == hash(3)
     # prints as its name on every Python version; numeric format specs still give the number
     assert str(rc.Phase.KINEMATIC) == "KINEMATIC" and f"{rc.Event.FELL}" == "FELL"

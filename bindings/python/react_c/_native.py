@@ -310,6 +310,7 @@ class rc_params(_Struct):
         ("absorb_limit", c_float),
         ("torque_only", c_int32),
         ("protective_arms", c_int32),
+        ("upper_body_hits", c_int32),
     ]
 
 
@@ -391,6 +392,7 @@ class rc_character_state_ext(_Struct):
         ("lying_heading", c_float),
         ("get_up_progress", c_float),
         ("get_up_force", c_float),
+        ("hit_bodies", c_uint32),
     ]
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:

@@ -141,8 +141,8 @@ def phase_name(phase: int) -> str:
 
 def event_name(event_type: int) -> str:
     """The library's name of an event type (rc_event_name): "REACT", "LIFT", "PLANT",
-    "RECOVERED", "KINEMATIC", "FELL", "RESET", "ABSORBED", "AT_REST", "GET_UP"; "?" for any
-    other value (C: "")."""
+    "RECOVERED", "KINEMATIC", "FELL", "RESET", "ABSORBED", "AT_REST", "GET_UP", "HIT"; "?" for
+    any other value (C: "")."""
     return _decode(N.rc_event_name(int(event_type))) or "?"
 
 
@@ -909,8 +909,11 @@ class Character:
     # parameters and state -----------------------------------------------------------------
 
     def get_params(self) -> N.rc_params:
-        """The character's controller parameters (a copy)."""
+        """The character's controller parameters (a copy): rc_character_get_params with
+        ``struct_size`` set to ``sizeof(rc_params)``, so every field is filled (the library
+        writes only struct_size bytes when it is a smaller size it knows)."""
         out = N.rc_params()
+        out.struct_size = ctypes.sizeof(N.rc_params)
         N.rc_character_get_params(self._id, byref(out))
         return out
 
@@ -936,7 +939,7 @@ class Character:
     def get_state_ext(self, out: Optional[N.rc_character_state_ext] = None) -> N.rc_character_state_ext:
         """The state's fields added since 0.1 (absorbing, sway_offset, foot_load,
         helper_momentum, helper_yaw_momentum, pin_friction_ratio, lying, lying_heading,
-        get_up_progress, get_up_force): rc_character_get_state_ext.
+        get_up_progress, get_up_force, hit_bodies): rc_character_get_state_ext.
         ``out``'s struct_size is set to the full size, so every field is filled."""
         s = out if out is not None else N.rc_character_state_ext()
         s.struct_size = ctypes.sizeof(N.rc_character_state_ext)

@@ -117,6 +117,7 @@ EVENT_RESET = 7
 EVENT_ABSORBED = 8
 EVENT_AT_REST = 9
 EVENT_GET_UP = 10
+EVENT_HIT = 11
 
 LYING_NONE = 0
 LYING_FACE_UP = 1
@@ -239,6 +240,7 @@ class Event(_NamedIntEnum):
     ABSORBED = EVENT_ABSORBED
     AT_REST = EVENT_AT_REST
     GET_UP = EVENT_GET_UP
+    HIT = EVENT_HIT
 
 
 def _names(prefix: str) -> Dict[int, str]:
@@ -264,6 +266,6 @@ def step_name(step_phase: int) -> str:
 
 def event_name(event_type: int) -> str:
     """'REACT', 'LIFT', 'PLANT', 'RECOVERED', 'KINEMATIC', 'FELL', 'RESET', 'ABSORBED', 'AT_REST',
-    'GET_UP', or '?' (a pure-Python mirror of rc_event_name; ``react_c.event_name`` asks the
-    library)."""
+    'GET_UP', 'HIT', or '?' (a pure-Python mirror of rc_event_name; ``react_c.event_name`` asks
+    the library)."""
     return EVENT_NAMES.get(event_type, "?")
