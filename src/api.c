@@ -915,6 +915,7 @@ RC_API int32_t rc_character_create(rc_world_id world, const rc_character_def* de
     int32_t r = rc_character_build(c, w, &d);
     if (r == RC_OK) r = rc_world_add_character(w, c);
     if (r != RC_OK) {
+        rc_controller_release(c);
         rc_character_teardown(c);
         free(c);
         return r;
@@ -925,6 +926,7 @@ RC_API int32_t rc_character_create(rc_world_id world, const rc_character_def* de
     rc_global_unlock();
     if (!index1) {
         rc_world_remove_character(w, c);
+        rc_controller_release(c);
         rc_character_teardown(c);
         free(c);
         return rc_fail(RC_ERR_CAPACITY, "%s: %d characters are alive already", __func__, RC_MAX_CHARACTERS);
@@ -950,6 +952,7 @@ RC_API int32_t rc_character_destroy(rc_character_id character)
     if (!c) return rc_fail(RC_ERR_INVALID_HANDLE, "%s: character {%d, %u} is null, destroyed or stale", __func__,
                            (int)character.index1, (unsigned)character.generation);
     rc_world_remove_character(c->world, c);
+    rc_controller_release(c);
     rc_character_teardown(c);
     free(c);
     return rc_ok();

@@ -161,19 +161,22 @@ void rc_character_place(rc_character* c, const rc_transform t[RC_BODY_COUNT], co
     }
 }
 
+void rc_character_set_body_dynamic(rc_character* c, int32_t body, int dynamic)
+{
+    if (dynamic) {
+        dMass m;
+        dBodySetDynamic(c->body[body]);
+        /* dBodySetDynamic restores the mass ODE kept; set it again to be explicit. */
+        dBodyGetMass(c->body[body], &m);
+        dBodySetMass(c->body[body], &m);
+    } else {
+        dBodySetKinematic(c->body[body]);
+    }
+}
+
 void rc_character_set_dynamic(rc_character* c, int dynamic)
 {
-    for (int i = 0; i < RC_BODY_COUNT; ++i) {
-        if (dynamic) {
-            dMass m;
-            dBodySetDynamic(c->body[i]);
-            /* dBodySetDynamic restores the mass ODE kept; set it again to be explicit. */
-            dBodyGetMass(c->body[i], &m);
-            dBodySetMass(c->body[i], &m);
-        } else {
-            dBodySetKinematic(c->body[i]);
-        }
-    }
+    for (int i = 0; i < RC_BODY_COUNT; ++i) rc_character_set_body_dynamic(c, i, dynamic);
     c->dynamic = dynamic;
     c->sim_bodies = 0u;
 }
@@ -202,7 +205,7 @@ void rc_character_apply_pd(rc_character* c, float dt)
                 dJointSetAMotorParam(c->motor[j], fmax_param[k], 0);
                 continue;
             }
-            dJointSetAMotorParam(c->motor[j], vel_param[k], kp * (c->hold[j][k] - a[k]) / d);
+            dJointSetAMotorParam(c->motor[j], vel_param[k], (kp * (c->hold[j][k] - a[k]) + kv * c->hold_rate[j][k]) / d);
             dJointSetAMotorParam(c->motor[j], fmax_param[k], cap);
             dJointSetAMotorParam(c->motor[j], cfm_param[k], 1.0f / d);
         }
@@ -524,7 +527,6 @@ void rc_character_teardown(rc_character* c)
     memset(c->body, 0, sizeof c->body);
     if (c->home_slot >= 0 && c->world) rc_world_release_slot(c->world, c->home_slot);
     c->home_slot = -1;
-    rc_getting_up_free(c);
 }
 
 void rc_body_pos(const rc_character* c, int32_t body, float out[3])

@@ -84,6 +84,8 @@ struct rc_character {
     float kin_implied_lin[RC_BODY_COUNT][3], kin_implied_ang[RC_BODY_COUNT][3]; /* what the last target
                                         change implied, jump or not (the next one is judged against it) */
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
+    float hold_rate[RC_JOINT_COUNT][2]; /* and their rates (rad/s; 0 but for an upper-body hit, which
+                                        follows the moving animation) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
     float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */
     float gain_floor[RC_JOINT_COUNT]; /* the least gain scale per joint (0 by default; protective arms) */
@@ -178,6 +180,8 @@ static inline int rc_legs_pair(int32_t a, int32_t b)
  * left out (those contacts keep the legs from crossing; leg clearance puts them apart). */
 void rc_character_mark_overlaps(rc_character* c);
 void rc_character_set_dynamic(rc_character* c, int dynamic);
+/* One body only (an upper-body hit's); rc_character_set_dynamic sets them all and the phase's flag. */
+void rc_character_set_body_dynamic(rc_character* c, int32_t body, int dynamic);
 /* Joint angle per axis of the simulated joint (dof 1: [1] = 0) and its rate. */
 void rc_character_joint_angles(const rc_character* c, int32_t j, float angle[2], float rate[2]);
 /* Clamps PD targets to the joint limits. */

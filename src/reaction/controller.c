@@ -793,6 +793,8 @@ void rc_controller_new_force(rc_character* c, int32_t body, const float force[3]
     if (c->phase == RC_PHASE_REACTING) rc_stepping_new_force(c, force);
 }
 
+void rc_controller_release(rc_character* c) { rc_getting_up_free(c); }
+
 int32_t rc_controller_get_up(rc_character* c, const rc_pose* poses, int32_t count, float frame_time)
 {
     int32_t r = rc_getting_up_begin(c, poses, count, frame_time);

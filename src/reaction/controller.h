@@ -21,6 +21,8 @@ void rc_controller_activate(rc_character* c, int go_limp);
  * moving animation absorbs it (sway.h; the upper body takes a hit on it, hit.h), or the physics
  * reacts, or re-plans. */
 void rc_controller_new_force(rc_character* c, int32_t body, const float force[3], float duration);
+/* Frees what the reaction holds on the heap (a get-up's keys); before rc_character_teardown. */
+void rc_controller_release(rc_character* c);
 /* FALLEN -> GETTING_UP along poses (NULL: the built-in motion); RC_OK or an error (message set). */
 int32_t rc_controller_get_up(rc_character* c, const rc_pose* poses, int32_t count, float frame_time);
 /* Back to KINEMATIC at the target pose; nonfinite = 1 when caused by a bad simulation state. */

@@ -26,15 +26,7 @@ static void set_simulated(rc_character* c, uint32_t bodies)
 {
     for (int32_t b = 0; b < RC_BODY_COUNT; ++b) {
         int want = (bodies >> b) & 1u, is = (c->sim_bodies >> b) & 1u;
-        if (want == is) continue;
-        if (want) {
-            dMass m;
-            dBodySetDynamic(c->body[b]);
-            dBodyGetMass(c->body[b], &m);
-            dBodySetMass(c->body[b], &m);
-        } else {
-            dBodySetKinematic(c->body[b]);
-        }
+        if (want != is) rc_character_set_body_dynamic(c, b, want);
     }
     c->sim_bodies = bodies;
 }
@@ -77,7 +69,11 @@ void rc_hit_begin_step(rc_character* c, const rc_pose* anim, float dt)
 {
     rc_hit* h = &c->hit;
     if (!h->active) return;
-    rc_character_pose_angles(c, anim, h->anim);
+    float angles[RC_JOINT_COUNT][2];
+    rc_character_pose_angles(c, anim, angles);
+    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
+        for (int k = 0; k < 2; ++k) h->anim_rate[j][k] = dt > 0.0f ? (angles[j][k] - h->anim[j][k]) / dt : 0.0f;
+    memcpy(h->anim, angles, sizeof angles);
     if (h->releasing) {
         h->blend += dt / RC_HIT_BLEND;
         if (h->blend >= 1.0f) rc_hit_clear(c);
@@ -108,11 +104,15 @@ void rc_hit_begin_step(rc_character* c, const rc_pose* anim, float dt)
 void rc_hit_apply(rc_character* c, float hstep)
 {
     rc_hit* h = &c->hit;
-    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
-        if (upper_joint(c, j)) memcpy(c->hold[j], h->anim[j], sizeof c->hold[j]);
+    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j) {
+        if (!upper_joint(c, j)) continue;
+        memcpy(c->hold[j], h->anim[j], sizeof c->hold[j]);
+        memcpy(c->hold_rate[j], h->anim_rate[j], sizeof c->hold_rate[j]); /* the drives follow the moving animation */
+    }
     c->gain_scale = RC_HIT_GAIN + (1.0f - RC_HIT_GAIN) * fminf(1.0f, h->time / RC_HIT_TIME);
     rc_character_apply_pd(c, hstep);
     c->gain_scale = 1.0f;
+    memset(c->hold_rate, 0, sizeof c->hold_rate);
     int32_t kept = 0;
     for (int32_t i = 0; i < h->force_count; ++i) {
         rc_hit_force* f = &h->forces[i];

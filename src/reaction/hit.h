@@ -34,6 +34,7 @@ typedef struct rc_hit {
     int32_t force_count;
     float from[RC_JOINT_COUNT][4]; /* the upper joints' rotations from the animation's when the blend back began */
     float anim[RC_JOINT_COUNT][2]; /* the animation's joint angles this frame (the drives' targets) */
+    float anim_rate[RC_JOINT_COUNT][2]; /* and their rates over the last frame (rad/s) */
 } rc_hit;
 
 /* The bodies an upper-body hit simulates (bit per RC_BODY_*). */

@@ -188,6 +188,7 @@ static void shape_free(rc_shape* s)
 void rc_world_teardown(rc_world* w)
 {
     for (int32_t i = 0; i < w->character_count; ++i) {
+        rc_controller_release(w->characters[i]);
         rc_character_teardown(w->characters[i]);
         free(w->characters[i]);
     }
