@@ -41,11 +41,11 @@ def _from_get_up(rows):
 
 
 def _fall(rows):
-    return [r for r in rows if 0.45 <= r["t"] <= 2.2]
+    return [r for r in rows if 0.5 <= r["t"] <= 1.4]
 
 
 def _hit(rows):
-    return [r for r in rows if 0.95 <= r["t"] <= 1.75]
+    return [r for r in rows if 0.98 <= r["t"] <= 1.38]
 
 
 FIGURES = {

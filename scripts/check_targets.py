@@ -4,7 +4,8 @@ the measured numbers. First the reaction controller's 13 (the paper's stepping m
 core matrix and its sequences; then those of the reactions in the wild (gait-phase sweeps, random
 push sequences, bare activations, slide and leg contact over whole episodes), when the report has
 those families; then those of the game's world (family terrain: slopes, stairs and kerbs, walls,
-two characters; rc_eval --suite world), when the report has it.
+two characters; rc_eval --suite world), when the report has it; then the behaviours' (issue 16:
+getting up, rc_eval --suite getup; upper-body hits, --suite hits), when it has those families.
 
     check_targets.py docs/eval/report.json [placement]      (placement: paper | capture_point)
 """
@@ -29,6 +30,7 @@ def main():
     wild_targets(every, line, out)
     balance_targets(every, cs, stand, line, out)
     terrain_targets(world, line, out)
+    behaviour_targets(every, line, out)
     print("targets, placement %s" % pl)
     print("\n".join(out))
 
@@ -49,8 +51,9 @@ def core_targets(cs, stand, line, out):
     # step length never decreases with impulse, per part and direction, among recovered (1 cm)
     bad = []
     more_steps_bad = []
-    for part in {c["part"] for c in stand}:
-        for d in {int(c["dir_deg"]) for c in stand}:
+    # (in a fixed order, so that the same report always prints the same lines)
+    for part in sorted({c["part"] for c in stand}):
+        for d in sorted({int(c["dir_deg"]) for c in stand}):
             row = sorted([c for c in stand if c["part"] == part and int(c["dir_deg"]) == d and c["recovered"]],
                          key=lambda c: c["impulse_ns"])
             last, last_steps = -1.0, -1
@@ -274,6 +277,33 @@ def terrain_targets(world, line, out):
             extra = "; largest drift on the platform %.2f m" % max(c.get("platform_drift_m", 0) for c in cs)
         out.append("info %s: %d of %d recovered, %d fell%s" % (name, sum(c["recovered"] for c in cs), len(cs),
                                                               sum(c["fell"] for c in cs), extra))
+
+
+def behaviour_targets(every, line, out):
+    """Issue 16: every fall of the stand matrix at 100-200 N*s that came to rest stands again
+    (KINEMATIC, upright within 5 deg when handed back) within 4 s of rest in >= 95%, with the
+    built-in motion and with a clip; the walk hit at the upper body with 5-20 N*s goes on in every
+    case (no whole-body reaction, no fall, the root within 5 cm of the clip's)."""
+    for fam, what in (("getup", "the built-in get-up"), ("getup_clip", "a recorded get-up clip")):
+        cs = [c for c in every if c.get("family") == fam and c.get("get_up", {}).get("tried")]
+        if not cs:
+            continue
+        ok = [c for c in cs if c["get_up"]["stood"] and c["get_up"]["time_s"] is not None and c["get_up"]["time_s"] <= 4.0
+              and c["get_up"]["tilt_deg"] is not None and c["get_up"]["tilt_deg"] <= 5.0]
+        times = sorted(c["get_up"]["time_s"] for c in cs if c["get_up"]["time_s"] is not None)
+        line("get up with %s: standing (KINEMATIC, upright within 5 deg) within 4 s of rest in >= 95%% of the stand "
+             "matrix's falls at 100-200 N*s" % what, len(ok) >= 0.95 * len(cs),
+             "%d of %d (%.1f%%); fell again %d; time median %.2f s, max %.2f s" % (
+                 len(ok), len(cs), 100.0 * len(ok) / len(cs), sum(c["get_up"]["fell_again"] for c in cs),
+                 median(times) if times else -1, times[-1] if times else -1))
+    hits = [c for c in every if c.get("family") == "hits"]
+    if hits:
+        on = [c for c in hits if not c["reacted"] and not c["fell"] and c["hits"]["root_dev_m"] <= 0.05]
+        line("upper-body hits of 5-20 N*s at the chest, shoulders and head while walking: the walk goes on (no whole-body "
+             "reaction, no fall, root within 5 cm of the clip's) in every case", len(on) == len(hits),
+             "%d of %d; root at most %.1f cm from the clip's; upper joints up to %.1f deg from the clip's" % (
+                 len(on), len(hits), 100 * max(c["hits"]["root_dev_m"] for c in hits),
+                 max(c["hits"]["upper_dev_deg"] for c in hits)))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 # Regenerates the evaluation report (docs/eval/report.json, report.txt) and the push-matrix
 # picture (docs/eval/push_matrix.png) with the default suite of rc_eval, both placements, and
 # the game's world report (docs/eval/world.json, world.txt, world_targets.txt: --suite world), and the
-# balance reports (docs/eval/balance.*, torque_only.*: --suite balance, default and torque-only).
+# balance reports (docs/eval/balance.*, torque_only.*: --suite balance, default and torque-only), and
+# the behaviours' (docs/eval/getup.*, hits.*: --suite getup, --suite hits).
 #   bash scripts/eval.sh [BUILD_DIR]      (default: build; builds it first)
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -36,4 +37,15 @@ python3 scripts/readme_balance.py README.md docs/eval
 "$build/tools/rc_eval" --suite stand --placement both --jobs "$(nproc)" --param protective_arms=0 \
   --json docs/eval/falls_no_arms.json --txt /dev/null > /dev/null
 python3 scripts/falls_table.py docs/eval/report.json docs/eval/falls_no_arms.json --write-readme README.md > docs/eval/falls.txt
-echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt, balance.json, balance.txt, torque_only.json, torque_only.txt, torque_only_targets.txt, falls_no_arms.json, falls.txt"
+# getting up and upper-body hits (issue 16): every fall of the stand matrix at 100-200 N*s gets up
+# with the built-in motion and with a recorded clip (written beside the report); the walk hit at the
+# upper body with and without rc_params.upper_body_hits; their targets and the README's tables
+"$build/tools/rc_eval" --suite getup --placement both --jobs "$(nproc)" --getup-bvh docs/eval \
+  --json docs/eval/getup.json --txt docs/eval/getup.txt > /dev/null
+"$build/tools/rc_eval" --suite hits --placement both --jobs "$(nproc)" \
+  --json docs/eval/hits.json --txt docs/eval/hits.txt > /dev/null
+"$build/tools/rc_eval" --suite hits --placement paper --jobs "$(nproc)" --param upper_body_hits=0 \
+  --json docs/eval/hits_no_upper.json --txt /dev/null > /dev/null
+{ for r in getup hits; do python3 scripts/check_targets.py docs/eval/$r.json paper; python3 scripts/check_targets.py docs/eval/$r.json capture_point; done; } > docs/eval/behaviour_targets.txt
+python3 scripts/readme_behaviours.py docs/eval --write-readme README.md > /dev/null
+echo "wrote docs/eval/report.json, report.txt, push_matrix.png, targets.txt, world.json, world.txt, world_targets.txt, balance.json, balance.txt, torque_only.json, torque_only.txt, torque_only_targets.txt, falls_no_arms.json, falls.txt, getup.json, getup.txt, getup_clip_face_up.bvh, getup_clip_face_down.bvh, hits.json, hits.txt, hits_no_upper.json, behaviour_targets.txt"
