@@ -20,24 +20,36 @@ static void from_dq(const dReal* q, float out[4])
 void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_transform out[RC_BODY_COUNT])
 {
     const rc_humanoid_desc* d = &c->desc;
+    rc_character* m = (rc_character*)c; /* the cache of a pure function of the pose's rotations */
+    int hit = c->p2b.valid && memcmp(c->p2b.root_rotation, pose->root_rotation, sizeof c->p2b.root_rotation) == 0 &&
+              memcmp(c->p2b.joint_rotations, pose->joint_rotations, sizeof c->p2b.joint_rotations) == 0;
+    if (!hit) {
+        float rot[RC_BODY_COUNT][4];
+        memcpy(rot[0], pose->root_rotation, sizeof rot[0]);
+        rc_quat_normalize_checked(rot[0]);
+        for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+            const rc_joint_desc* jd = &d->joints[j];
+            float q[4], r[3];
+            memcpy(q, pose->joint_rotations[j], sizeof q);
+            if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
+            rc_qmul(rot[jd->parent], q, rot[jd->child]);
+            glm_vec3_sub((float*)jd->anchor, (float*)d->bodies[jd->parent].center, r);
+            rc_qrot(rot[jd->parent], r, m->p2b.to_anchor[j]);
+            glm_vec3_sub((float*)d->bodies[jd->child].center, (float*)jd->anchor, r);
+            rc_qrot(rot[jd->child], r, m->p2b.to_child[j]);
+        }
+        memcpy(m->p2b.rotation, rot, sizeof rot);
+        memcpy(m->p2b.root_rotation, pose->root_rotation, sizeof m->p2b.root_rotation);
+        memcpy(m->p2b.joint_rotations, pose->joint_rotations, sizeof m->p2b.joint_rotations);
+        m->p2b.valid = 1;
+    }
     memcpy(out[0].position, pose->root_position, sizeof out[0].position);
-    memcpy(out[0].rotation, pose->root_rotation, sizeof out[0].rotation);
-    rc_quat_normalize_checked(out[0].rotation);
+    for (int b = 0; b < RC_BODY_COUNT; ++b) memcpy(out[b].rotation, c->p2b.rotation[b], sizeof out[b].rotation);
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         const rc_joint_desc* jd = &d->joints[j];
-        const rc_transform* p = &out[jd->parent];
-        rc_transform* b = &out[jd->child];
-        float q[4];
-        memcpy(q, pose->joint_rotations[j], sizeof q);
-        if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
-        rc_qmul(p->rotation, q, b->rotation);
-        float r[3], a[3];
-        glm_vec3_sub((float*)jd->anchor, (float*)d->bodies[jd->parent].center, r);
-        rc_qrot(p->rotation, r, a);
-        glm_vec3_add((float*)p->position, a, a); /* anchor in the world */
-        glm_vec3_sub((float*)d->bodies[jd->child].center, (float*)jd->anchor, r);
-        rc_qrot(b->rotation, r, r);
-        glm_vec3_add(a, r, b->position);
+        float a[3];
+        glm_vec3_add((float*)out[jd->parent].position, (float*)c->p2b.to_anchor[j], a); /* anchor in the world */
+        glm_vec3_add(a, (float*)c->p2b.to_child[j], out[jd->child].position);
     }
 }
 

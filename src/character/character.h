@@ -76,6 +76,18 @@ struct rc_character {
 
     int32_t phase;
     int32_t dynamic;                 /* bodies are dynamic (REACTING, BLENDING or FALLEN) */
+    /* rc_character_pose_to_bodies' cache: what a pose's rotations give (every body's rotation and
+     * each joint's two rotated offsets), for the last root rotation and joint rotations it was
+     * asked; a pose that differs only in its root position (the same pose aligned, shifted onto
+     * the ground, a crowd's animation carried along) then costs the additions alone, bit for bit
+     * the same result */
+    struct {
+        float root_rotation[4];
+        float joint_rotations[RC_JOINT_COUNT][4];
+        float rotation[RC_BODY_COUNT][4];
+        float to_anchor[RC_JOINT_COUNT][3], to_child[RC_JOINT_COUNT][3];
+        int32_t valid;
+    } p2b;
     rc_pose target;                  /* the animation pose last set */
     rc_transform target_bodies[RC_BODY_COUNT];
     rc_transform prev_bodies[RC_BODY_COUNT]; /* kinematic bodies at the start of this step */
