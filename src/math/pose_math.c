@@ -77,6 +77,17 @@ float rc_quat_angle_between(const float a[4], const float b[4])
     return 2.0f * acosf(d);
 }
 
+void rc_quat_angular_velocity(const float a[4], const float b[4], float dt, float out[3])
+{
+    float inv[4], d[4];
+    rc_qconj(a, inv);
+    rc_qmul(b, inv, d);
+    if (d[3] < 0) d[0] = -d[0], d[1] = -d[1], d[2] = -d[2], d[3] = -d[3];
+    float s = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    float angle = 2.0f * atan2f(s, d[3]);
+    for (int k = 0; k < 3; ++k) out[k] = s > 1e-9f ? d[k] / s * angle / dt : 0.0f;
+}
+
 float rc_heading_of(const float q[4])
 {
     float fwd[3], z[3] = {0.0f, 0.0f, 1.0f};

@@ -51,6 +51,9 @@ float rc_joint_decompose(const float q[4], const float a1[3], const float* a2, f
 void rc_joint_compose(const float a1[3], const float* a2, float t1, float t2, float out[4]);
 /* Heading (rotation about +Y, 0 = facing +Z) of a rotation's forward axis. */
 float rc_heading_of(const float q[4]);
+/* The angular velocity (world, rad/s) that turns a into b in time dt (dt 1: the rotation b a^-1
+ * as axis times angle, the shorter way). */
+void rc_quat_angular_velocity(const float a[4], const float b[4], float dt, float out[3]);
 /* Angle between two rotations (rad, in [0, pi]). */
 float rc_quat_angle_between(const float a[4], const float b[4]);
 

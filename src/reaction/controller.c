@@ -46,18 +46,6 @@ static void interpolate(const rc_transform* a, const rc_transform* b, float t, r
     rc_qslerp(a->rotation, b->rotation, t, out->rotation);
 }
 
-/* Angular velocity (world) that turns a into b in time dt. */
-static void angular_velocity(const float a[4], const float b[4], float dt, float out[3])
-{
-    float inv[4], d[4];
-    rc_qconj(a, inv);
-    rc_qmul(b, inv, d);
-    if (d[3] < 0) d[0] = -d[0], d[1] = -d[1], d[2] = -d[2], d[3] = -d[3];
-    float s = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    float angle = 2.0f * atan2f(s, d[3]);
-    for (int k = 0; k < 3; ++k) out[k] = s > 1e-9f ? d[k] / s * angle / dt : 0.0f;
-}
-
 static void mass_centre(const rc_character* c, const rc_transform t[RC_BODY_COUNT], float out[3])
 {
     float m = 0;
@@ -339,7 +327,8 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         if (c->hit.active && !c->hit.releasing) {
             rc_pose anim;
             target_pose(c, &anim);
-            for (int j = 0; j <= RC_JOINT_R_ELBOW; ++j) memcpy(goal.joint_rotations[j], anim.joint_rotations[j], sizeof anim.joint_rotations[j]);
+            for (int j = 0; j < RC_JOINT_COUNT; ++j)
+                if (rc_hit_joint(c, j)) memcpy(goal.joint_rotations[j], anim.joint_rotations[j], sizeof anim.joint_rotations[j]);
         }
         if (have_nb && memcmp(&goal, &tp, sizeof goal) == 0) memcpy(c->target_bodies, nb, sizeof nb);
         else rc_character_pose_to_bodies(c, &goal, c->target_bodies);
@@ -354,7 +343,7 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
     for (int i = 0; i < RC_BODY_COUNT; ++i) {
         float v[3], w[3], dv = 0.0f, dw = 0.0f, dv_kept = 0.0f, dw_kept = 0.0f;
         for (int k = 0; k < 3; ++k) v[k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
-        angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, w);
+        rc_quat_angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, w);
         for (int k = 0; k < 3; ++k) {
             dv += (v[k] - c->kin_implied_lin[i][k]) * (v[k] - c->kin_implied_lin[i][k]);
             dw += (w[k] - c->kin_implied_ang[i][k]) * (w[k] - c->kin_implied_ang[i][k]);
@@ -413,7 +402,7 @@ void rc_controller_pre_substep(rc_character* c, int32_t s, int32_t n, float h)
         kinematic_goal(c, c->target_bodies);
         for (int i = 0; i < RC_BODY_COUNT; ++i) {
             for (int k = 0; k < 3; ++k) c->kin_lin[i][k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / h;
-            angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, h, c->kin_ang[i]);
+            rc_quat_angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, h, c->kin_ang[i]);
         }
         rc_character_place(c, c->prev_bodies, (const float(*)[3])c->kin_lin, (const float(*)[3])c->kin_ang);
         return;
@@ -484,6 +473,23 @@ void rc_controller_update_state(rc_character* c)
     ex->sway_offset[0] = c->sway.offset[0], ex->sway_offset[1] = 0.0f, ex->sway_offset[2] = c->sway.offset[2];
 }
 
+/* Every drive at its full gains again (after a fall's limp and its protective arms' floors). */
+static void full_tone(rc_character* c)
+{
+    c->gain_scale = 1.0f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
+    memset(c->gain_floor, 0, sizeof c->gain_floor);
+}
+
+/* A fall's state gone: no arms bracing, not at rest, not lying. */
+static void clear_fallen(rc_character* c)
+{
+    c->fall.bracing = 0;
+    c->rest_time = 0.0f;
+    c->state_ext.lying = RC_LYING_NONE;
+    c->state_ext.lying_heading = 0.0f;
+}
+
 static void set_phase(rc_character* c, int32_t phase)
 {
     if (c->phase == phase) return;
@@ -525,15 +531,14 @@ static void watch_rest(rc_character* c, float h)
     c->rest_time += h;
     if (c->rest_time < 0.5f || ex->lying != RC_LYING_NONE) return;
     /* on its side when the chest's left-right axis is nearer the vertical than its forward axis */
-    float q[4], fwd[3], lat[3], z[3] = {0.0f, 0.0f, 1.0f}, x[3] = {1.0f, 0.0f, 0.0f}, pelvis[3], head[3];
-    rc_body_rot(c, RC_BODY_CHEST, q);
-    rc_qrot(q, z, fwd);
-    rc_qrot(q, x, lat);
+    rc_transform t[RC_BODY_COUNT];
+    rc_character_read_bodies(c, t);
+    float fwd[3], lat[3], z[3] = {0.0f, 0.0f, 1.0f}, x[3] = {1.0f, 0.0f, 0.0f};
+    rc_qrot(t[RC_BODY_CHEST].rotation, z, fwd);
+    rc_qrot(t[RC_BODY_CHEST].rotation, x, lat);
     ex->lying = fabsf(lat[1]) > fabsf(fwd[1]) ? RC_LYING_SIDE : fwd[1] > 0.0f ? RC_LYING_FACE_UP : RC_LYING_FACE_DOWN;
-    rc_body_pos(c, RC_BODY_PELVIS, pelvis);
-    rc_body_pos(c, RC_BODY_HEAD, head);
-    ex->lying_heading = atan2f(head[0] - pelvis[0], head[2] - pelvis[2]);
-    rc_character_push_event(c, RC_EVENT_AT_REST, ex->lying, pelvis);
+    ex->lying_heading = rc_getting_up_lying_heading(t);
+    rc_character_push_event(c, RC_EVENT_AT_REST, ex->lying, t[RC_BODY_PELVIS].position);
 }
 
 /* brace: the controller found the fall certain (the protective arms may act); an engine's
@@ -785,8 +790,7 @@ void rc_controller_new_force(rc_character* c, int32_t body, const float force[3]
         rc_pose now;
         rc_character_bodies_to_pose(c, &now);
         rc_character_pose_angles(c, &now, c->hold);
-        for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
-        memset(c->gain_floor, 0, sizeof c->gain_floor);
+        full_tone(c);
         begin_reacting(c);
     }
     if (c->phase == RC_PHASE_KINEMATIC || c->phase == RC_PHASE_BLENDING) rc_controller_activate(c, 0);
@@ -799,13 +803,8 @@ int32_t rc_controller_get_up(rc_character* c, const rc_pose* poses, int32_t coun
 {
     int32_t r = rc_getting_up_begin(c, poses, count, frame_time);
     if (r != RC_OK) return r;
-    c->gain_scale = 1.0f;
-    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
-    memset(c->gain_floor, 0, sizeof c->gain_floor);
-    c->fall.bracing = 0;
-    c->rest_time = 0.0f;
-    c->state_ext.lying = RC_LYING_NONE;
-    c->state_ext.lying_heading = 0.0f;
+    full_tone(c);
+    clear_fallen(c);
     c->want_fall = 0;
     c->blend_start = 0;
     set_phase(c, RC_PHASE_GETTING_UP);
@@ -836,16 +835,11 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     rc_character_place(c, c->target_bodies, NULL, NULL);
     c->target_changed = 0;
     c->force_count = 0;
-    c->gain_scale = 1.0f;
-    for (int j = 0; j < RC_JOINT_COUNT; ++j) c->kv_mult[j] = 1.0f;
+    full_tone(c);
+    clear_fallen(c);
     c->want_fall = 0;
     c->blend_start = 0;
-    c->rest_time = 0.0f;
-    memset(c->gain_floor, 0, sizeof c->gain_floor);
-    c->fall.bracing = 0;
     c->getup.peak_force = 0.0f;
-    c->state_ext.lying = RC_LYING_NONE;
-    c->state_ext.lying_heading = 0.0f;
     set_phase(c, RC_PHASE_KINEMATIC);
     c->state.step_phase = RC_STEP_NONE;
     c->state.stepping_leg = -1;

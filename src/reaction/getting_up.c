@@ -216,9 +216,7 @@ static void build_procedural(rc_character* c, rc_getup_state* g, float heading)
     k->feet_down = 1;
 }
 
-/* Where the head points from the pelvis, along the ground (rad); the chest's up axis if the two
- * are one above the other. */
-static float lying_heading(const rc_transform t[RC_BODY_COUNT])
+float rc_getting_up_lying_heading(const rc_transform t[RC_BODY_COUNT])
 {
     float dx = t[RC_BODY_HEAD].position[0] - t[RC_BODY_PELVIS].position[0];
     float dz = t[RC_BODY_HEAD].position[2] - t[RC_BODY_PELVIS].position[2];
@@ -257,7 +255,7 @@ int32_t rc_getting_up_begin(rc_character* c, const rc_pose* poses, int32_t count
     rc_transform t[RC_BODY_COUNT];
     rc_character_bodies_to_pose(c, &now);
     rc_character_read_bodies(c, t);
-    float heading = lying_heading(t);
+    float heading = rc_getting_up_lying_heading(t);
     key_from_pose(c, &now, &g->start);
     g->count = 1;
     g->keys[0] = g->start;
@@ -274,7 +272,7 @@ int32_t rc_getting_up_begin(rc_character* c, const rc_pose* poses, int32_t count
         g->procedural = 0;
         rc_transform ct[RC_BODY_COUNT];
         rc_character_pose_to_bodies(c, &poses[0], ct);
-        float yaw = heading - lying_heading(ct), q[4];
+        float yaw = heading - rc_getting_up_lying_heading(ct), q[4];
         rc_quat_axis_angle(k_up, yaw, q);
         const float* p0 = poses[0].root_position;
         float ground = rc_ground_y_from(c, now.root_position[0], now.root_position[2], now.root_position[1] + 0.5f * c->def.height, NULL);
@@ -363,14 +361,7 @@ void rc_getting_up_apply(rc_character* c, float h)
     memcpy(g->ref_pos, pos, sizeof pos);
     memcpy(g->ref_rot, rot, sizeof rot);
     for (int k = 0; k < 3; ++k) g->ref_vel[k] = (pos2[k] - pos[k]) / h;
-    {
-        float inv[4], d[4];
-        rc_qconj(rot, inv);
-        rc_qmul(rot2, inv, d);
-        if (d[3] < 0) d[0] = -d[0], d[1] = -d[1], d[2] = -d[2], d[3] = -d[3];
-        float s = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), ang = 2.0f * atan2f(s, d[3]);
-        for (int k = 0; k < 3; ++k) g->ref_angvel[k] = s > 1e-9f ? d[k] / s * ang / h : 0.0f;
-    }
+    rc_quat_angular_velocity(rot, rot2, h, g->ref_angvel);
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         memcpy(c->hold[j], angles[j], sizeof c->hold[j]);
         rc_character_clamp_to_limits(c, j, c->hold[j]);
@@ -397,15 +388,12 @@ void rc_getting_up_apply(rc_character* c, float h)
     g->peak_force = fmaxf(g->peak_force, fminf(n, cap) / weight);
     rc_body_add_force(c, RC_BODY_PELVIS, f);
     /* and its turn: spread over the trunk's three bodies by mass */
-    float q[4], inv[4], e[4], wnow[3], tq[3];
+    float q[4], err[3], wnow[3], tq[3];
     rc_body_rot(c, RC_BODY_PELVIS, q);
     rc_body_angvel(c, RC_BODY_PELVIS, wnow);
-    rc_qconj(q, inv);
-    rc_qmul(rot, inv, e);
-    if (e[3] < 0) e[0] = -e[0], e[1] = -e[1], e[2] = -e[2], e[3] = -e[3];
-    float s = sqrtf(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]), ang = 2.0f * atan2f(s, e[3]);
+    rc_quat_angular_velocity(q, rot, 1.0f, err); /* the turn still to make, axis times angle */
     const float inertia = m * c->def.height * c->def.height / 12.0f;
-    for (int k = 0; k < 3; ++k) tq[k] = inertia * (kp * (s > 1e-9f ? e[k] / s * ang : 0.0f) + kd * (g->ref_angvel[k] - wnow[k]));
+    for (int k = 0; k < 3; ++k) tq[k] = inertia * (kp * err[k] + kd * (g->ref_angvel[k] - wnow[k]));
     float tn = glm_vec3_norm(tq), tcap = RC_GETUP_MAX_TORQUE * weight * c->def.height;
     if (tn > tcap) glm_vec3_scale(tq, tcap / tn, tq);
     static const int32_t trunk[3] = {RC_BODY_PELVIS, RC_BODY_ABDOMEN, RC_BODY_CHEST};

@@ -66,6 +66,9 @@ int32_t rc_getting_up_post(rc_character* c, float h);
 int32_t rc_getting_up_on_feet(const rc_character* c);
 /* The heading it stands up facing (rad), for the hand-back's alignment. */
 float rc_getting_up_heading(const rc_character* c);
+/* Where the head points from the pelvis, along the ground (rad about +Y, 0 = +Z), in the
+ * bodies' transforms t; the chest's forward axis if the two are one above the other. */
+float rc_getting_up_lying_heading(const rc_transform t[RC_BODY_COUNT]);
 /* 0..1 of the motion. */
 float rc_getting_up_progress(const rc_character* c);
 void rc_getting_up_free(rc_character* c);

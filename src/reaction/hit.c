@@ -14,7 +14,7 @@
 #define RC_HIT_GAIN 0.25f
 
 /* the joints whose child an upper-body hit simulates */
-static int upper_joint(const rc_character* c, int32_t j) { return (RC_HIT_BODIES >> c->desc.joints[j].child) & 1u; }
+int32_t rc_hit_joint(const rc_character* c, int32_t j) { return (RC_HIT_BODIES >> c->desc.joints[j].child) & 1u; }
 
 int32_t rc_hit_wanted(const rc_character* c, int32_t body)
 {
@@ -105,7 +105,7 @@ void rc_hit_apply(rc_character* c, float hstep)
 {
     rc_hit* h = &c->hit;
     for (int32_t j = 0; j < RC_JOINT_COUNT; ++j) {
-        if (!upper_joint(c, j)) continue;
+        if (!rc_hit_joint(c, j)) continue;
         memcpy(c->hold[j], h->anim[j], sizeof c->hold[j]);
         memcpy(c->hold_rate[j], h->anim_rate[j], sizeof c->hold_rate[j]); /* the drives follow the moving animation */
     }
@@ -134,13 +134,13 @@ void rc_hit_output(const rc_character* c, rc_pose* out)
         rc_pose p;
         rc_character_bodies_to_pose(c, &p);
         for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
-            if (upper_joint(c, j)) memcpy(out->joint_rotations[j], p.joint_rotations[j], sizeof p.joint_rotations[j]);
+            if (rc_hit_joint(c, j)) memcpy(out->joint_rotations[j], p.joint_rotations[j], sizeof p.joint_rotations[j]);
         return;
     }
     float w = fminf(1.0f, h->blend), s = w * w * (3.0f - 2.0f * w);
     const float id[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     for (int32_t j = 0; j < RC_JOINT_COUNT; ++j) {
-        if (!upper_joint(c, j)) continue;
+        if (!rc_hit_joint(c, j)) continue;
         float d[4], q[4];
         rc_qslerp(h->from[j], id, s, d);
         rc_qmul(out->joint_rotations[j], d, q);

@@ -40,6 +40,8 @@ typedef struct rc_hit {
 /* The bodies an upper-body hit simulates (bit per RC_BODY_*). */
 #define RC_HIT_BODIES 0xFEu
 
+/* Is joint j one whose child an upper-body hit simulates? */
+int32_t rc_hit_joint(const rc_character* c, int32_t j);
 /* Should a push on `body` (the gait absorbing it) be taken by the upper body? */
 int32_t rc_hit_wanted(const rc_character* c, int32_t body);
 /* It is: the upper body becomes physical now (or stays, the hit's clock restarted). */
