@@ -14,7 +14,6 @@ a skeleton matching the ragdoll (opens in Blender, Y up).
     python3 scripts/behaviour_figures.py [--build build] [--out docs/figures]
 """
 import argparse
-import subprocess
 import sys
 from pathlib import Path
 
@@ -28,12 +27,12 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-import figures  # noqa: E402  (write_bvh)
+import figures  # noqa: E402  (run_case, write_bvh)
 import render_trace as rt  # noqa: E402
 
 GETTING_UP = 4
 
-# name: (title, [(label, trace arguments, bvh name, window)]); window(rows) -> the rows shown
+# name: (title, [(label, case, trace options, bvh name, window)]); window(rows) -> the rows shown
 def _from_get_up(rows):
     first = next((i for i, r in enumerate(rows) if int(r["phase"]) == GETTING_UP), 0)
     start = max(0, first - 30)
@@ -50,25 +49,20 @@ def _hit(rows):
 
 FIGURES = {
     "getup": ("Getting up (built-in motion): at rest on its back (top) and its front, to standing",
-              [("stand, chest 200 N*s from the front, lying face up", ["stand", "chest", "180", "200", "--get-up"],
+              [("stand, chest 200 N*s from the front, lying face up", ("stand", "chest", 180, 200), ["--get-up"],
                 "getup_face_up", _from_get_up),
-               ("stand, chest 200 N*s from behind, lying face down", ["stand", "chest", "0", "200", "--get-up"],
+               ("stand, chest 200 N*s from behind, lying face down", ("stand", "chest", 0, 200), ["--get-up"],
                 "getup_face_down", _from_get_up)]),
     "catch_fall": ("Protective arms: the same forward fall with the arms reaching (top) and limp",
-                   [("protective_arms 1 (default)", ["stand", "chest", "0", "200"], "catch_fall_arms", _fall),
-                    ("protective_arms 0", ["stand", "chest", "0", "200", "--param", "protective_arms=0"],
+                   [("protective_arms 1 (default)", ("stand", "chest", 0, 200), [], "catch_fall_arms", _fall),
+                    ("protective_arms 0", ("stand", "chest", 0, 200), ["--param", "protective_arms=0"],
                      "catch_fall_limp", _fall)]),
     "hits": ("Upper-body hit: walking, the head hit with 20 N*s from the front; the upper body takes it (top), "
              "or the gait's sway only",
-             [("upper_body_hits 1 (default)", ["walk", "head", "180", "20"], "hits_upper_body", _hit),
-              ("upper_body_hits 0", ["walk", "head", "180", "20", "--param", "upper_body_hits=0"], "hits_sway_only",
+             [("upper_body_hits 1 (default)", ("walk", "head", 180, 20), [], "hits_upper_body", _hit),
+              ("upper_body_hits 0", ("walk", "head", 180, 20), ["--param", "upper_body_hits=0"], "hits_sway_only",
                _hit)]),
 }
-
-
-def run(build, args, out_csv, shared):
-    cmd = [str(Path(build) / "tools" / "rc_eval"), "--trace"] + args + ["--out", out_csv, "--shared", shared]
-    return subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.strip()
 
 
 def main():
@@ -87,9 +81,9 @@ def main():
         if args.only and name not in args.only.split(","):
             continue
         strips = []
-        for k, (label, targs, bvh, window) in enumerate(cases):
+        for k, (label, case, extra, bvh, window) in enumerate(cases):
             csv_path = tmp / ("%s_%d.csv" % (name, k))
-            summary = run(args.build, targs, str(csv_path), args.shared)
+            summary = figures.run_case(args.build, case, str(csv_path), args.shared, extra)
             rows = rt.load(str(csv_path))
             figures.write_bvh(rows, out / (bvh + ".bvh"))
             strips.append((label, window(rows) or rows, summary))

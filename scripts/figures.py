@@ -40,9 +40,11 @@ FIGURES = {
 }
 
 
-def run_case(build, case, out_csv, shared):
+def run_case(build, case, out_csv, shared, extra=()):
+    """`rc_eval --trace` of case (motion, part, direction, impulse), with the trace options extra;
+    its summary (JSON)."""
     motion, part, d, imp = case
-    cmd = [str(Path(build) / "tools" / "rc_eval"), "--trace", motion, part, str(d), str(imp), "--out", out_csv]
+    cmd = [str(Path(build) / "tools" / "rc_eval"), "--trace", motion, part, str(d), str(imp), "--out", out_csv] + list(extra)
     if shared:
         cmd += ["--shared", shared]
     res = subprocess.run(cmd, capture_output=True, text=True, check=True)
