@@ -674,10 +674,6 @@ RC_API int32_t rc_character_get_alignment(rc_character_id character, rc_transfor
 /// heading (about +Y) is used; position in metres, |x|, |y|, |z| <= 1e5.
 RC_API int32_t rc_character_set_alignment(rc_character_id character, const rc_transform* alignment);
 
-/// The character's parameters. A caller that sets out_params->struct_size to a size the library
-/// knows (sizeof(rc_params) of its header; rc_default_params() sets it) gets that many bytes
-/// written, so a caller built against an older, smaller rc_params is not written past; any other
-/// struct_size gets the whole struct (as before 0.2).
 RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out_params);
 /// Replaces the character's parameters at run time (validated; gains unscaled as in the def).
 RC_API int32_t rc_character_set_params(rc_character_id character, const rc_params* params);

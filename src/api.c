@@ -1266,13 +1266,6 @@ RC_API int32_t rc_character_get_params(rc_character_id character, rc_params* out
 {
     REQUIRE_PTR(out_params);
     CHARACTER_OR_FAIL(c, character);
-    uint32_t size = out_params->struct_size;
-    if (size >= PARAMS_MIN_SIZE && size < (uint32_t)sizeof(rc_params) && size % 4u == 0u) {
-        /* an older caller's smaller struct: only its fields */
-        memcpy(out_params, &c->params, size);
-        out_params->struct_size = size;
-        return rc_ok();
-    }
     *out_params = c->params;
     return rc_ok();
 }

@@ -554,10 +554,7 @@ namespace ReactC
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_up(rc_character_id character, IntPtr poses, int count, float frame_time);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_lod(rc_character_id character, int lod);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_lod(rc_character_id character, out int lod);
-        /// <summary>out_params.struct_size: a smaller size the library knows (an older rc_params) gets
-        /// only that many bytes written; any other gets the whole struct (Character.Params sets it
-        /// to Marshal.SizeOf(typeof(rc_params))).</summary>
-        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, ref rc_params out_params);
+        [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_params(rc_character_id character, out rc_params out_params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_set_params(rc_character_id character, ref rc_params @params);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, out rc_character_state out_state);
         [DllImport(Lib, CallingConvention = CC)] public static extern int rc_character_get_state(rc_character_id character, IntPtr out_state);

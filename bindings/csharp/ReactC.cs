@@ -670,17 +670,12 @@ namespace ReactC
             set { ReactCLib.Check(Native.rc_character_set_lod(_id, value), "rc_character_set_lod"); }
         }
 
-        /// <summary>The controller parameters: get is rc_character_get_params with struct_size =
-        /// Marshal.SizeOf(typeof(rc_params)) (every field filled); set is rc_character_set_params
-        /// (validated: e.g. upper_body_hits other than 0 or 1 throws RC_ERR_INVALID_ARGUMENT).</summary>
+        /// <summary>The controller parameters: get is rc_character_get_params (the whole struct);
+        /// set is rc_character_set_params (validated: e.g. upper_body_hits other than 0 or 1 throws
+        /// RC_ERR_INVALID_ARGUMENT).</summary>
         public rc_params Params
         {
-            get
-            {
-                var p = new rc_params { struct_size = (uint)Marshal.SizeOf(typeof(rc_params)) };
-                ReactCLib.Check(Native.rc_character_get_params(_id, ref p), "rc_character_get_params");
-                return p;
-            }
+            get { rc_params p; ReactCLib.Check(Native.rc_character_get_params(_id, out p), "rc_character_get_params"); return p; }
             set { ReactCLib.Check(Native.rc_character_set_params(_id, ref value), "rc_character_set_params"); }
         }
 

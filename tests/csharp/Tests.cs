@@ -1318,17 +1318,10 @@ static class Tests
             Eq(ReactCLib.StructSize("rc_params"), (int)p.struct_size, "the library's sizeof rc_params");
             Eq(1, p.upper_body_hits, "upper_body_hits 1 by default");
             Eq(1, p.protective_arms, "protective_arms 1 by default");
-            // a raw caller with an older, smaller rc_params (through protective_arms): nothing past it
-            var old = new rc_params { struct_size = (uint)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), upper_body_hits = 7 };
-            Code(RC.OK, Native.rc_character_get_params(c.Id, ref old), "an older struct_size");
-            Eq(7, old.upper_body_hits, "nothing written past the older struct_size");
-            Eq((uint)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), old.struct_size, "older struct_size kept");
-            Eq(1, old.protective_arms, "the older fields are written");
-            Eq(p.max_steps, old.max_steps, "max_steps");
-            // struct_size 0 (not a size the library knows): the whole struct, as before
-            var zero = new rc_params { upper_body_hits = 7 };
-            Code(RC.OK, Native.rc_character_get_params(c.Id, ref zero), "struct_size 0");
-            Assert(SameBytes(p, zero), "struct_size 0 gets the whole struct");
+            // the raw call writes the whole struct
+            rc_params raw;
+            Code(RC.OK, Native.rc_character_get_params(c.Id, out raw), "rc_character_get_params");
+            Assert(SameBytes(p, raw), "the raw call gets the whole struct");
         }
     }
 

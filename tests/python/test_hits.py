@@ -93,16 +93,13 @@ def test_get_params_fills_the_whole_struct(character):
     p = character.get_params()
     assert p.struct_size == ctypes.sizeof(N.rc_params) == rc.struct_size("rc_params")
     assert p.upper_body_hits == 1 and character.params.upper_body_hits == 1
-    # a raw caller with an older, smaller rc_params (up to protective_arms): nothing past it is written
-    old_size = N.rc_params.upper_body_hits.offset
-    raw = N.rc_params(struct_size=old_size, upper_body_hits=7)
-    N.rc_character_get_params(character.id, ctypes.byref(raw))
-    assert raw.struct_size == old_size and raw.upper_body_hits == 7
-    assert raw.protective_arms == 1 and raw.max_steps == p.max_steps
-    # struct_size 0 (not a size the library knows): the whole struct, as before
-    raw = N.rc_params(struct_size=0, upper_body_hits=7)
-    N.rc_character_get_params(character.id, ctypes.byref(raw))
-    assert raw.struct_size == ctypes.sizeof(N.rc_params) and raw.upper_body_hits == 1
+    # whatever struct_size the caller's struct holds (an uninitialised one: any value), the whole
+    # struct is written
+    for garbage in (0, N.rc_params.upper_body_hits.offset, 12345):
+        raw = N.rc_params(struct_size=garbage, upper_body_hits=7)
+        N.rc_character_get_params(character.id, ctypes.byref(raw))
+        assert raw.struct_size == ctypes.sizeof(N.rc_params) and raw.upper_body_hits == 1
+        assert raw.protective_arms == 1 and raw.max_steps == p.max_steps
 
 
 def test_upper_body_hits_2_is_refused(world, character):

@@ -909,11 +909,9 @@ class Character:
     # parameters and state -----------------------------------------------------------------
 
     def get_params(self) -> N.rc_params:
-        """The character's controller parameters (a copy): rc_character_get_params with
-        ``struct_size`` set to ``sizeof(rc_params)``, so every field is filled (the library
-        writes only struct_size bytes when it is a smaller size it knows)."""
+        """The character's controller parameters (a copy): rc_character_get_params (the whole
+        struct)."""
         out = N.rc_params()
-        out.struct_size = ctypes.sizeof(N.rc_params)
         N.rc_character_get_params(self._id, byref(out))
         return out
 
