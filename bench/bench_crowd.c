@@ -527,16 +527,17 @@ static void print_header(int argc, char** argv, const rc_world_def* wd, double s
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: bench_crowd [--scale S] [--no-threads] OUT_FILE\n"
+    fprintf(stderr, "usage: bench_crowd [--scale S] [--no-threads] [--only SECTION] OUT_FILE\n"
                     "  --scale S     multiply every simulated duration by S, in (0, 100] (default 1)\n"
                     "  --no-threads  skip the worker-count section\n"
+                    "  --only S      only this section: phases, idle or threads (for a profiler)\n"
                     "  OUT_FILE      where the table is written (it is also printed)\n");
 }
 
 int main(int argc, char** argv)
 {
     double scale = 1.0;
-    int threads_section = 1;
+    int threads_section = 1, phases_section = 1, idle_section = 1;
     const char* out_path = NULL;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--scale") && i + 1 < argc) {
@@ -549,6 +550,14 @@ int main(int argc, char** argv)
             }
         } else if (!strcmp(argv[i], "--no-threads")) {
             threads_section = 0;
+        } else if (!strcmp(argv[i], "--only") && i + 1 < argc) {
+            const char* w = argv[++i];
+            if (strcmp(w, "phases") && strcmp(w, "idle") && strcmp(w, "threads")) {
+                fprintf(stderr, "bench_crowd: --only takes phases, idle or threads, not '%s'\n", w);
+                usage();
+                return 2;
+            }
+            phases_section = !strcmp(w, "phases"), idle_section = !strcmp(w, "idle"), threads_section = !strcmp(w, "threads");
         } else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             usage();
             return 0;
@@ -582,7 +591,7 @@ int main(int argc, char** argv)
         "warm-up\n");
     out("%-18s %6s %6s %12s %12s %10s %12s\n", "phase", "chars", "sim_s", "us_cpu/ch/s", "us_wall/ch/s", "x_realtime",
         "allocs/step");
-    for (int ph = 0; ph < PHASE_COUNT; ++ph) {
+    for (int ph = 0; phases_section && ph < PHASE_COUNT; ++ph) {
         for (int k = 0; k < 4; ++k) {
             int n = counts[k];
             int frames = (int)(seconds[k] * scale * 60.0 + 0.5);
@@ -629,7 +638,7 @@ int main(int argc, char** argv)
         ALLOC_FRAMES);
 
     /* idle crowds: 1000 KINEMATIC characters that nothing touches ------------------------------ */
-    {
+    if (idle_section) {
         const int n = 1000;
         int frames = (int)(2.0 * scale * 60.0 + 0.5);
         if (frames < 1) frames = 1;
@@ -743,22 +752,24 @@ int main(int argc, char** argv)
     }
 
     /* (d): memory per character ----------------------------------------------------------------- */
-    out("\n[memory] (d) heap bytes in use per character, the world's own bytes apart\n");
-    out("# created/ch: after rc_character_create; a phase: after its warm-up (%d frames, fallen %d); ODE's step arenas\n"
-        "# grow with the bodies in contact and stay at their high-water mark\n",
-        WARMUP_FRAMES, FALLEN_WARMUP_FRAMES);
-    out("%6s %12s %11s", "chars", "world_bytes", "created/ch");
-    for (int ph = 0; ph < PHASE_COUNT; ++ph) out(" %18s", k_phase_names[ph]);
-    out("\n");
-    for (int k = 0; k < 4; ++k) {
-        if (!HEAP_COUNTED) {
-            out("%6d %12s %11s", counts[k], "n/a", "n/a");
-            for (int ph = 0; ph < PHASE_COUNT; ++ph) out(" %18s", "n/a");
-        } else {
-            out("%6d %12lld %11.0f", counts[k], (long long)mem_world[k], (double)mem_created[k] / counts[k]);
-            for (int ph = 0; ph < PHASE_COUNT; ++ph) out(" %18.0f", (double)mem_after[ph][k] / counts[k]);
-        }
+    if (phases_section) {
+        out("\n[memory] (d) heap bytes in use per character, the world's own bytes apart\n");
+        out("# created/ch: after rc_character_create; a phase: after its warm-up (%d frames, fallen %d); ODE's step arenas\n"
+            "# grow with the bodies in contact and stay at their high-water mark\n",
+            WARMUP_FRAMES, FALLEN_WARMUP_FRAMES);
+        out("%6s %12s %11s", "chars", "world_bytes", "created/ch");
+        for (int ph = 0; ph < PHASE_COUNT; ++ph) out(" %18s", k_phase_names[ph]);
         out("\n");
+        for (int k = 0; k < 4; ++k) {
+            if (!HEAP_COUNTED) {
+                out("%6d %12s %11s", counts[k], "n/a", "n/a");
+                for (int ph = 0; ph < PHASE_COUNT; ++ph) out(" %18s", "n/a");
+            } else {
+                out("%6d %12lld %11.0f", counts[k], (long long)mem_world[k], (double)mem_created[k] / counts[k]);
+                for (int ph = 0; ph < PHASE_COUNT; ++ph) out(" %18.0f", (double)mem_after[ph][k] / counts[k]);
+            }
+            out("\n");
+        }
     }
     out("# bench_crowd: %s\n", failed ? "FAILED (see the rows above)" : "ok");
     fclose(g_out);
