@@ -43,6 +43,7 @@ typedef struct options {
     int jobs;
     int randoms;          /* random sequences per motion and family */
     int sweep_onsets;     /* onsets per gait cycle */
+    float sweep_impulse;  /* the sweep's push (N*s); 0: walk 30, run 20 */
     int activations;      /* bare activations per clip */
     int quiet;
     float height, mass;
@@ -128,7 +129,8 @@ static void build_wild_motion(suite* s, const options* o, const rc_scn_env* env,
      * itself is one of them), chest, 8 directions */
     for (int d = 0; d < N_DIR; ++d)
         for (int k = 0; k < o->sweep_onsets; ++k) {
-            rc_scn_case c = rc_scn_make(m, "chest", 45.0f * (float)d, impulse, RC_ONSET_NONE, placement);
+            rc_scn_case c = rc_scn_make(m, "chest", 45.0f * (float)d, o->sweep_impulse > 0.0f ? o->sweep_impulse : impulse,
+                                        RC_ONSET_NONE, placement);
             snprintf(c.family, sizeof c.family, "sweep");
             c.onset_clip_s = fmod(dur - 0.5 * cycle + cycle * (double)k / (double)o->sweep_onsets, dur);
             if (m == RC_SCN_CLIP) snprintf(c.clip, sizeof c.clip, "%s", o->clip);
@@ -741,6 +743,7 @@ static void usage(FILE* f)
             "  --placement P        paper, capture_point or both (default both)\n"
             "  --randoms N          random sequences per motion and family (default 200)\n"
             "  --sweep-onsets N     gait-phase sweep onsets per cycle (default 16)\n"
+            "  --sweep-impulse I    the sweep's push (N*s; default: walk 30, run 20)\n"
             "  --activations N      bare activations per clip (default 200)\n"
             "  --clip FILE.bvh      the wild families on this clip (any BVH) instead of the CMU walk and run\n"
             "  --map FILE           a skeleton map for --clip: lines 'slot = joint' (slot: a body name, or\n"
@@ -1223,6 +1226,7 @@ int main(int argc, char** argv)
         else if (!strcmp(a, "--seed") && more) env.seed = (uint32_t)strtoul(argv[++i], NULL, 10);
         else if (!strcmp(a, "--randoms") && more) o.randoms = atoi(argv[++i]);
         else if (!strcmp(a, "--sweep-onsets") && more) o.sweep_onsets = atoi(argv[++i]);
+        else if (!strcmp(a, "--sweep-impulse") && more) o.sweep_impulse = (float)atof(argv[++i]);
         else if (!strcmp(a, "--activations") && more) o.activations = atoi(argv[++i]);
         else if (!strcmp(a, "--clip") && more) o.clip = argv[++i];
         else if (!strcmp(a, "--map") && more) o.map = argv[++i];
@@ -1236,6 +1240,10 @@ int main(int argc, char** argv)
             usage(stderr);
             return 2;
         }
+    }
+    if (!(o.sweep_impulse >= 0.0f && o.sweep_impulse <= 1000.0f)) {
+        fprintf(stderr, "rc_eval: --sweep-impulse must be in [0, 1000] N*s\n");
+        return 2;
     }
     int getup = !strcmp(o.suite, "getup"), hits = !strcmp(o.suite, "hits");
     int core = strcmp(o.suite, "wild") != 0 && strcmp(o.suite, "world") != 0 && !getup && !hits;
