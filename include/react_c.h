@@ -513,8 +513,14 @@ typedef struct rc_params {
                                         ///  is absorbed by the animation's own gait: the body sways
                                         ///  (a damped offset and lean driven by the push) and steps
                                         ///  on with its feet locked, no physics; a bigger one starts
-                                        ///  the physics (REACTING). In [0, 1]; 0 never absorbs;
-                                        ///  default 0.10 (about 22 N*s on a 70 kg body)
+                                        ///  the physics (REACTING). Above the walk-run transition
+                                        ///  (a Froude number v^2 / (g L) of 0.5, L the leg's
+                                        ///  length: about 2.1 m/s for 1.75 m) it grows in
+                                        ///  proportion to the gait's speed v (x 1.4 at 3 m/s): a
+                                        ///  run's strides take in more. v is the animation COM's
+                                        ///  horizontal speed, the least over its last three frames
+                                        ///  (a jump of the clip is not a gait). In [0, 1]; 0 never
+                                        ///  absorbs; default 0.10 (about 22 N*s on a 70 kg body)
     /* appended in 0.3 */
     int32_t torque_only;                ///< 1: no external helper force at all, only joint torques
                                         ///  and contacts: the head-upright force and the foot guide

@@ -148,11 +148,56 @@ static void test_bad_limit(void)
     CHECK_OK(rc_world_destroy(w));
 }
 
+static void test_limit_grows_with_a_run(void)
+{
+    /* 30 N*s at the chest moves the capture point 0.13 m, past the walk's limit (0.10 m); a run's
+     * strides take it in: above the walk-run transition (Froude number 0.5, about 2.1 m/s for the
+     * default body) the limit grows with the speed (x 1.4 at 3 m/s) */
+    const float impulse[3] = {30.0f, 0.0f, 0.0f};
+    const float speeds[3] = {1.2f, 2.0f, 3.0f};
+    for (int k = 0; k < 3; ++k) {
+        rc_world_id w = scene_world(1, -9.81f);
+        rc_pose p;
+        rc_character_id c = moving_character(w, 0.10f, &p);
+        seen s = {0, 0, 0};
+        for (int f = 0; f < 30; ++f) glide(c, &p, speeds[k]), poll(c, &s);
+        CHECK_OK(rc_character_apply_impulse(c, RC_BODY_CHEST, impulse, NULL, RC_SPACE_LOCAL));
+        glide(c, &p, speeds[k]);
+        poll(c, &s);
+        printf("30 N*s at %.1f m/s: absorbed %d reacted %d\n", (double)speeds[k], s.absorbed, s.reacted);
+        if (speeds[k] < 2.1f) CHECK_MSG(s.reacted == 1 && s.absorbed == 0, "%.1f m/s: the physics takes it", (double)speeds[k]);
+        else CHECK_MSG(s.absorbed == 1 && s.reacted == 0, "%.1f m/s: the run absorbs it", (double)speeds[k]);
+        CHECK_OK(rc_world_destroy(w));
+    }
+}
+
+static void test_a_jump_of_the_animation_is_not_a_gait(void)
+{
+    /* a standing animation moved 0.5 m in one frame (a teleport, a re-alignment, a clip's seam):
+     * that frame's difference is no speed of the animation, and a push right after it is taken by
+     * the physics, not swayed as if the body walked at 30 m/s */
+    const float impulse[3] = {10.0f, 0.0f, 0.0f};
+    rc_world_id w = scene_world(1, -9.81f);
+    rc_pose p;
+    rc_character_id c = moving_character(w, 0.10f, &p);
+    seen s = {0, 0, 0};
+    for (int f = 0; f < 30; ++f) glide(c, &p, 0.0f), poll(c, &s);
+    p.root_position[2] += 0.5f;
+    glide(c, &p, 0.0f);
+    CHECK_OK(rc_character_apply_impulse(c, RC_BODY_CHEST, impulse, NULL, RC_SPACE_LOCAL));
+    glide(c, &p, 0.0f);
+    poll(c, &s);
+    CHECK_MSG(s.reacted == 1 && s.absorbed == 0, "after a jump: reacted %d absorbed %d", s.reacted, s.absorbed);
+    CHECK_OK(rc_world_destroy(w));
+}
+
 int main(void)
 {
     test_small_push_is_absorbed_and_settles();
     test_physics_reacts_where_it_should();
     test_pushes_add_up();
+    test_limit_grows_with_a_run();
+    test_a_jump_of_the_animation_is_not_a_gait();
     test_bad_limit();
     return test_finish("test_sway");
 }

@@ -277,6 +277,8 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         mass_centre(c, c->kin_reference, a);
         mass_centre(c, nb, b);
         for (int k = 0; k < 3; ++k) c->kin_com_vel[k] = c->kin_reference_valid ? (b[k] - a[k]) / dt : 0.0f;
+        c->kin_speeds[2] = c->kin_speeds[1], c->kin_speeds[1] = c->kin_speeds[0];
+        c->kin_speeds[0] = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
         memcpy(c->kin_reference, nb, sizeof nb);
         c->kin_reference_valid = 1;
         c->kin_stale_time = 0.0f;
@@ -286,6 +288,7 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         c->kin_stale_time += dt;
         if (c->kin_stale_time > 0.1f) {
             memset(c->kin_com_vel, 0, sizeof c->kin_com_vel);
+            memset(c->kin_speeds, 0, sizeof c->kin_speeds);
         }
     }
     if (c->dynamic) {

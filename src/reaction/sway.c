@@ -12,6 +12,7 @@
 #define RC_SWAY_LEAN 0.3f    /* rad of trunk lean (at the waist) per m/s of sway */
 #define RC_SWAY_LEAN_MAX 0.15f /* rad */
 #define RC_SWAY_MOVING 0.3f  /* m/s: the animation's speed from which it counts as moving */
+#define RC_SWAY_RUN_FROUDE 0.5f /* v^2 / (g L) of the walk-run transition: above it absorb_limit grows with v */
 
 static float horizontal(const float v[3]) { return sqrtf(v[0] * v[0] + v[2] * v[2]); }
 
@@ -22,10 +23,15 @@ static float lip_omega(const rc_character* c)
     return sqrtf(fmaxf(rc_ground_gravity(c), 0.1f) / h);
 }
 
+/* The animation's gait speed: its COM's horizontal speed, the least over the last three frames
+ * (a jump of the clip or of its alignment is one frame's difference, not a gait). */
+static float gait_speed(const rc_character* c) { return fminf(c->kin_speeds[0], fminf(c->kin_speeds[1], c->kin_speeds[2])); }
+
 int32_t rc_sway_absorbs(const rc_character* c, const float force[3], float duration)
 {
     if (c->dynamic || c->params.absorb_limit <= 0.0f || c->phase == RC_PHASE_FALLEN) return 0;
-    if (horizontal(c->kin_com_vel) < RC_SWAY_MOVING) return 0; /* a standing body steps for real */
+    float speed = gait_speed(c);
+    if (speed < RC_SWAY_MOVING) return 0; /* a standing body steps for real */
     /* the momentum still to come: this force and the ones acting */
     float v[3] = {c->sway.vel[0] + force[0] * duration / c->def.mass, 0.0f, c->sway.vel[2] + force[2] * duration / c->def.mass};
     for (int32_t i = 0; i < c->force_count; ++i) {
@@ -35,7 +41,13 @@ int32_t rc_sway_absorbs(const rc_character* c, const float force[3], float durat
     }
     float w = lip_omega(c);
     float cp[3] = {c->sway.offset[0] + v[0] / w, 0.0f, c->sway.offset[2] + v[2] / w};
-    return horizontal(cp) <= c->params.absorb_limit * c->def.height / 1.75f;
+    /* Above the walk-run transition (a Froude number v^2 / (g L) of 0.5, L the leg's length) the
+     * strides grow with the speed, and so does the push the next footfalls take in. */
+    float limit = c->params.absorb_limit * c->def.height / 1.75f;
+    const float L = c->desc.dims.thigh + c->desc.dims.shin + c->desc.dims.ankle_height;
+    const float v_run = sqrtf(RC_SWAY_RUN_FROUDE * fmaxf(rc_ground_gravity(c), 0.1f) * L);
+    if (speed > v_run) limit *= speed / v_run;
+    return horizontal(cp) <= limit;
 }
 
 void rc_sway_take(rc_character* c)
