@@ -200,12 +200,54 @@ static void test_posture_held_in_physics(void)
     CHECK_OK(rc_world_destroy(w));
 }
 
+static void test_animation_jump_does_not_move_the_step(void)
+{
+    /* The stepping controller plans against the animation's COM velocity (eq. 3/4 see the body's
+     * velocity relative to it). A target that jumps 1 m sideways in one frame while the body
+     * steps (an engine snapping its animation) is no velocity of the animation: the step's target
+     * stays where the push sends it. On 4d3c2cc that frame's 60 m/s threw the target 0.24 m
+     * toward the jump. */
+    rc_world_id w = scene_world(1, -9.81f);
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_pose p;
+    CHECK_OK(rc_character_get_pose(c, &p));
+    const float dt = 1.0f / 60.0f;
+    for (int i = 0; i < 10; ++i) {
+        CHECK_OK(rc_character_set_target_pose(c, &p));
+        CHECK_OK(rc_world_step(w, dt, NULL));
+    }
+    const float impulse[3] = {0.0f, 0.0f, 60.0f}; /* from behind */
+    CHECK_OK(rc_character_apply_impulse(c, RC_BODY_CHEST, impulse, NULL, RC_SPACE_WORLD));
+    float before[3] = {0, 0, 0}, worst = 0.0f;
+    int stepping_at_jump = 0;
+    for (int i = 0; i < 30; ++i) {
+        if (i == 12) p.root_position[0] += 1.0f; /* the jump, then the animation stays there */
+        CHECK_OK(rc_character_set_target_pose(c, &p));
+        CHECK_OK(rc_world_step(w, dt, NULL));
+        rc_character_state st = scene_state(c);
+        if (i == 11) {
+            memcpy(before, st.foot_target, sizeof before);
+            stepping_at_jump = st.phase == RC_PHASE_REACTING && st.step_phase != RC_STEP_NONE;
+        }
+        if (i >= 12 && i <= 14 && st.step_phase != RC_STEP_NONE) {
+            float dx = st.foot_target[0] - before[0];
+            if (fabsf(dx) > worst) worst = fabsf(dx);
+        }
+    }
+    printf("step target across a 1 m jump of the animation: moved %.3f m sideways (stepping at the jump: %d)\n",
+           (double)worst, stepping_at_jump);
+    CHECK(stepping_at_jump);
+    CHECK_MSG(worst < 0.1f, "the step's target moved %.2f m with the animation's jump", (double)worst);
+    CHECK_OK(rc_world_destroy(w));
+}
+
 int main(void)
 {
     test_pass_through_exact();
     test_bodies_follow();
     test_velocity_carries_into_physics();
     test_animation_jump_is_not_a_velocity();
+    test_animation_jump_does_not_move_the_step();
     test_alignment_after_recovery();
     test_posture_held_in_physics();
     return test_finish("test_kinematic");

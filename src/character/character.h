@@ -158,6 +158,7 @@ struct rc_character {
     rc_sway sway;                    /* a push the moving animation absorbs */
     float kin_com_vel[3];            /* the kinematic motion's COM velocity */
     float kin_speeds[3];             /* its horizontal speed over the last three frames (m/s) */
+    float kin_com_implied[3];        /* the last frame's own COM difference over dt, jump or not */
     float kin_stale_time;            /* time since the target last changed (s) */
     rc_transform kin_reference[RC_BODY_COUNT]; /* the kinematic bodies last step (for it) */
     int32_t kin_reference_valid;

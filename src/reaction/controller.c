@@ -276,7 +276,21 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         rc_character_pose_to_bodies(c, &tp, nb);
         mass_centre(c, c->kin_reference, a);
         mass_centre(c, nb, b);
-        for (int k = 0; k < 3; ++k) c->kin_com_vel[k] = c->kin_reference_valid ? (b[k] - a[k]) / dt : 0.0f;
+        {
+            /* a jump of the target (a clip's seam, a re-alignment, a teleport) is no velocity of
+             * the animation: far from both the last frame's difference and the velocity kept, the
+             * velocity kept stays (as the bodies' do, RC_KIN_JUMP_ACCEL) */
+            float v[3], d_implied = 0.0f, d_kept = 0.0f;
+            for (int k = 0; k < 3; ++k) {
+                v[k] = c->kin_reference_valid ? (b[k] - a[k]) / dt : 0.0f;
+                d_implied += (v[k] - c->kin_com_implied[k]) * (v[k] - c->kin_com_implied[k]);
+                d_kept += (v[k] - c->kin_com_vel[k]) * (v[k] - c->kin_com_vel[k]);
+            }
+            float lim = RC_KIN_JUMP_ACCEL * dt;
+            int jump = c->kin_reference_valid && d_implied > lim * lim && d_kept > lim * lim;
+            memcpy(c->kin_com_implied, v, sizeof v);
+            if (!jump) memcpy(c->kin_com_vel, v, sizeof v);
+        }
         c->kin_speeds[2] = c->kin_speeds[1], c->kin_speeds[1] = c->kin_speeds[0];
         c->kin_speeds[0] = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
         memcpy(c->kin_reference, nb, sizeof nb);
