@@ -560,7 +560,10 @@ typedef struct rc_character_def {
     float heading;              ///< rotation about +Y from facing +Z (rad); default 0
     float foot_friction;        ///< friction of the feet, >= 0; default 1.0 (combined by max)
     float body_friction;        ///< friction of the other bodies, >= 0; default 0.6
-    int32_t self_collision;     ///< 1: non-adjacent bodies collide (legs, arms); default 1
+    int32_t self_collision;     ///< 1: non-adjacent bodies collide (legs, arms); default 1. The
+                                ///  contacts between a character's left and right leg are
+                                ///  frictionless (a swinging foot that meets the support leg
+                                ///  slides off it)
     uint32_t user_data;         ///< any value; returned by rc_character_get_user_data
     rc_params params;           ///< controller parameters; default rc_default_params()
 } rc_character_def;

@@ -98,6 +98,23 @@ static void test_pushed_with_both_feet_in_the_air(void)
     }
 }
 
+/* Walks whose swinging foot met the support foot: its toe caught on the support heel (the feet's
+ * friction held it there) and the trunk pitched over the stuck leg. Each fell on 6ffe58b (walk
+ * 1157: one 26 N*s push on the forearm); the contacts between a character's own bodies are
+ * frictionless now, the foot slides off, and each recovers. */
+static void test_swing_foot_slides_off_the_support_foot(void)
+{
+    static const uint32_t seeds[] = {1157, 1012, 1027, 1051};
+    double dur = clip_duration(RC_SCN_WALK);
+    for (size_t i = 0; i < sizeof seeds / sizeof seeds[0]; ++i) {
+        rc_scn_case c = rc_scn_random(RC_SCN_WALK, seeds[i], 0, RC_PLACEMENT_PAPER, dur);
+        char what[64];
+        snprintf(what, sizeof what, "walk, random pushes, seed %u", (unsigned)seeds[i]);
+        rc_scn_result r = run(c, what);
+        CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
+    }
+}
+
 /* Small pushes again and again while walking (all under 20 N*s, random parts, directions and
  * times 0.05-1.5 s apart): 8 of 50 fell on 86670f3. None may. */
 static void test_small_pushes_while_walking(void)
@@ -146,6 +163,7 @@ int main(void)
     test_bare_activation();
     test_run_activation_starts_at_the_animation_speed();
     test_pushed_with_both_feet_in_the_air();
+    test_swing_foot_slides_off_the_support_foot();
     test_activation_legs_start_apart();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();

@@ -520,6 +520,11 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
     float mu_a = ta ? geom_friction(ta) : sa ? sa->def.friction : w->def.ground_friction;
     float mu_b = tb ? geom_friction(tb) : sb ? sb->def.friction : w->def.ground_friction;
     float mu = sqrtf(mu_a * mu_b);
+    /* A character's legs slide along each other: their contacts keep them from passing through
+     * each other, and a swinging foot that meets the support foot or shin slides off it. With the
+     * feet's friction a toe that met the support heel caught there and held the swing back while
+     * the body fell forward over it (walk random 1157: a 26 N*s push on the forearm). */
+    if (ta && tb && ta->owner == tb->owner && rc_legs_pair(ta->body, tb->body)) mu = 0.0f;
     /* contact events: a character's body against a shape or another character's body */
     int watch = w->feedback && ((ta && (sb || (tb && tb->owner != ta->owner))) || (tb && sa));
     for (int i = 0; i < n; ++i) {
