@@ -100,8 +100,8 @@ static void test_pushed_with_both_feet_in_the_air(void)
 
 /* Walks whose swinging foot met the support foot: its toe caught on the support heel (the feet's
  * friction held it there) and the trunk pitched over the stuck leg. Each fell on 6ffe58b (walk
- * 1157: one 26 N*s push on the forearm); the contacts between a character's own bodies are
- * frictionless now, the foot slides off, and each recovers. */
+ * 1157: one 26 N*s push on the forearm); the contacts between a character's left and right leg
+ * are frictionless now, the foot slides off, and each recovers. */
 static void test_swing_foot_slides_off_the_support_foot(void)
 {
     static const uint32_t seeds[] = {1157, 1012, 1027, 1051};
