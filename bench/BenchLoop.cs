@@ -8,11 +8,39 @@
 // format as the C one (us_calls: the set/get part alone), binding "csharp". Exit 2 on bad arguments.
 using System;
 using System.Diagnostics;
+using System.Runtime.InteropServices;
 using ReactC;
 
 static class BenchLoop
 {
     const int Warmup = 60;
+
+    [StructLayout(LayoutKind.Sequential)]
+    struct Timespec { public long sec; public long nsec; }
+
+    [DllImport("libc", EntryPoint = "clock_gettime")]
+    static extern int ClockGettime(int clock, out Timespec ts);
+
+    // The process's CPU time (s), as the C loop measures it (CLOCK_PROCESS_CPUTIME_ID, to the
+    // nanosecond). Process.TotalProcessorTime is counted in the kernel's 10 ms ticks on Linux:
+    // over the loop's 25 ms it read 20 or 30 ms, never between; it is the fallback elsewhere.
+    static bool s_clockOk = true;
+    static double CpuSeconds()
+    {
+        if (s_clockOk && Environment.OSVersion.Platform == PlatformID.Unix)
+        {
+            try
+            {
+                Timespec t;
+                if (ClockGettime(2, out t) == 0) return t.sec + t.nsec * 1e-9;
+            }
+            catch (Exception) { }
+            s_clockOk = false;
+        }
+        var self = Process.GetCurrentProcess();
+        self.Refresh();
+        return self.TotalProcessorTime.TotalSeconds;
+    }
 
     static void Run(bool batched, int n, int frames)
     {
@@ -36,11 +64,10 @@ static class BenchLoop
             double checksum = 0, calls = 0;
             var wall = new Stopwatch();
             var clock = Stopwatch.StartNew();
-            Process self = Process.GetCurrentProcess();
-            TimeSpan cpu0 = TimeSpan.Zero;
+            double cpu0 = 0;
             for (int f = 0; f < Warmup + frames; ++f)
             {
-                if (f == Warmup) { self.Refresh(); cpu0 = self.TotalProcessorTime; wall.Start(); checksum = 0; calls = 0; }
+                if (f == Warmup) { cpu0 = CpuSeconds(); wall.Start(); checksum = 0; calls = 0; }
                 double dz = 0.01 * (f % 100);
                 double t0 = clock.Elapsed.TotalMilliseconds, t1, t2;
                 if (batched)
@@ -68,8 +95,7 @@ static class BenchLoop
                 calls += (t1 - t0) + (clock.Elapsed.TotalMilliseconds - t2);
             }
             wall.Stop();
-            self.Refresh();
-            double cpuUs = (self.TotalProcessorTime - cpu0).TotalMilliseconds * 1000.0;
+            double cpuUs = (CpuSeconds() - cpu0) * 1e6;
             Console.WriteLine(string.Format(System.Globalization.CultureInfo.InvariantCulture, "csharp {0} {1} {2} {3:F1} {4:F1} {5:F1} {6:F6}",
                 batched ? "batched" : "per_call", n, frames, wall.Elapsed.TotalMilliseconds * 1000.0 / frames, cpuUs / frames,
                 calls * 1000.0 / frames, checksum));
