@@ -543,6 +543,15 @@ typedef struct rc_params {
                                         ///  going on with it), then blended back over 0.3 s:
                                         ///  RC_EVENT_HIT, rc_character_state_ext.hit_bodies; 0:
                                         ///  the gait's sway only; default 1
+    int32_t stance_hip_balance;         ///< 1: while one foot stands and the other swings, the
+                                        ///  stance hip takes the swing hip's reaction off the
+                                        ///  pelvis (SIMBICON's stance-hip rule: its drive adds the
+                                        ///  opposite of what the swing hip's drive applied to the
+                                        ///  pelvis in the last substep, within its own torque cap),
+                                        ///  so a swing does not pitch the trunk over the stance
+                                        ///  leg; more walks and runs recover from random pushes,
+                                        ///  at a cost in side pushes that fall (README, Limits);
+                                        ///  0: the paper's drives only; default 0
 } rc_params;
 
 #define RC_PLACEMENT_PAPER 0         ///< eq. 3 and eq. 4

@@ -1250,7 +1250,7 @@ int32_t rc_scn_set_param(rc_params* p, const char* name, float value)
         PF(lift_hip), PF(lift_knee), PF(place_time), PF(foot_force_rate), PF(foot_force_max), PF(head_force_gain),
         PF(head_force_max), PF(pin_force_max), PF(balanced_speed), PF(blend_time), PI(max_steps), PI(placement),
         PF(capture_margin), PF(handback_speed), PF(step_delay), PF(leg_clearance), PI(ground_feet), PI(foot_locks),
-        PF(absorb_limit), PI(torque_only), PI(protective_arms), PI(upper_body_hits),
+        PF(absorb_limit), PI(torque_only), PI(protective_arms), PI(upper_body_hits), PI(stance_hip_balance),
 #undef PF
 #undef PI
     };

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the evaluation report (docs/eval/report.json, report.txt) and the push-matrix
 # picture (docs/eval/push_matrix.png) with the default suite of rc_eval, both placements, and
-# the game's world report (docs/eval/world.json, world.txt, world_targets.txt: --suite world), and the
+# the game's world report (docs/eval/world.json, world.txt, world_targets.txt: --suite world), the
+# default suite with rc_params.stance_hip_balance = 1 (docs/eval/stance_hip_balance.*), and the
 # balance reports (docs/eval/balance.*, torque_only.*: --suite balance, default and torque-only), and
 # the behaviours' (docs/eval/getup.*, hits.*: --suite getup, --suite hits).
 #   bash scripts/eval.sh [BUILD_DIR]      (default: build; builds it first)
@@ -22,6 +23,10 @@ python3 scripts/readme_targets.py README.md docs/eval/targets.txt docs/eval/repo
 "$build/tools/rc_eval" --suite world --placement both --jobs "$(nproc)" \
   --json docs/eval/world.json --txt docs/eval/world.txt > /dev/null
 { python3 scripts/check_targets.py docs/eval/world.json paper; python3 scripts/check_targets.py docs/eval/world.json capture_point; } > docs/eval/world_targets.txt
+# the default suite again with rc_params.stance_hip_balance = 1 (off by default: README, Limits)
+"$build/tools/rc_eval" --suite default --placement both --jobs "$(nproc)" --param stance_hip_balance=1 \
+  --json docs/eval/stance_hip_balance.json --txt docs/eval/stance_hip_balance.txt > /dev/null
+{ python3 scripts/check_targets.py docs/eval/stance_hip_balance.json paper; python3 scripts/check_targets.py docs/eval/stance_hip_balance.json capture_point; } > docs/eval/stance_hip_balance_targets.txt
 # honest balance (issue 15): the balance suite (the stand matrix and family walk20) in the default
 # mode and with rc_params.torque_only, that mode's targets, the README's tables; RC_EVAL_SWEEP=1 also
 # reruns the helper sweep (scripts/helper_sweep.py, about 7 minutes) and redraws docs/figures/helpers.png

@@ -16,7 +16,7 @@ _Static_assert(offsetof(rc_world_def, enqueue_task) == RC_PTR_ALIGN(4 * 19) &&
 _Static_assert(sizeof(rc_shape_id) == 8 && sizeof(rc_ray_hit) == 4 * 7 + 8 + 8 + 4, "rc_shape_id, rc_ray_hit");
 _Static_assert(sizeof(rc_contact_event) == 4 * (2 + 1 + 2 + 2 + 1 + 3 + 3 + 1), "rc_contact_event");
 _Static_assert(sizeof(rc_proportions) == 4 * 16, "rc_proportions");
-_Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 30), "rc_params");
+_Static_assert(sizeof(rc_params) == 4 * (1 + 3 * RC_JOINT_COUNT + 31), "rc_params");
 _Static_assert(offsetof(rc_character_def, params) == 4 * (3 + 16 + 3 + 1 + 2 + 2), "rc_character_def.params");
 _Static_assert(sizeof(rc_character_def) == offsetof(rc_character_def, params) + sizeof(rc_params), "rc_character_def");
 _Static_assert(sizeof(rc_assist) == 4 * 14, "rc_assist");
@@ -64,7 +64,7 @@ static const field k_fields[] = {
     F(rc_params, foot_force_max), F(rc_params, head_force_gain), F(rc_params, head_force_max),
     F(rc_params, pin_force_max), F(rc_params, balanced_speed), F(rc_params, blend_time), F(rc_params, max_steps),
     F(rc_params, placement), F(rc_params, capture_margin), F(rc_params, handback_speed), F(rc_params, step_delay), F(rc_params, leg_clearance),
-    F(rc_params, ground_feet), F(rc_params, foot_locks), F(rc_params, absorb_limit), F(rc_params, torque_only), F(rc_params, protective_arms), F(rc_params, upper_body_hits),
+    F(rc_params, ground_feet), F(rc_params, foot_locks), F(rc_params, absorb_limit), F(rc_params, torque_only), F(rc_params, protective_arms), F(rc_params, upper_body_hits), F(rc_params, stance_hip_balance),
     F(rc_character_def, struct_size), F(rc_character_def, height), F(rc_character_def, mass),
     F(rc_character_def, proportions), F(rc_character_def, position), F(rc_character_def, heading),
     F(rc_character_def, foot_friction), F(rc_character_def, body_friction), F(rc_character_def, self_collision),

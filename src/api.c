@@ -303,6 +303,7 @@ RC_API rc_params rc_default_params(void)
     p.absorb_limit = 0.10f;
     p.protective_arms = 1;
     p.upper_body_hits = 1;
+    p.stance_hip_balance = 0;
     return p;
 }
 
@@ -381,6 +382,8 @@ static int32_t check_params(const char* fn, const rc_params* p)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.protective_arms = %d is not 0 or 1", fn, (int)p->protective_arms);
     if (p->upper_body_hits != 0 && p->upper_body_hits != 1)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.upper_body_hits = %d is not 0 or 1", fn, (int)p->upper_body_hits);
+    if (p->stance_hip_balance != 0 && p->stance_hip_balance != 1)
+        return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.stance_hip_balance = %d is not 0 or 1", fn, (int)p->stance_hip_balance);
     if (p->placement != RC_PLACEMENT_PAPER && p->placement != RC_PLACEMENT_CAPTURE_POINT)
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: params.placement = %d is not an RC_PLACEMENT_* value", fn,
                        (int)p->placement);

@@ -115,6 +115,31 @@ static void test_swing_foot_slides_off_the_support_foot(void)
     }
 }
 
+/* rc_params.stance_hip_balance: random sequences of 10-60 N*s that fall with the paper's drives
+ * (each fell on 5235c48, the default then and now) recover once the stance hip takes the swing
+ * hip's reaction off the pelvis: the trunk no longer pitches over the stance leg while the foot
+ * swings. */
+static void test_stance_hip_balance(void)
+{
+    static const struct { rc_scn_motion m; uint32_t seed; } cases[] = {
+        {RC_SCN_WALK, 1013}, {RC_SCN_WALK, 1041}, {RC_SCN_WALK, 1149}, {RC_SCN_WALK, 1160}, {RC_SCN_RUN, 2064}, {RC_SCN_RUN, 2158}};
+    rc_scn_env env = g_env;
+    snprintf(env.param_names[0], sizeof env.param_names[0], "%s", "stance_hip_balance");
+    env.param_values[0] = 1.0f;
+    env.param_count = 1;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        rc_scn_case c = rc_scn_random(cases[i].m, cases[i].seed, 0, RC_PLACEMENT_PAPER, clip_duration(cases[i].m));
+        char what[80];
+        snprintf(what, sizeof what, "%s, random pushes, seed %u, stance_hip_balance", cases[i].m == RC_SCN_RUN ? "run" : "walk",
+                 (unsigned)cases[i].seed);
+        rc_scn_result r;
+        int32_t e = rc_scn_run(&env, &c, &r, NULL, NULL);
+        CHECK_MSG(e == RC_OK, "%s: %s", what, rc_result_string(e));
+        printf("%-56s %s, %d steps\n", what, r.recovered ? "recovered" : r.fell ? "fell" : "still reacting", (int)r.steps);
+        CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
+    }
+}
+
 /* Small pushes again and again while walking (all under 20 N*s, random parts, directions and
  * times 0.05-1.5 s apart): 8 of 50 fell on 86670f3. None may. */
 static void test_small_pushes_while_walking(void)
@@ -167,5 +192,6 @@ int main(void)
     test_activation_legs_start_apart();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();
+    test_stance_hip_balance();
     return test_finish("test_wild");
 }

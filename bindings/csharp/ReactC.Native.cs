@@ -328,6 +328,7 @@ namespace ReactC
         public int torque_only;             // 1: no external helper force, only joint torques and contacts; default 0
         public int protective_arms;         // 1: once a fall is certain the arms reach toward the ground ahead of it; default 1
         public int upper_body_hits;         // 1: a push the walking gait absorbs on the abdomen, chest, head or an arm is also taken physically by the upper body (RC_EVENT_HIT); 0 or 1, default 1
+        public int stance_hip_balance;      // 1: the stance hip takes the swing hip's reaction off the pelvis (SIMBICON's stance-hip rule, within its torque cap); 0 or 1, default 0
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -486,6 +486,7 @@ int32_t rc_character_build(rc_character* c, rc_world* w, const rc_character_def*
         dJointSetAMotorParam(m, dParamFMax, 0);
         dJointSetAMotorParam(m, dParamFMax2, 0);
         c->motor[j] = m;
+        if (j == RC_JOINT_L_HIP || j == RC_JOINT_R_HIP) dJointSetFeedback(m, &c->hip_fb[j == RC_JOINT_R_HIP]);
         for (int k = 0; k < jd->dof; ++k) {
             float s = ode_angle_sign(c, j, k);
             if (s > 0) set_stops(jt, jd->dof, k, jd->lo[k], jd->hi[k]);

@@ -120,6 +120,7 @@ struct rc_character {
     float foot_fb_mu[2][RC_FOOT_FEEDBACK];
     int8_t foot_fb_first[2][RC_FOOT_FEEDBACK];   /* 1: the foot is the joint's first body (f1) */
     int32_t foot_fb_count[2];
+    dJointFeedback hip_fb[2];        /* the hips' drives: what each applied in the last substep */
     int32_t foot_fb_stamp;           /* the world substep the counts belong to */
     float foot_load[2];              /* normal contact force on each foot in the last substep (N) */
     float foot_grip[2];              /* sum of mu times normal force: the friction it could give (N) */

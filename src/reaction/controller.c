@@ -460,6 +460,7 @@ void rc_controller_apply(rc_character* c, float h)
     if (c->phase == RC_PHASE_FALLEN) rc_falling_apply(c, h);
     if (c->phase == RC_PHASE_GETTING_UP) rc_getting_up_apply(c, h);
     rc_character_apply_pd(c, h);
+    if (c->phase == RC_PHASE_REACTING) rc_stepping_hip_balance(c, h);
     apply_external_forces(c, h);
 }
 

@@ -46,6 +46,8 @@ void rc_stepping_begin(rc_character* c);
 void rc_stepping_new_force(rc_character* c, const float force[3]);
 /* Before the ODE step: joint targets and helper forces for this substep. */
 void rc_stepping_apply(rc_character* c, float h);
+/* After the drives are set: the stance hip takes the swing hip's reaction off the pelvis. */
+void rc_stepping_hip_balance(rc_character* c, float h);
 /* After the ODE step: plants, phase changes, recovery, falls. */
 void rc_stepping_post(rc_character* c, float h);
 /* BLENDING: the pose at blend weight w in [0, 1] from the simulated pose the blend started from

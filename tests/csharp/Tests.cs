@@ -1291,7 +1291,7 @@ static class Tests
         Eq(1, ReactCLib.DefaultParams().upper_body_hits, "default upper_body_hits");
         Eq(1, ReactCLib.DefaultCharacterDef().@params.upper_body_hits, "def params upper_body_hits");
         int paramsSize = Marshal.SizeOf(typeof(rc_params));
-        Eq(paramsSize - 4, (int)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), "upper_body_hits appended at the end");
+        Eq(paramsSize - 8, (int)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"), "upper_body_hits appended (stance_hip_balance after it)");
         Eq(ReactCLib.StructOffset("rc_params", "upper_body_hits"), (int)Marshal.OffsetOf(typeof(rc_params), "upper_body_hits"),
            "the library's offsetof upper_body_hits");
         Eq(64, (int)Marshal.OffsetOf(typeof(rc_character_state_ext), "hit_bodies"), "offsetof hit_bodies");
@@ -1322,6 +1322,32 @@ static class Tests
             rc_params raw;
             Code(RC.OK, Native.rc_character_get_params(c.Id, out raw), "rc_character_get_params");
             Assert(SameBytes(p, raw), "the raw call gets the whole struct");
+        }
+    }
+
+    // rc_params.stance_hip_balance: appended last, 0 by default, 0 or 1 (anything else refused, the
+    // params left as they were), a round trip through Params
+    static void TestStanceHipBalanceParam()
+    {
+        int paramsSize = Marshal.SizeOf(typeof(rc_params));
+        Eq(paramsSize - 4, (int)Marshal.OffsetOf(typeof(rc_params), "stance_hip_balance"), "stance_hip_balance appended at the end");
+        Eq(ReactCLib.StructOffset("rc_params", "stance_hip_balance"), (int)Marshal.OffsetOf(typeof(rc_params), "stance_hip_balance"),
+           "the library's offsetof stance_hip_balance");
+        Eq(0, ReactCLib.DefaultParams().stance_hip_balance, "default stance_hip_balance");
+        using (var w = new World())
+        {
+            Character c = w.AddCharacter();
+            rc_params p = c.Params;
+            Eq(0, p.stance_hip_balance, "stance_hip_balance 0 on a new character");
+            p.stance_hip_balance = 1;
+            c.Params = p;
+            Eq(1, c.Params.stance_hip_balance, "stance_hip_balance round trip");
+            rc_params before = c.Params;
+            rc_params bad = before;
+            bad.stance_hip_balance = 2;
+            ReactCException e = Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Params = bad; }, "stance_hip_balance 2");
+            Assert(e.NativeMessage.Contains("stance_hip_balance"), "the message names the field: " + e.NativeMessage);
+            Assert(SameBytes(before, c.Params), "params unchanged after the refused set");
         }
     }
 

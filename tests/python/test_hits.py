@@ -86,7 +86,7 @@ def test_params_and_state_ext_fields():
         assert old.struct_size == 64 and old.hit_bodies == 0x1234
         assert ch.state_ext.hit_bodies == 0
     assert N.rc_params.upper_body_hits.offset == rc.struct_offset("rc_params", "upper_body_hits")
-    assert N.rc_params.upper_body_hits.offset == ctypes.sizeof(N.rc_params) - 4  # appended at the end
+    assert N.rc_params.upper_body_hits.offset == ctypes.sizeof(N.rc_params) - 8  # appended (stance_hip_balance after it)
 
 
 def test_get_params_fills_the_whole_struct(character):

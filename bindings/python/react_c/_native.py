@@ -311,6 +311,7 @@ class rc_params(_Struct):
         ("torque_only", c_int32),
         ("protective_arms", c_int32),
         ("upper_body_hits", c_int32),
+        ("stance_hip_balance", c_int32),
     ]
 
 
