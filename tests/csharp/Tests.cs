@@ -1197,12 +1197,7 @@ static class Tests
         using (var w = new World())
         {
             Character c = w.AddCharacter();
-            rc_params before = c.Params;
-            rc_params bad = before;
-            bad.torque_only = 2;
-            ReactCException e = Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Params = bad; }, "torque_only 2");
-            Assert(e.NativeMessage.Contains("torque_only"), "the message names the field: " + e.NativeMessage);
-            Assert(SameBytes(before, c.Params), "params unchanged after the refused set");
+            RefusedParamsChangeNothing(c, "torque_only", p => { p.torque_only = 2; return p; });
             Eq(0, c.Params.torque_only, "torque_only still 0");
             rc_character_def d = ReactCLib.DefaultCharacterDef();
             d.@params.torque_only = 2;
@@ -1342,13 +1337,19 @@ static class Tests
             p.stance_hip_balance = 1;
             c.Params = p;
             Eq(1, c.Params.stance_hip_balance, "stance_hip_balance round trip");
-            rc_params before = c.Params;
-            rc_params bad = before;
-            bad.stance_hip_balance = 2;
-            ReactCException e = Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Params = bad; }, "stance_hip_balance 2");
-            Assert(e.NativeMessage.Contains("stance_hip_balance"), "the message names the field: " + e.NativeMessage);
-            Assert(SameBytes(before, c.Params), "params unchanged after the refused set");
+            RefusedParamsChangeNothing(c, "stance_hip_balance", q => { q.stance_hip_balance = 2; return q; });
         }
+    }
+
+    // A set of params that spoil() makes invalid in one field is refused with ERR_INVALID_ARGUMENT,
+    // names the field, and leaves the character's params as they were.
+    static void RefusedParamsChangeNothing(Character c, string field, Func<rc_params, rc_params> spoil)
+    {
+        rc_params before = c.Params;
+        rc_params bad = spoil(before);
+        ReactCException e = Throws(RC.ERR_INVALID_ARGUMENT, () => { c.Params = bad; }, field + " invalid");
+        Assert(e.NativeMessage.Contains(field), "the message names the field: " + e.NativeMessage);
+        Assert(SameBytes(before, c.Params), "params unchanged after the refused set");
     }
 
     static void TestUpperBodyHits2IsRefused()
