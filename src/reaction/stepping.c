@@ -439,9 +439,9 @@ static void balance_on_ankles(rc_character* c, int over)
     }
 }
 
-/* The swing hip's drive turns the pelvis as much as the leg it swings, the other way: driving the
- * leg forward pitches the trunk forward (the reaction of the swing at the hip), and a push that
- * lands mid-swing has the trunk pitch over the stance leg. As in SIMBICON, where the stance hip's
+/* The swing hip's drive applies to the pelvis the opposite of the torque it swings the leg with:
+ * driving the leg forward pitches the trunk forward (the reaction of the swing at the hip), and a
+ * push that lands mid-swing has the trunk pitch over the stance leg. As in SIMBICON, where the stance hip's
  * torque is the torso's minus the swing hip's, the stance hip takes that reaction off the pelvis:
  * its drive adds the opposite of what the swing hip's drive applied to the pelvis in the last
  * substep (read from the solver), about its own two axes, and the drive's torque cap holds the
