@@ -7,16 +7,18 @@
 
 static rc_scn_env g_env = {RC_SHARED_DIR, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0, {{0}}, {0}, 0, {NULL, NULL}, {0, 0}, {0.0f, 0.0f}};
 
-static rc_scn_result run(rc_scn_case c, const char* what)
+static rc_scn_result run_in(const rc_scn_env* env, rc_scn_case c, const char* what)
 {
     rc_scn_result r;
-    int32_t e = rc_scn_run(&g_env, &c, &r, NULL, NULL);
+    int32_t e = rc_scn_run(env, &c, &r, NULL, NULL);
     CHECK_MSG(e == RC_OK, "%s: %s", what, rc_result_string(e));
     printf("%-40s %s, %d steps, slide %.4f m (blend %.4f), leg contact %d, start excess %.2f m/s\n", what,
            r.recovered ? "recovered" : r.fell ? "fell" : "still reacting", (int)r.steps, (double)r.foot_slide_m,
            (double)r.foot_slide_blend_m, (int)r.leg_contact_frames, (double)r.start_speed_excess);
     return r;
 }
+
+static rc_scn_result run(rc_scn_case c, const char* what) { return run_in(&g_env, c, what); }
 
 static double clip_duration(rc_scn_motion m)
 {
@@ -132,10 +134,7 @@ static void test_stance_hip_balance(void)
         char what[80];
         snprintf(what, sizeof what, "%s, random pushes, seed %u, stance_hip_balance", cases[i].m == RC_SCN_RUN ? "run" : "walk",
                  (unsigned)cases[i].seed);
-        rc_scn_result r;
-        int32_t e = rc_scn_run(&env, &c, &r, NULL, NULL);
-        CHECK_MSG(e == RC_OK, "%s: %s", what, rc_result_string(e));
-        printf("%-56s %s, %d steps\n", what, r.recovered ? "recovered" : r.fell ? "fell" : "still reacting", (int)r.steps);
+        rc_scn_result r = run_in(&env, c, what);
         CHECK_MSG(r.recovered, "%s: %s", what, r.fell ? "fell" : "still reacting");
     }
 }

@@ -200,28 +200,68 @@ void rc_character_set_dynamic(rc_character* c, int dynamic)
  * stiffness's velocity term) integrated implicitly, so stiff gains stay stable on light bodies
  * (an explicit torque diverges once kv h / I > 2: the pelvis alone has I ~ 0.1 kg m^2). The
  * torque stays capped at max_torque (the motor's FMax). */
+/* Joint j's drive gains this substep (the phase's gain scale applied) and its implicit gain
+ * D = kv + dt kp. */
+static float drive_gains(const rc_character* c, int32_t j, float dt, float* kp, float* kv)
+{
+    float g = fmaxf(c->gain_scale, c->gain_floor[j]);
+    *kp = c->kp[j] * g, *kv = c->kv[j] * g * c->kv_mult[j];
+    return *kv + dt * *kp;
+}
+
+static const int k_vel_param[2] = {dParamVel, dParamVel2};
+
 void rc_character_apply_pd(rc_character* c, float dt)
 {
-    static const int vel_param[2] = {dParamVel, dParamVel2};
     static const int fmax_param[2] = {dParamFMax, dParamFMax2};
     static const int cfm_param[2] = {dParamCFM, dParamCFM2};
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         const rc_joint_desc* jd = &c->desc.joints[j];
         float a[2], r[2];
         rc_character_joint_angles(c, j, a, r);
-        float g = fmaxf(c->gain_scale, c->gain_floor[j]);
-        float kp = c->kp[j] * g, kv = c->kv[j] * g * c->kv_mult[j], cap = c->max_torque[j];
-        float d = kv + dt * kp;
+        float kp, kv, cap = c->max_torque[j];
+        float d = drive_gains(c, j, dt, &kp, &kv);
         for (int k = 0; k < jd->dof; ++k) {
             if (!(d > 1e-6f)) {
                 dJointSetAMotorParam(c->motor[j], fmax_param[k], 0);
                 continue;
             }
-            dJointSetAMotorParam(c->motor[j], vel_param[k], (kp * (c->hold[j][k] - a[k]) + kv * c->hold_rate[j][k]) / d);
+            dJointSetAMotorParam(c->motor[j], k_vel_param[k], (kp * (c->hold[j][k] - a[k]) + kv * c->hold_rate[j][k]) / d);
             dJointSetAMotorParam(c->motor[j], fmax_param[k], cap);
             dJointSetAMotorParam(c->motor[j], cfm_param[k], 1.0f / d);
         }
     }
+}
+
+void rc_character_drive_add_torque(rc_character* c, int32_t j, const float torque[3], float dt)
+{
+    const rc_joint_desc* jd = &c->desc.joints[j];
+    dJointID m = c->motor[j];
+    dVector3 a0, a1;
+    dJointGetAMotorAxis(m, 0, a0);
+    float u0[3] = {(float)a0[0], (float)a0[1], (float)a0[2]}, u1[3] = {0.0f, 0.0f, 0.0f};
+    if (jd->dof == 2) {
+        dJointGetAMotorAxis(m, 1, a1);
+        u1[0] = (float)a1[0], u1[1] = (float)a1[1], u1[2] = (float)a1[2];
+    }
+    float t[3] = {torque[0], torque[1], torque[2]}, kp, kv;
+    float d = drive_gains(c, j, dt, &kp, &kv);
+    /* the torques about the axes that come nearest to t (least squares; the rest of t lies along
+     * what the joint holds rigidly) */
+    float b0 = glm_vec3_dot(u0, t), b1 = glm_vec3_dot(u1, t), a00 = glm_vec3_dot(u0, u0);
+    float a01 = glm_vec3_dot(u0, u1), a11 = glm_vec3_dot(u1, u1);
+    float tau[2] = {0.0f, 0.0f};
+    if (jd->dof == 2) {
+        float det = a00 * a11 - a01 * a01;
+        if (fabsf(det) < 1e-6f) return;
+        tau[0] = (b0 * a11 - b1 * a01) / det, tau[1] = (b1 * a00 - b0 * a01) / det;
+    } else {
+        if (a00 < 1e-6f) return;
+        tau[0] = b0 / a00;
+    }
+    if (!(d > 1e-6f)) return;
+    for (int k = 0; k < jd->dof; ++k)
+        dJointSetAMotorParam(m, k_vel_param[k], dJointGetAMotorParam(m, k_vel_param[k]) + tau[k] / d);
 }
 
 void rc_character_release_drives(rc_character* c)

@@ -208,6 +208,10 @@ void rc_character_angles_to_rotations(const rc_character* c, const float a[RC_JO
 
 /* eq. 2 drives toward c->hold for this substep (set on the joint motors before the ODE step). */
 void rc_character_apply_pd(rc_character* c, float dt);
+/* After rc_character_apply_pd: joint j's drive also applies torque (world, N*m) to its child body
+ * and the opposite to its parent, this substep: the part about the drive's axes goes in through
+ * its target rate (torque / D), so the drive's torque cap holds the sum. */
+void rc_character_drive_add_torque(rc_character* c, int32_t j, const float torque[3], float dt);
 /* Drives off (kinematic bodies need none). */
 void rc_character_release_drives(rc_character* c);
 /* Whole-body measures. */

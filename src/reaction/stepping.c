@@ -444,8 +444,8 @@ static void balance_on_ankles(rc_character* c, int over)
  * push that lands mid-swing has the trunk pitch over the stance leg. As in SIMBICON, where the stance hip's
  * torque is the torso's minus the swing hip's, the stance hip takes that reaction off the pelvis:
  * its drive adds the opposite of what the swing hip's drive applied to the pelvis in the last
- * substep (read from the solver), about its own two axes, and the drive's torque cap holds the
- * sum (the target rate moves by torque / D, the drive's implicit gain). On with
+ * substep (read from the solver), and the drive's torque cap holds the sum
+ * (rc_character_drive_add_torque). On with
  * rc_params.stance_hip_balance. */
 void rc_stepping_hip_balance(rc_character* c, float h)
 {
@@ -454,23 +454,8 @@ void rc_stepping_hip_balance(rc_character* c, float h)
     const int sw = s->leg, st = 1 - sw;
     if (!on_ground(c, st) || on_ground(c, sw)) return;
     const dJointFeedback* fb = &c->hip_fb[sw];
-    float t[3] = {(float)fb->t2[0], (float)fb->t2[1], (float)fb->t2[2]}; /* on the pelvis */
-    dJointID m = c->motor[k_hip[st]];
-    dVector3 a0, a1;
-    dJointGetAMotorAxis(m, 0, a0);
-    dJointGetAMotorAxis(m, 1, a1);
-    float u0[3] = {(float)a0[0], (float)a0[1], (float)a0[2]}, u1[3] = {(float)a1[0], (float)a1[1], (float)a1[2]};
-    /* the torques about the two axes that come nearest to t (least squares; the rest of t lies
-     * along the twist the joint holds rigidly) */
-    float b0 = glm_vec3_dot(u0, t), b1 = glm_vec3_dot(u1, t), a00 = glm_vec3_dot(u0, u0);
-    float a01 = glm_vec3_dot(u0, u1), a11 = glm_vec3_dot(u1, u1), det = a00 * a11 - a01 * a01;
-    const int j = k_hip[st];
-    float g = fmaxf(c->gain_scale, c->gain_floor[j]);
-    float d = c->kv[j] * g * c->kv_mult[j] + h * c->kp[j] * g;
-    if (fabsf(det) < 1e-6f || !(d > 1e-6f)) return;
-    float tau[2] = {(b0 * a11 - b1 * a01) / det, (b1 * a00 - b0 * a01) / det};
-    static const int vel_param[2] = {dParamVel, dParamVel2};
-    for (int k = 0; k < 2; ++k) dJointSetAMotorParam(m, vel_param[k], dJointGetAMotorParam(m, vel_param[k]) + tau[k] / d);
+    const float t[3] = {(float)fb->t2[0], (float)fb->t2[1], (float)fb->t2[2]}; /* on the pelvis */
+    rc_character_drive_add_torque(c, k_hip[st], t, h); /* on the stance thigh, and -t on the pelvis */
 }
 
 void rc_stepping_apply(rc_character* c, float h)
