@@ -26,7 +26,7 @@ target_link_libraries(test_terrain PRIVATE rc_scenarios)
 
 # Internal tests: linked with the library's objects and ODE themselves (they call ODE and hidden
 # functions directly).
-foreach(name test_ode_handlers test_leg_ik test_ground_at test_idle test_virtual_force)
+foreach(name test_ode_handlers test_leg_ik test_ground_at test_idle test_virtual_force test_fk_cache)
   add_executable(${name} internal/${name}.c $<TARGET_OBJECTS:react_c_obj>)
   target_link_libraries(${name} PRIVATE rc_ode m Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/tests

@@ -17,39 +17,89 @@ static void from_dq(const dReal* q, float out[4])
     out[0] = (float)q[1], out[1] = (float)q[2], out[2] = (float)q[3], out[3] = (float)q[0];
 }
 
+/* One joint of the forward kinematics: the child's rotation from its parent's and the joint's
+ * (normalised; a zero quaternion is the identity), and the offsets parent centre -> anchor and
+ * anchor -> child centre in the world. (Shared by the whole-body and the one-chain versions, so
+ * both give the same bits.) */
+static inline void fk_joint(const rc_humanoid_desc* d, int32_t j, const float parent_rot[4], const float joint_rot[4],
+                            float child_rot[4], float to_anchor[3], float to_child[3])
+{
+    const rc_joint_desc* jd = &d->joints[j];
+    float q[4], r[3];
+    memcpy(q, joint_rot, sizeof q);
+    if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
+    rc_qmul(parent_rot, q, child_rot);
+    glm_vec3_sub((float*)jd->anchor, (float*)d->bodies[jd->parent].center, r);
+    rc_qrot(parent_rot, r, to_anchor);
+    glm_vec3_sub((float*)d->bodies[jd->child].center, (float*)jd->anchor, r);
+    rc_qrot(child_rot, r, to_child);
+}
+
+static inline void fk_place(const float parent_pos[3], const float to_anchor[3], const float to_child[3], float out[3])
+{
+    float a[3];
+    glm_vec3_add((float*)parent_pos, (float*)to_anchor, a); /* anchor in the world */
+    glm_vec3_add(a, (float*)to_child, out);
+}
+
 void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_transform out[RC_BODY_COUNT])
 {
     const rc_humanoid_desc* d = &c->desc;
     rc_character* m = (rc_character*)c; /* the cache of a pure function of the pose's rotations */
-    int hit = c->p2b.valid && memcmp(c->p2b.root_rotation, pose->root_rotation, sizeof c->p2b.root_rotation) == 0 &&
-              memcmp(c->p2b.joint_rotations, pose->joint_rotations, sizeof c->p2b.joint_rotations) == 0;
-    if (!hit) {
-        float rot[RC_BODY_COUNT][4];
-        memcpy(rot[0], pose->root_rotation, sizeof rot[0]);
-        rc_quat_normalize_checked(rot[0]);
+    int root_changed = !c->p2b.valid || memcmp(c->p2b.root_rotation, pose->root_rotation, sizeof c->p2b.root_rotation) != 0;
+    /* (the same rotations throughout, the commonest case, takes one comparison) */
+    if (root_changed || memcmp(c->p2b.joint_rotations, pose->joint_rotations, sizeof c->p2b.joint_rotations) != 0) {
+        /* changed[b]: body b's rotation is not the cached one (each joint's outputs are a function
+         * of its parent's rotation and its own, so the others are the same bits as worked out
+         * again) */
+        uint8_t changed[RC_BODY_COUNT];
+        changed[0] = (uint8_t)root_changed;
+        if (root_changed) {
+            memcpy(m->p2b.rotation[0], pose->root_rotation, sizeof m->p2b.rotation[0]);
+            rc_quat_normalize_checked(m->p2b.rotation[0]);
+            memcpy(m->p2b.root_rotation, pose->root_rotation, sizeof m->p2b.root_rotation);
+        }
         for (int j = 0; j < RC_JOINT_COUNT; ++j) {
             const rc_joint_desc* jd = &d->joints[j];
-            float q[4], r[3];
-            memcpy(q, pose->joint_rotations[j], sizeof q);
-            if (!rc_quat_normalize_checked(q)) q[0] = q[1] = q[2] = 0.0f, q[3] = 1.0f;
-            rc_qmul(rot[jd->parent], q, rot[jd->child]);
-            glm_vec3_sub((float*)jd->anchor, (float*)d->bodies[jd->parent].center, r);
-            rc_qrot(rot[jd->parent], r, m->p2b.to_anchor[j]);
-            glm_vec3_sub((float*)d->bodies[jd->child].center, (float*)jd->anchor, r);
-            rc_qrot(rot[jd->child], r, m->p2b.to_child[j]);
+            int redo = changed[jd->parent] || !c->p2b.valid ||
+                       memcmp(c->p2b.joint_rotations[j], pose->joint_rotations[j], sizeof c->p2b.joint_rotations[j]) != 0;
+            changed[jd->child] = (uint8_t)redo;
+            if (!redo) continue;
+            fk_joint(d, j, m->p2b.rotation[jd->parent], pose->joint_rotations[j], m->p2b.rotation[jd->child],
+                     m->p2b.to_anchor[j], m->p2b.to_child[j]);
+            memcpy(m->p2b.joint_rotations[j], pose->joint_rotations[j], sizeof m->p2b.joint_rotations[j]);
         }
-        memcpy(m->p2b.rotation, rot, sizeof rot);
-        memcpy(m->p2b.root_rotation, pose->root_rotation, sizeof m->p2b.root_rotation);
-        memcpy(m->p2b.joint_rotations, pose->joint_rotations, sizeof m->p2b.joint_rotations);
         m->p2b.valid = 1;
     }
     memcpy(out[0].position, pose->root_position, sizeof out[0].position);
     for (int b = 0; b < RC_BODY_COUNT; ++b) memcpy(out[b].rotation, c->p2b.rotation[b], sizeof out[b].rotation);
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         const rc_joint_desc* jd = &d->joints[j];
-        float a[3];
-        glm_vec3_add((float*)out[jd->parent].position, (float*)c->p2b.to_anchor[j], a); /* anchor in the world */
-        glm_vec3_add(a, (float*)c->p2b.to_child[j], out[jd->child].position);
+        fk_place(out[jd->parent].position, c->p2b.to_anchor[j], c->p2b.to_child[j], out[jd->child].position);
+    }
+}
+
+void rc_character_pose_to_chain(const rc_character* c, const rc_pose* pose, int32_t body, rc_transform out[RC_BODY_COUNT])
+{
+    const rc_humanoid_desc* d = &c->desc;
+    int32_t chain[RC_JOINT_COUNT], n = 0; /* the joints from the root down to body */
+    for (int32_t b = body; b != RC_BODY_PELVIS && n < RC_JOINT_COUNT;) {
+        int32_t j = -1;
+        for (int32_t k = 0; k < RC_JOINT_COUNT && j < 0; ++k)
+            if (d->joints[k].child == b) j = k;
+        if (j < 0) break;
+        chain[n++] = j;
+        b = d->joints[j].parent;
+    }
+    memcpy(out[0].position, pose->root_position, sizeof out[0].position);
+    memcpy(out[0].rotation, pose->root_rotation, sizeof out[0].rotation);
+    rc_quat_normalize_checked(out[0].rotation);
+    for (int32_t i = n - 1; i >= 0; --i) {
+        const rc_joint_desc* jd = &d->joints[chain[i]];
+        float to_anchor[3], to_child[3];
+        fk_joint(d, chain[i], out[jd->parent].rotation, pose->joint_rotations[chain[i]], out[jd->child].rotation, to_anchor,
+                 to_child);
+        fk_place(out[jd->parent].position, to_anchor, to_child, out[jd->child].position);
     }
 }
 
@@ -60,7 +110,8 @@ float rc_character_sole_y(const rc_character* c, const rc_transform* t, int32_t 
     for (int i = 0; i < 8; ++i) {
         float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
         rc_qrot(t->rotation, v, v);
-        lowest = fminf(lowest, t->position[1] + v[1]);
+        float y = t->position[1] + v[1];
+        if (y < lowest) lowest = y; /* (not fminf: a call into libm, and the values are finite) */
     }
     return lowest;
 }

@@ -78,9 +78,11 @@ struct rc_character {
     int32_t dynamic;                 /* bodies are dynamic (REACTING, BLENDING or FALLEN) */
     /* rc_character_pose_to_bodies' cache: what a pose's rotations give (every body's rotation and
      * each joint's two rotated offsets), for the last root rotation and joint rotations it was
-     * asked; a pose that differs only in its root position (the same pose aligned, shifted onto
-     * the ground, a crowd's animation carried along) then costs the additions alone, bit for bit
-     * the same result */
+     * asked, joint by joint: a joint whose rotation and parent's rotation are those of the last
+     * call is not worked out again. A pose that differs only in its root position (the same pose
+     * aligned, shifted onto the ground, a crowd's animation carried along) then costs the
+     * additions alone, and one whose legs a leg IK changed only the legs, bit for bit the same
+     * result */
     struct {
         float root_rotation[4];
         float joint_rotations[RC_JOINT_COUNT][4];
@@ -161,7 +163,7 @@ struct rc_character {
     float kin_speeds[3];             /* its horizontal speed over the last three frames (m/s) */
     float kin_com_implied[3];        /* the last frame's own COM difference over dt, jump or not */
     float kin_stale_time;            /* time since the target last changed (s) */
-    rc_transform kin_reference[RC_BODY_COUNT]; /* the kinematic bodies last step (for it) */
+    float kin_reference_com[3]; /* the kinematic bodies' mass centre last step (for it) */
     int32_t kin_reference_valid;
 
     rc_event events[RC_EVENT_QUEUE];
@@ -174,6 +176,9 @@ void rc_character_teardown(rc_character* c);
 
 /* Forward kinematics of a pose into body transforms (the bind geometry of the character). */
 void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_transform out[RC_BODY_COUNT]);
+/* The same for the bodies from the pelvis down to `body` only (a leg's, for the leg IK), to the
+ * same bits; the other entries of out are left as they were. */
+void rc_character_pose_to_chain(const rc_character* c, const rc_pose* pose, int32_t body, rc_transform out[RC_BODY_COUNT]);
 /* The output pose read from the simulated bodies: joint rotations from the joints' angles. */
 void rc_character_bodies_to_pose(const rc_character* c, rc_pose* out);
 /* Places the bodies (kinematic or dynamic) at transforms with given velocities (NULL: zero). */

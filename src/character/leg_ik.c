@@ -47,7 +47,7 @@ static float foot_error(const rc_character* c, const rc_pose* pose, int32_t leg,
 {
     rc_transform b[RC_BODY_COUNT];
     float e[3];
-    rc_character_pose_to_bodies(c, pose, b);
+    rc_character_pose_to_chain(c, pose, k_foot[leg], b);
     glm_vec3_sub(b[k_foot[leg]].position, (float*)foot_pos, e);
     return glm_vec3_norm(e);
 }
@@ -75,8 +75,8 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     /* the thigh's twist about its bone (bones point along -Y in the bind pose) */
     static const float bone[3] = {0.0f, 1.0f, 0.0f};
     const float twist0 = rc_quat_twist_angle(pose->joint_rotations[k_hip[leg]], bone);
-    rc_transform b[RC_BODY_COUNT];
-    rc_character_pose_to_bodies(c, pose, b);
+    rc_transform b[RC_BODY_COUNT]; /* (only the leg's chain is filled in) */
+    rc_character_pose_to_chain(c, pose, RC_BODY_PELVIS, b);
     float h[3];
     anchor_world(d, &b[RC_BODY_PELVIS], RC_BODY_PELVIS, hip->anchor, h);
 
@@ -87,7 +87,7 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     rc_joint_compose(knee->axis1, NULL, kf, 0.0f, pose->joint_rotations[k_knee[leg]]);
 
     /* the thigh: the smallest turn that takes the ankle where it is now onto the line to the wanted one */
-    rc_character_pose_to_bodies(c, pose, b);
+    rc_character_pose_to_chain(c, pose, k_shin[leg], b);
     float now[3], u[3];
     anchor_world(d, &b[k_shin[leg]], k_shin[leg], ankle->anchor, now);
     glm_vec3_sub(now, h, u);
@@ -133,7 +133,7 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     }
 
     /* the ankle: what turns the shin onto the foot's rotation */
-    rc_character_pose_to_bodies(c, pose, b);
+    rc_character_pose_to_chain(c, pose, k_shin[leg], b);
     float sinv[4];
     rc_qconj(b[k_shin[leg]].rotation, sinv);
     rc_qmul(sinv, qf, pose->joint_rotations[k_ankle[leg]]);
@@ -185,7 +185,7 @@ float rc_leg_ik_joints(const rc_character* c, rc_pose* pose, int32_t leg, const 
 
     /* the ankle: what turns the shin onto the foot's rotation, on the ankle's axes */
     rc_transform b[RC_BODY_COUNT];
-    rc_character_pose_to_bodies(c, pose, b);
+    rc_character_pose_to_chain(c, pose, k_shin[leg], b);
     float sinv[4], rel[4], aa[2];
     rc_qconj(b[k_shin[leg]].rotation, sinv);
     rc_qmul(sinv, qf, rel);

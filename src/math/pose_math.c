@@ -84,8 +84,12 @@ void rc_quat_angular_velocity(const float a[4], const float b[4], float dt, floa
     rc_qmul(b, inv, d);
     if (d[3] < 0) d[0] = -d[0], d[1] = -d[1], d[2] = -d[2], d[3] = -d[3];
     float s = sqrtf(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(s > 1e-9f)) { /* no turn (a body that holds still: a crowd standing) */
+        out[0] = out[1] = out[2] = 0.0f;
+        return;
+    }
     float angle = 2.0f * atan2f(s, d[3]);
-    for (int k = 0; k < 3; ++k) out[k] = s > 1e-9f ? d[k] / s * angle / dt : 0.0f;
+    for (int k = 0; k < 3; ++k) out[k] = d[k] / s * angle / dt;
 }
 
 float rc_heading_of(const float q[4])

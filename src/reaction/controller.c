@@ -76,13 +76,15 @@ static int tilted(const float q[4]) { return q[0] != 0.0f || q[1] != 0.0f || q[2
 /* A planted foot's height above the ground under it, once turned onto that ground where it is
  * not level (tilt gets the turn, or zero): the lowest corner of the turned box, measured
  * vertically from the ground's plane there. Level ground: rc_ground_sole_height. */
-static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot, float tilt[4])
+static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_COUNT], int32_t foot, float tilt[4],
+                            const float* level)
 {
     float n[3];
     const float* p = t[foot].position;
     float g = rc_ground_under_body(c, t, foot, n);
     memset(tilt, 0, 4 * sizeof(float));
-    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return rc_ground_sole_height(c, t, foot);
+    /* (level: the foot's rc_ground_sole_height when the caller has it already) */
+    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return level ? *level : rc_character_sole_y(c, &t[foot], foot) - g;
     const float up[3] = {0.0f, 1.0f, 0.0f};
     float q[4];
     rc_quat_arc(up, n, tilt);
@@ -94,7 +96,7 @@ static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_
         rc_qrot(q, v, w);
         /* the corner's height over the ground's plane through (p.x, g, p.z), along +Y */
         float d = (n[0] * w[0] + n[1] * (p[1] + w[1] - g) + n[2] * w[2]) / fmaxf(n[1], 0.1f);
-        low = fminf(low, d);
+        if (d < low) low = d;
     }
     return low;
 }
@@ -118,7 +120,7 @@ static float ground_shift(const rc_character* c, float keep)
         rc_character_pose_to_bodies(c, &c->aligned, t);
         for (int leg = 0; leg < 2; ++leg) {
             float tilt[4];
-            float hgt = planted_height(c, t, feet[leg], tilt);
+            float hgt = planted_height(c, t, feet[leg], tilt, NULL);
             int32_t flag = c->aligned.foot_contact[leg];
             if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
         }
@@ -163,7 +165,7 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
             int32_t flag = p.foot_contact[leg];
             int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(low) < 0.3f * reach);
             if (planted) {
-                low = planted_height(c, t, feet[leg], tilt[leg]);
+                low = planted_height(c, t, feet[leg], tilt[leg], &low);
                 want[leg] = fabsf(low) <= reach && (fabsf(low) >= RC_GROUND_DEADBAND || tilted(tilt[leg])) ? -low : 0.0f;
                 if (fabsf(low) > reach) memset(tilt[leg], 0, sizeof tilt[leg]);
             } else if (flag == RC_CONTACT_OFF) want[leg] = fmaxf(0.0f, clear - low);
@@ -274,7 +276,7 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         have_nb = 1;
         target_pose(c, &tp);
         rc_character_pose_to_bodies(c, &tp, nb);
-        mass_centre(c, c->kin_reference, a);
+        memcpy(a, c->kin_reference_com, sizeof a);
         mass_centre(c, nb, b);
         {
             /* a jump of the target (a clip's seam, a re-alignment, a teleport) is no velocity of
@@ -293,7 +295,7 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         }
         c->kin_speeds[2] = c->kin_speeds[1], c->kin_speeds[1] = c->kin_speeds[0];
         c->kin_speeds[0] = sqrtf(c->kin_com_vel[0] * c->kin_com_vel[0] + c->kin_com_vel[2] * c->kin_com_vel[2]);
-        memcpy(c->kin_reference, nb, sizeof nb);
+        memcpy(c->kin_reference_com, b, sizeof b);
         c->kin_reference_valid = 1;
         c->kin_stale_time = 0.0f;
     } else {
