@@ -1,7 +1,7 @@
 /* Crowd benchmark: what many characters in one world cost, per phase and per worker count, in one
  * run (compare rows of one run; absolute times vary between machines and with the load on them).
  *
- *   bench_crowd [--scale S] [--no-threads] OUT_FILE
+ *   bench_crowd [--scale S] [--no-threads] [--only SECTION] [--clip BVH] OUT_FILE
  *
  * Prints a plain-text table and writes the same text to OUT_FILE. Sections:
  *  [phases]  (a) CPU time per character per simulated second in each phase, for 1, 10, 100 and
@@ -11,6 +11,10 @@
  *            REACTING standing (activated, no push, no hand-back), REACTING stepping (pushed
  *            40 N*s every simulated second, staggered over the crowd; a fallen one is reset at
  *            its next push), FALLEN (limp).
+ *  [idle]    1000 KINEMATIC characters that nothing touches (idle: they sit out the substeps), still,
+ *            moving (the bind pose sliding 1 cm a frame) and, with --clip, playing a clip (every
+ *            joint turning every frame, as a crowd's animation does): % of one core at 60 frames
+ *            per second and us per character per frame.
  *  [threads] (b) 100 characters REACTING stepping with thread_count 1, 2 and 4 (the built-in
  *            pool) and 2 workers through enqueue_task/finish_task (a small job system of this
  *            file, pthreads): simulated seconds per wall second, the speedup over 1 worker, and
@@ -43,6 +47,7 @@
 #include <unistd.h>
 
 #include "react_c.h"
+#include "react_c_motion.h"
 
 /* ---- heap counting: malloc interposition (glibc), as in bench/soak.c ------------------------- */
 
@@ -351,9 +356,51 @@ static int js_selftest(job_system* js, char* why, size_t why_size)
 
 /* ---- scenes ----------------------------------------------------------------------------------- */
 
-typedef enum { K_STILL, K_MOVING, R_STANDING, R_STEPPING, P_FALLEN, PHASE_COUNT } phase_kind;
+/* (K_CLIP: the idle section only, with --clip) */
+typedef enum { K_STILL, K_MOVING, R_STANDING, R_STEPPING, P_FALLEN, PHASE_COUNT, K_CLIP = PHASE_COUNT } phase_kind;
 static const char* k_phase_names[] = {"kinematic_still", "kinematic_moving", "reacting_standing", "reacting_stepping",
-                                      "fallen"};
+                                      "fallen", "kinematic_clip"};
+
+/* --clip: the clip's frames retargeted to the built-in character, once */
+static rc_pose* g_clip = NULL;
+static int32_t g_clip_count = 0, g_clip_stride = 1; /* frames per 1/60 s frame */
+
+static int32_t load_clip(const char* path)
+{
+    rc_motion_load_def ld = rc_default_motion_load_def();
+    ld.scale = 0.056444f; /* the CMU clips' inches (as rc_eval loads them), and their T-pose frame skipped */
+    ld.first_frame = 1;
+    rc_motion_id m;
+    int32_t r = rc_motion_load_bvh(path, &ld, &m);
+    if (r != RC_OK) return r;
+    r = rc_motion_set_target(m, 1.75f, NULL);
+    int32_t n = 0;
+    float ft = 0.0f;
+    if (r == RC_OK) r = rc_motion_get_frame_count(m, &n);
+    if (r == RC_OK) r = rc_motion_get_frame_time(m, &ft);
+    if (r == RC_OK && n < 2) r = RC_ERR_INVALID_ARGUMENT;
+    if (r == RC_OK) {
+        g_clip = (rc_pose*)calloc((size_t)n, sizeof *g_clip);
+        if (!g_clip) r = RC_ERR_OUT_OF_MEMORY;
+    }
+    if (r == RC_OK) r = rc_motion_get_poses(m, g_clip, NULL, n, &g_clip_count);
+    if (r == RC_OK && ft > 0.0f) g_clip_stride = (int32_t)floor(1.0 / 60.0 / ft + 0.5);
+    if (g_clip_stride < 1) g_clip_stride = 1;
+    rc_motion_destroy(m);
+    return r;
+}
+
+/* character i's target in frame f of the clip row: the clip looping (its seam jumps back, as a
+ * game's clip without root motion does), started at a frame of its own, its first frame's root
+ * over the character's grid cell */
+static rc_pose clip_pose(int i, int f, const float cell[3])
+{
+    int32_t k = (int32_t)(((int64_t)f * g_clip_stride + 37 * (int64_t)i) % g_clip_count);
+    rc_pose p = g_clip[k];
+    p.root_position[0] += cell[0] - g_clip[0].root_position[0];
+    p.root_position[2] += cell[2] - g_clip[0].root_position[2];
+    return p;
+}
 
 #define SPACING 4.0f
 #define WARMUP_FRAMES 30        /* 0.5 s: activated characters settle, pushes begin */
@@ -365,6 +412,7 @@ typedef struct scene {
     rc_world_id world;
     rc_character_id* cs;
     rc_pose* poses; /* kinematic_moving: each character's target */
+    float (*cells)[3]; /* kinematic_clip: each character's grid cell */
     int n, cols, frame;
     phase_kind kind;
     int64_t heap_before_world, heap_world, heap_characters; /* live heap bytes at those points */
@@ -386,7 +434,8 @@ static int32_t scene_create(scene* s, phase_kind kind, int n, const rc_world_def
     s->cols = (int)ceil(sqrt((double)n));
     s->cs = (rc_character_id*)calloc((size_t)n, sizeof *s->cs);
     s->poses = (rc_pose*)calloc((size_t)n, sizeof *s->poses);
-    if (!s->cs || !s->poses) return RC_ERR_OUT_OF_MEMORY;
+    s->cells = (float(*)[3])calloc((size_t)n, sizeof *s->cells);
+    if (!s->cs || !s->poses || !s->cells) return RC_ERR_OUT_OF_MEMORY;
     s->heap_before_world = live_bytes();
     int32_t r = rc_world_create(wd, &s->world);
     if (r != RC_OK) return r;
@@ -401,6 +450,7 @@ static int32_t scene_create(scene* s, phase_kind kind, int n, const rc_world_def
             cd.params.handback_speed = 0.0f, cd.params.max_steps = 1000;
         r = rc_character_create(s->world, &cd, &s->cs[i]);
         if (r != RC_OK) return r;
+        memcpy(s->cells[i], cd.position, sizeof s->cells[i]);
         s->poses[i] = bind;
         s->poses[i].root_position[0] += cd.position[0];
         s->poses[i].root_position[2] += cd.position[2];
@@ -419,7 +469,8 @@ static void scene_destroy(scene* s)
     if (s->world.index1) rc_world_destroy(s->world);
     free(s->cs);
     free(s->poses);
-    s->cs = NULL, s->poses = NULL;
+    free(s->cells);
+    s->cs = NULL, s->poses = NULL, s->cells = NULL;
 }
 
 /* the engine's input for this frame (before the step) */
@@ -430,6 +481,13 @@ static void scene_input(scene* s)
         for (int i = 0; i < s->n; ++i) {
             rc_pose p = s->poses[i];
             p.root_position[2] = (float)((double)s->poses[i].root_position[2] + 0.01 * (double)(f % 100));
+            int32_t r = rc_character_set_target_pose(s->cs[i], &p);
+            if (r != RC_OK) fail(s, "rc_character_set_target_pose", r);
+        }
+    }
+    if (s->kind == K_CLIP) {
+        for (int i = 0; i < s->n; ++i) {
+            rc_pose p = clip_pose(i, f, s->cells[i]);
             int32_t r = rc_character_set_target_pose(s->cs[i], &p);
             if (r != RC_OK) fail(s, "rc_character_set_target_pose", r);
         }
@@ -527,10 +585,11 @@ static void print_header(int argc, char** argv, const rc_world_def* wd, double s
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: bench_crowd [--scale S] [--no-threads] [--only SECTION] OUT_FILE\n"
+    fprintf(stderr, "usage: bench_crowd [--scale S] [--no-threads] [--only SECTION] [--clip BVH] OUT_FILE\n"
                     "  --scale S     multiply every simulated duration by S, in (0, 100] (default 1)\n"
                     "  --no-threads  skip the worker-count section\n"
                     "  --only S      only this section: phases, idle or threads (for a profiler)\n"
+                    "  --clip BVH    the idle section also plays this clip on every character\n"
                     "  OUT_FILE      where the table is written (it is also printed)\n");
 }
 
@@ -539,6 +598,7 @@ int main(int argc, char** argv)
     double scale = 1.0;
     int threads_section = 1, phases_section = 1, idle_section = 1;
     const char* out_path = NULL;
+    const char* clip_path = NULL;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--scale") && i + 1 < argc) {
             char* end = NULL;
@@ -548,6 +608,8 @@ int main(int argc, char** argv)
                 usage();
                 return 2;
             }
+        } else if (!strcmp(argv[i], "--clip") && i + 1 < argc) {
+            clip_path = argv[++i];
         } else if (!strcmp(argv[i], "--no-threads")) {
             threads_section = 0;
         } else if (!strcmp(argv[i], "--only") && i + 1 < argc) {
@@ -645,7 +707,18 @@ int main(int argc, char** argv)
         out("\n[idle] %d KINEMATIC characters that nothing touches, %.2f simulated s at 60 frames per second\n", n,
             frames * (double)k_dt);
         out("%-18s %6s %14s %16s\n", "phase", "chars", "core_percent", "us_cpu/ch/frame");
-        for (int ph = K_STILL; ph <= K_MOVING; ++ph) {
+        for (int ph = K_STILL; ph <= K_CLIP; ++ph) {
+            if (ph > K_MOVING && ph < K_CLIP) continue;
+            if (ph == K_CLIP && !clip_path) break;
+            if (ph == K_CLIP && !g_clip) {
+                int32_t r = load_clip(clip_path);
+                if (r != RC_OK) {
+                    out("%-18s %6d  cannot load the clip %s: %s (%s)\n", k_phase_names[ph], n, clip_path, rc_result_string(r),
+                        rc_last_error());
+                    failed = 1;
+                    break;
+                }
+            }
             scene s;
             int32_t r = scene_create(&s, (phase_kind)ph, n, &wd);
             if (r != RC_OK) {
@@ -665,8 +738,11 @@ int main(int argc, char** argv)
             }
             scene_destroy(&s);
         }
-        out("# core_percent: CPU of the whole world's rc_world_step (and the moving case's rc_character_set_target_pose "
-            "calls) over simulated time\n");
+        out("# core_percent: CPU of the whole world's rc_world_step (and the moving and clip cases' "
+            "rc_character_set_target_pose calls) over simulated time\n");
+        if (clip_path)
+            out("# kinematic_clip: %s, %d frames, every %d-th at 60 frames per second, each character from a frame of its "
+                "own, looping\n", clip_path, (int)g_clip_count, (int)g_clip_stride);
     }
 
     /* (b): worker counts ------------------------------------------------------------------------ */
@@ -773,5 +849,6 @@ int main(int argc, char** argv)
     }
     out("# bench_crowd: %s\n", failed ? "FAILED (see the rows above)" : "ok");
     fclose(g_out);
+    free(g_clip);
     return failed;
 }

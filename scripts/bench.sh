@@ -62,7 +62,7 @@ status=0
 echo "== bench_crowd (--scale $scale)"
 tmp="$(mktemp)"
 trap 'rm -f "$tmp" "$tmp.loop"' EXIT
-"$build/bench/bench_crowd" --scale "$scale" "$results/crowd.txt" || status=1
+"$build/bench/bench_crowd" --scale "$scale" --clip "$repo/data/mocap/cmu/35_01.bvh" "$results/crowd.txt" || status=1
 { header "$@"; cat "$results/crowd.txt"; } > "$tmp" && cp "$tmp" "$results/crowd.txt"
 echo "== wrote $results/crowd.txt"
 

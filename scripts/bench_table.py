@@ -25,6 +25,7 @@ PHASES = ["kinematic_still", "kinematic_moving", "reacting_standing", "reacting_
 PHASE_LABEL = {
     "kinematic_still": "KINEMATIC, still",
     "kinematic_moving": "KINEMATIC, moving (target pose every frame)",
+    "kinematic_clip": "KINEMATIC, playing a clip (35_01, every joint turning)",
     "reacting_standing": "REACTING, standing",
     "reacting_stepping": "REACTING, stepping (40 N·s push every second)",
     "fallen": "FALLEN (limp, lying)",
