@@ -17,6 +17,14 @@ static void from_dq(const dReal* q, float out[4])
     out[0] = (float)q[1], out[1] = (float)q[2], out[2] = (float)q[3], out[3] = (float)q[0];
 }
 
+/* The joint whose child is `body` (-1 for the pelvis). */
+static int32_t joint_above(const rc_character* c, int32_t body)
+{
+    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
+        if (c->desc.joints[j].child == body) return j;
+    return -1;
+}
+
 /* One joint of the forward kinematics: the child's rotation from its parent's and the joint's
  * (normalised; a zero quaternion is the identity), and the offsets parent centre -> anchor and
  * anchor -> child centre in the world. (Shared by the whole-body and the one-chain versions, so
@@ -61,7 +69,8 @@ void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_
         }
         for (int j = 0; j < RC_JOINT_COUNT; ++j) {
             const rc_joint_desc* jd = &d->joints[j];
-            int redo = changed[jd->parent] || !c->p2b.valid ||
+            /* (an empty cache has changed[0] set, and every joint descends from the pelvis) */
+            int redo = changed[jd->parent] ||
                        memcmp(c->p2b.joint_rotations[j], pose->joint_rotations[j], sizeof c->p2b.joint_rotations[j]) != 0;
             changed[jd->child] = (uint8_t)redo;
             if (!redo) continue;
@@ -83,14 +92,7 @@ void rc_character_pose_to_chain(const rc_character* c, const rc_pose* pose, int3
 {
     const rc_humanoid_desc* d = &c->desc;
     int32_t chain[RC_JOINT_COUNT], n = 0; /* the joints from the root down to body */
-    for (int32_t b = body; b != RC_BODY_PELVIS && n < RC_JOINT_COUNT;) {
-        int32_t j = -1;
-        for (int32_t k = 0; k < RC_JOINT_COUNT && j < 0; ++k)
-            if (d->joints[k].child == b) j = k;
-        if (j < 0) break;
-        chain[n++] = j;
-        b = d->joints[j].parent;
-    }
+    for (int32_t j = joint_above(c, body); j >= 0 && n < RC_JOINT_COUNT; j = joint_above(c, d->joints[j].parent)) chain[n++] = j;
     memcpy(out[0].position, pose->root_position, sizeof out[0].position);
     memcpy(out[0].rotation, pose->root_rotation, sizeof out[0].rotation);
     rc_quat_normalize_checked(out[0].rotation);
@@ -675,14 +677,6 @@ void rc_body_angvel(const rc_character* c, int32_t body, float out[3])
 {
     const dReal* w = dBodyGetAngularVel(c->body[body]);
     out[0] = (float)w[0], out[1] = (float)w[1], out[2] = (float)w[2];
-}
-
-/* The joint whose child is `body` (-1 for the pelvis). */
-static int32_t joint_above(const rc_character* c, int32_t body)
-{
-    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
-        if (c->desc.joints[j].child == body) return j;
-    return -1;
 }
 
 static void joint_anchor(const rc_character* c, int32_t j, float out[3])

@@ -84,7 +84,7 @@ static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_
     float g = rc_ground_under_body(c, t, foot, n);
     memset(tilt, 0, 4 * sizeof(float));
     /* (level: the foot's rc_ground_sole_height when the caller has it already) */
-    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return level ? *level : rc_character_sole_y(c, &t[foot], foot) - g;
+    if ((n[0] == 0.0f && n[2] == 0.0f) || g <= RC_GROUND_NONE) return level ? *level : rc_ground_sole_height(c, t, foot);
     const float up[3] = {0.0f, 1.0f, 0.0f};
     float q[4];
     rc_quat_arc(up, n, tilt);
