@@ -26,7 +26,8 @@ target_link_libraries(test_terrain PRIVATE rc_scenarios)
 
 # Internal tests: linked with the library's objects and ODE themselves (they call ODE and hidden
 # functions directly).
-foreach(name test_ode_handlers test_leg_ik test_ground_at test_idle test_virtual_force test_fk_cache)
+foreach(name test_ode_handlers test_leg_ik test_ground_at test_idle test_virtual_force test_fk_cache
+    test_heap_steady)
   add_executable(${name} internal/${name}.c $<TARGET_OBJECTS:react_c_obj>)
   target_link_libraries(${name} PRIVATE rc_ode m Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/tests
@@ -41,6 +42,10 @@ foreach(name test_ode_handlers test_leg_ik test_ground_at test_idle test_virtual
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endforeach()
 target_compile_definitions(test_idle PRIVATE RC_SHARED_DIR="${RC_SHARED_DIR}")
+# test_heap_steady counts the heap by defining malloc itself (glibc; the sanitizers define it too)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT RC_SANITIZE_FLAGS)
+  target_compile_definitions(test_heap_steady PRIVATE RC_TEST_COUNT_HEAP)
+endif()
 
 # The symbol check: only rc_* is exported and ODE is linked in, not loaded (a Windows DLL: and
 # it needs no runtime DLL but Windows' own). A static archive exports nothing; MSVC builds have

@@ -142,12 +142,30 @@ void rc_world_set_gravity_internal(rc_world* w, const float g[3])
     for (int32_t i = 0; i < w->slot_count; ++i) dWorldSetGravity(w->slots[i]->world, g[0], g[1], g[2]);
 }
 
+/* At least n contact groups (see rc_world.contact_groups); RC_ERR_OUT_OF_MEMORY if not. */
+static int32_t ensure_contact_groups(rc_world* w, int32_t n)
+{
+    if (n > w->contact_group_capacity) {
+        int32_t cap = w->contact_group_capacity ? 2 * w->contact_group_capacity : 4;
+        while (cap < n) cap *= 2;
+        dJointGroupID* p = realloc(w->contact_groups, (size_t)cap * sizeof *p);
+        if (!p) return RC_ERR_OUT_OF_MEMORY;
+        w->contact_groups = p;
+        w->contact_group_capacity = cap;
+    }
+    while (w->contact_group_count < n) {
+        dJointGroupID g = dJointGroupCreate(0);
+        if (!g) return RC_ERR_OUT_OF_MEMORY;
+        w->contact_groups[w->contact_group_count++] = g;
+    }
+    return RC_OK;
+}
+
 int32_t rc_world_build(rc_world* w, const rc_world_def* def)
 {
     w->def = *def;
     w->space = dHashSpaceCreate(0);
-    w->contact_group = dJointGroupCreate(0);
-    if (!w->space || !w->contact_group) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
+    if (!w->space || ensure_contact_groups(w, 1) != RC_OK) return rc_fail(RC_ERR_OUT_OF_MEMORY, "ODE world creation failed");
     if (slot_init(&w->main_slot, def) != RC_OK) return RC_ERR_OUT_OF_MEMORY;
     w->ode_world = w->main_slot.world;
     w->threading = w->main_slot.threading;
@@ -198,7 +216,8 @@ void rc_world_teardown(rc_world* w)
     free(w->feedback);
     free(w->pending);
     free(w->events);
-    if (w->contact_group) dJointGroupDestroy(w->contact_group);
+    for (int32_t i = 0; i < w->contact_group_count; ++i) dJointGroupDestroy(w->contact_groups[i]);
+    free(w->contact_groups);
     if (w->space) dSpaceDestroy(w->space); /* destroys the ground and any geoms left */
     for (int32_t i = 0; i < w->slot_count; ++i) {
         slot_free(w->slots[i]);
@@ -559,11 +578,18 @@ static void near_callback(void* data, dGeomID a, dGeomID b)
 /* Makes the substep's contacts into joints, each in the ODE world its bodies are in. */
 static void make_contact_joints(rc_world* w)
 {
+    /* groups of RC_CONTACTS_PER_GROUP joints; with no memory for more groups the last one takes
+     * the rest (and ODE empties it with a heap list, as it would one group) */
+    int32_t groups = (w->contact_count + RC_CONTACTS_PER_GROUP - 1) / RC_CONTACTS_PER_GROUP;
+    if (groups > w->contact_group_count && ensure_contact_groups(w, groups) != RC_OK) groups = w->contact_group_count;
+    if (groups < 1) groups = 1;
+    w->contact_groups_used = groups;
     for (int32_t i = 0; i < w->contact_count; ++i) {
         rc_pending_contact* pc = &w->contacts[i];
         dWorldID ow = dBodyGetWorld(pc->a ? pc->a : pc->b);
         if (pc->a && pc->b && dBodyGetWorld(pc->b) != ow) continue; /* cannot happen: they were grouped */
-        dJointID j = dJointCreateContact(ow, w->contact_group, &pc->contact);
+        int32_t g = i / RC_CONTACTS_PER_GROUP;
+        dJointID j = dJointCreateContact(ow, w->contact_groups[g < groups ? g : groups - 1], &pc->contact);
         dJointAttach(j, pc->a, pc->b);
         if (pc->foot_owner) { /* the foot's load: the solver's force on it along the normal */
             rc_character* c = pc->foot_owner;
@@ -942,7 +968,8 @@ static int32_t advance(rc_world* w, float dt, int32_t* out_substeps)
         if (w->feedback) gather_contact_events(w, (float)h);
         for (int32_t i = 0; i < w->active_count; ++i)
             if (w->active[i]->run) measure_foot_loads(w->active[i], w->substeps);
-        dJointGroupEmpty(w->contact_group);
+        for (int32_t g = 0; g < w->contact_groups_used; ++g) dJointGroupEmpty(w->contact_groups[g]);
+        w->contact_groups_used = 0;
         w->substeps += 1;
         w->time = (double)w->substeps * h;
         int32_t ode_failed = w->ode_error;

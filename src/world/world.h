@@ -12,6 +12,7 @@
  * least this (cos 50 deg); steeper is a wall. */
 #define RC_GROUND_NORMAL_MIN_Y 0.643f
 #define RC_MAX_CONTACT_EVENTS 1024   /* per step */
+#define RC_CONTACTS_PER_GROUP 1024   /* contact joints per ODE joint group (see rc_world.contact_groups) */
 #define RC_MAX_EVENT_FEEDBACK 4096   /* contact joints watched per substep */
 
 /* A piece of the world's geometry (rc_world_add_shape). */
@@ -106,7 +107,13 @@ struct rc_world {
     int32_t idle_enabled;  /* characters may sit out steps (rc_world_set_idle; internal tests) */
     dSpaceID space;
     dGeomID ground;
-    dJointGroupID contact_group;
+    /* The substep's contact joints, at most RC_CONTACTS_PER_GROUP in each group: ODE's
+     * dJointGroupEmpty lists a group's joints on its stack up to 1024 and takes them from the
+     * heap beyond that, so a crowd's contacts in one group would cost a heap allocation every
+     * substep. Groups are added when a substep needs more (the high-water mark) and kept. */
+    dJointGroupID* contact_groups;
+    int32_t contact_group_count, contact_group_capacity;
+    int32_t contact_groups_used; /* groups holding joints this substep */
     double time;
     double accumulator;
     int64_t substeps;
