@@ -1181,7 +1181,9 @@ RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp)
     if (c->lod == 0)
         return rc_fail(RC_ERR_WRONG_STATE, "%s: the character is frozen (level of detail 0); rc_character_set_lod it to 1 or more first",
                        __func__);
+    int was_kinematic = !c->dynamic;
     rc_controller_activate(c, go_limp);
+    if (was_kinematic && !go_limp && c->phase == RC_PHASE_REACTING) rc_controller_carry_rates(c);
     return rc_ok();
 }
 

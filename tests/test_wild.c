@@ -66,6 +66,25 @@ static void test_run_activation_starts_at_the_animation_speed(void)
     }
 }
 
+/* Bare activations where, on 9d33a57, a body started 0.5-0.8 m/s faster than the animation: the
+ * drives aimed at the held pose with no rate and braked every joint at its torque cap in the
+ * first substep (a planted foot was flung on by the braking of the leg above it). The joints'
+ * own rates now fade out of the drives over a frame. */
+static void test_bare_activation_keeps_the_joints_turning(void)
+{
+    static const struct { rc_scn_motion m; double t; } cases[] = {
+        {RC_SCN_WALK, 0.7607}, {RC_SCN_WALK, 0.8055}, {RC_SCN_WALK, 0.8652},
+        {RC_SCN_RUN, 0.4940}, {RC_SCN_RUN, 0.8559}, {RC_SCN_RUN, 1.2247}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        char what[64];
+        snprintf(what, sizeof what, "%s, activation at %.4f s", cases[i].m == RC_SCN_RUN ? "run" : "walk", cases[i].t);
+        rc_scn_result r = run(rc_scn_activation(cases[i].m, cases[i].t, RC_PLACEMENT_PAPER), what);
+        CHECK_MSG(r.recovered, "%s", what);
+        CHECK_MSG(r.start_speed_excess <= 0.5f, "%s: a body %.2f m/s faster than in the animation", what,
+                  (double)r.start_speed_excess);
+    }
+}
+
 /* Bare activations where, on 1b870a8, the legs touched for 3-5 frames right after physics took
  * over: the clip's legs pass a few millimetres apart, the activation set them 3 mm apart, and
  * the physics carried them on into each other. They start 3 cm apart now: no contact. */
@@ -189,6 +208,7 @@ int main(void)
     test_pushed_with_both_feet_in_the_air();
     test_swing_foot_slides_off_the_support_foot();
     test_activation_legs_start_apart();
+    test_bare_activation_keeps_the_joints_turning();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();
     test_stance_hip_balance();

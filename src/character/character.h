@@ -100,6 +100,8 @@ struct rc_character {
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float hold_rate[RC_JOINT_COUNT][2]; /* and their rates (rad/s; 0 but for an upper-body hit, which
                                         follows the moving animation) */
+    float carry_rate[RC_JOINT_COUNT][2]; /* a bare activation: the joints' rates it started with */
+    float carry_left;                /* and the time left of their fade (s; 0: none) */
     float gain_scale;                /* 1 while reacting, params.fallen_gain_scale when FALLEN */
     float kv_mult[RC_JOINT_COUNT];   /* the controller's damping multiplier per joint (1 by default) */
     float gain_floor[RC_JOINT_COUNT]; /* the least gain scale per joint (0 by default; protective arms) */

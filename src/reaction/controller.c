@@ -34,6 +34,8 @@
 static float blend_leg_gap(const rc_character* c) { return fminf(0.003f, c->params.leg_clearance); }
 /* At activation the legs start this many blend gaps apart (see rc_controller_activate). */
 #define RC_ACTIVATION_LEG_GAP 10.0f
+/* a bare activation's joint rates fade out over a frame (rc_controller_carry_rates) */
+#define RC_CARRY_RATE_TIME (1.0f / 60.0f)
 
 static void interpolate(const rc_transform* a, const rc_transform* b, float t, rc_transform* out)
 {
@@ -461,7 +463,15 @@ void rc_controller_apply(rc_character* c, float h)
     }
     if (c->phase == RC_PHASE_FALLEN) rc_falling_apply(c, h);
     if (c->phase == RC_PHASE_GETTING_UP) rc_getting_up_apply(c, h);
+    int carry = c->carry_left > 0.0f && c->phase == RC_PHASE_REACTING;
+    if (carry) { /* a bare activation's rates, fading linearly (full in its first substep) */
+        float f = c->carry_left / RC_CARRY_RATE_TIME;
+        for (int32_t j = 0; j < RC_JOINT_COUNT; ++j)
+            for (int k = 0; k < 2; ++k) c->hold_rate[j][k] = f * c->carry_rate[j][k];
+    }
+    c->carry_left = fmaxf(0.0f, c->carry_left - h);
     rc_character_apply_pd(c, h);
+    if (carry) memset(c->hold_rate, 0, sizeof c->hold_rate);
     if (c->phase == RC_PHASE_REACTING) rc_stepping_hip_balance(c, h);
     apply_external_forces(c, h);
 }
@@ -725,6 +735,7 @@ static void begin_reacting(rc_character* c)
 void rc_controller_activate(rc_character* c, int go_limp)
 {
     if (c->phase == RC_PHASE_FALLEN) return;
+    c->carry_left = 0.0f; /* a push's reaction holds the pre-force posture (eq. 2) */
     if (!c->dynamic) {
         /* Start from the kinematic state: the bodies keep the velocities of the animation, and
          * are re-placed on the pose the joints can hold (the target projected onto their DOF and
@@ -791,6 +802,16 @@ void rc_controller_activate(rc_character* c, int go_limp)
         begin_reacting(c);
     }
     if (go_limp) fall(c, 0);
+}
+
+void rc_controller_carry_rates(rc_character* c)
+{
+    for (int32_t j = 0; j < RC_JOINT_COUNT; ++j) {
+        float a[2], r[2] = {0.0f, 0.0f};
+        rc_character_joint_angles(c, j, a, r);
+        c->carry_rate[j][0] = r[0], c->carry_rate[j][1] = c->desc.joints[j].dof > 1 ? r[1] : 0.0f;
+    }
+    c->carry_left = RC_CARRY_RATE_TIME;
 }
 
 void rc_controller_new_force(rc_character* c, int32_t body, const float force[3], float duration)

@@ -17,6 +17,11 @@ void rc_controller_end_step(rc_character* c);
 
 /* Physics takes over now (a force, an impulse, a collision, or activate). */
 void rc_controller_activate(rc_character* c, int go_limp);
+/* After a bare activation (rc_character_activate, no push): the drives' rate targets start at
+ * the rates the joints have (the animation's) and fade to the held pose's zero over
+ * RC_CARRY_RATE_TIME, so the first substeps do not brake every joint at its torque cap. A
+ * reaction to a push holds the pre-force posture from the start (eq. 2). */
+void rc_controller_carry_rates(rc_character* c);
 /* An external force arrives on body, to act for duration s (horizontal part used for planning): a
  * moving animation absorbs it (sway.h; the upper body takes a hit on it, hit.h), or the physics
  * reacts, or re-plans. */
