@@ -651,7 +651,9 @@ RC_API int32_t rc_character_apply_impulse(rc_character_id character, int32_t bod
 /// Puts the character back into KINEMATIC at its target pose, velocities zero, forces cleared.
 RC_API int32_t rc_character_reset(rc_character_id character);
 /// Switches to physics now (REACTING) without a force, e.g. to let a character go limp with
-/// go_limp = 1 (FALLEN), or to start reacting with go_limp = 0.
+/// go_limp = 1 (FALLEN), or to start reacting with go_limp = 0. The bodies start with the
+/// animation's velocities, and with go_limp = 0 the joint drives carry the animation's joint
+/// rates into the first frame (fading out over 1/60 s) before they hold the pose.
 RC_API int32_t rc_character_activate(rc_character_id character, int32_t go_limp);
 /// Gets a FALLEN character up (GETTING_UP), from wherever and however it lies, best once it is at
 /// rest (RC_EVENT_AT_REST says face up or down, for choosing a clip). poses (count of them,
