@@ -1,5 +1,7 @@
 #include "math/pose_math.h"
 
+#include <string.h>
+
 void rc_quat_axis_angle(const float axis[3], float angle, float out[4])
 {
     float s = sinf(0.5f * angle);
@@ -79,6 +81,12 @@ float rc_quat_angle_between(const float a[4], const float b[4])
 
 void rc_quat_angular_velocity(const float a[4], const float b[4], float dt, float out[3])
 {
+    /* the same rotation, bit for bit (a kinematic crowd's bodies that do not turn): no turn,
+     * exactly (the product below leaves a rounding's 1e-8 of one, and costs an atan2f) */
+    if (memcmp(a, b, 4 * sizeof *a) == 0) {
+        out[0] = out[1] = out[2] = 0.0f;
+        return;
+    }
     float inv[4], d[4];
     rc_qconj(a, inv);
     rc_qmul(b, inv, d);
