@@ -628,6 +628,9 @@ namespace ReactC
             ReactCLib.Check(Native.rc_character_set_alignment(_id, ref identity), "rc_character_set_alignment");
         }
 
+        /// <summary>Switches to physics now: REACTING, or FALLEN with goLimp. The bodies start with
+        /// the animation's velocities and, reacting, the drives carry its joint rates into the
+        /// first frame (rc_character_activate).</summary>
         public void Activate(bool goLimp)
         {
             ReactCLib.Check(Native.rc_character_activate(_id, goLimp ? 1 : 0), "rc_character_activate");

@@ -855,7 +855,9 @@ class Character:
         N.rc_character_set_alignment(self._id, byref(t))
 
     def activate(self, go_limp: bool = False) -> None:
-        """Switches to physics now: REACTING, or FALLEN with go_limp."""
+        """Switches to physics now: REACTING, or FALLEN with go_limp. The bodies start with the
+        animation's velocities and, reacting, the drives carry its joint rates into the first
+        frame (rc_character_activate)."""
         N.rc_character_activate(self._id, 1 if go_limp else 0)
 
     def get_up(
