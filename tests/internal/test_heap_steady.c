@@ -1,9 +1,9 @@
 /* No heap allocation inside rc_world_step after the warm-up, with a crowd whose contacts in one
  * substep are more than ODE keeps on its stack when it empties a joint group (1024): 100 limp
  * characters lying on the ground, 20 standing REACTING (activated a second time, so their ODE
- * worlds have grown already) and 20 KINEMATIC ones, one world. Before
- * the contacts were spread over several groups this took one allocation every substep (ODE's
- * dJointGroupEmpty lists more than 1024 joints on the heap). Counts by defining malloc, calloc,
+ * worlds have grown already) and 20 KINEMATIC ones, one world. Before the contacts were spread
+ * over several groups this took one allocation every substep (ODE's dJointGroupEmpty lists more
+ * than 1024 joints on the heap). Counts by defining malloc, calloc,
  * realloc and the aligned allocations in this program, which is linked with the library's
  * objects and ODE (glibc; not under the sanitizers, which define them themselves: then the test
  * says so and checks nothing). */
@@ -13,7 +13,6 @@
 #include "world/world.h"
 
 #if defined(RC_TEST_COUNT_HEAP)
-#include <malloc.h>
 extern void* __libc_malloc(size_t);
 extern void* __libc_calloc(size_t, size_t);
 extern void* __libc_realloc(void*, size_t);
