@@ -79,13 +79,22 @@ void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_
             memcpy(m->p2b.joint_rotations[j], pose->joint_rotations[j], sizeof m->p2b.joint_rotations[j]);
         }
         m->p2b.valid = 1;
+        m->p2b.placed = 0;
+    }
+    for (int b = 0; b < RC_BODY_COUNT; ++b) memcpy(out[b].rotation, c->p2b.rotation[b], sizeof out[b].rotation);
+    /* the same pose as last time (the animation, its grounded form and the goal are often one) */
+    if (c->p2b.placed && memcmp(c->p2b.root_position, pose->root_position, sizeof c->p2b.root_position) == 0) {
+        for (int b = 0; b < RC_BODY_COUNT; ++b) memcpy(out[b].position, c->p2b.position[b], sizeof out[b].position);
+        return;
     }
     memcpy(out[0].position, pose->root_position, sizeof out[0].position);
-    for (int b = 0; b < RC_BODY_COUNT; ++b) memcpy(out[b].rotation, c->p2b.rotation[b], sizeof out[b].rotation);
     for (int j = 0; j < RC_JOINT_COUNT; ++j) {
         const rc_joint_desc* jd = &d->joints[j];
         fk_place(out[jd->parent].position, c->p2b.to_anchor[j], c->p2b.to_child[j], out[jd->child].position);
     }
+    memcpy(m->p2b.root_position, pose->root_position, sizeof m->p2b.root_position);
+    for (int b = 0; b < RC_BODY_COUNT; ++b) memcpy(m->p2b.position[b], out[b].position, sizeof m->p2b.position[b]);
+    m->p2b.placed = 1;
 }
 
 void rc_character_pose_to_chain(const rc_character* c, const rc_pose* pose, int32_t body, rc_transform out[RC_BODY_COUNT])
@@ -96,13 +105,16 @@ void rc_character_pose_to_chain(const rc_character* c, const rc_pose* pose, int3
     memcpy(out[0].position, pose->root_position, sizeof out[0].position);
     memcpy(out[0].rotation, pose->root_rotation, sizeof out[0].rotation);
     rc_quat_normalize_checked(out[0].rotation);
-    for (int32_t i = n - 1; i >= 0; --i) {
-        const rc_joint_desc* jd = &d->joints[chain[i]];
-        float to_anchor[3], to_child[3];
-        fk_joint(d, chain[i], out[jd->parent].rotation, pose->joint_rotations[chain[i]], out[jd->child].rotation, to_anchor,
-                 to_child);
-        fk_place(out[jd->parent].position, to_anchor, to_child, out[jd->child].position);
-    }
+    for (int32_t i = n - 1; i >= 0; --i) rc_character_pose_link(c, pose, chain[i], out);
+}
+
+void rc_character_pose_link(const rc_character* c, const rc_pose* pose, int32_t j, rc_transform out[RC_BODY_COUNT])
+{
+    const rc_humanoid_desc* d = &c->desc;
+    const rc_joint_desc* jd = &d->joints[j];
+    float to_anchor[3], to_child[3];
+    fk_joint(d, j, out[jd->parent].rotation, pose->joint_rotations[j], out[jd->child].rotation, to_anchor, to_child);
+    fk_place(out[jd->parent].position, to_anchor, to_child, out[jd->child].position);
 }
 
 float rc_character_sole_y(const rc_character* c, const rc_transform* t, int32_t foot)

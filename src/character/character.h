@@ -89,6 +89,9 @@ struct rc_character {
         float rotation[RC_BODY_COUNT][4];
         float to_anchor[RC_JOINT_COUNT][3], to_child[RC_JOINT_COUNT][3];
         int32_t valid;
+        /* the bodies' positions last placed from root_position with these rotations (placed) */
+        float root_position[3], position[RC_BODY_COUNT][3];
+        int32_t placed;
     } p2b;
     rc_pose target;                  /* the animation pose last set */
     rc_transform target_bodies[RC_BODY_COUNT];
@@ -181,6 +184,10 @@ void rc_character_pose_to_bodies(const rc_character* c, const rc_pose* pose, rc_
 /* The same for the bodies from the pelvis down to `body` only (a leg's, for the leg IK), to the
  * same bits; the other entries of out are left as they were. */
 void rc_character_pose_to_chain(const rc_character* c, const rc_pose* pose, int32_t body, rc_transform out[RC_BODY_COUNT]);
+/* One link of that chain: out[child of joint j] from out[parent of j] and the pose's rotation of j,
+ * to the same bits as rc_character_pose_to_chain (a chain worked out again below a joint that
+ * changed). */
+void rc_character_pose_link(const rc_character* c, const rc_pose* pose, int32_t j, rc_transform out[RC_BODY_COUNT]);
 /* The output pose read from the simulated bodies: joint rotations from the joints' angles. */
 void rc_character_bodies_to_pose(const rc_character* c, rc_pose* out);
 /* Places the bodies (kinematic or dynamic) at transforms with given velocities (NULL: zero). */

@@ -42,16 +42,6 @@ static float knee_for_reach(const rc_joint_desc* knee, float l1, float l2, float
     return glm_clamp(kf, knee->lo[0], knee->hi[0]);
 }
 
-/* The distance (m) left between the foot centre the pose reaches and foot_pos. */
-static float foot_error(const rc_character* c, const rc_pose* pose, int32_t leg, const float foot_pos[3])
-{
-    rc_transform b[RC_BODY_COUNT];
-    float e[3];
-    rc_character_pose_to_chain(c, pose, k_foot[leg], b);
-    glm_vec3_sub(b[k_foot[leg]].position, (float*)foot_pos, e);
-    return glm_vec3_norm(e);
-}
-
 /* An anchor point (bind coordinates) carried by body i at transform t. */
 static void anchor_world(const rc_humanoid_desc* d, const rc_transform* t, int32_t i, const float anchor[3], float out[3])
 {
@@ -61,7 +51,10 @@ static void anchor_world(const rc_humanoid_desc* d, const rc_transform* t, int32
     glm_vec3_add(v, (float*)t->position, out);
 }
 
-float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4])
+/* The pose's leg turned onto foot_pos, foot_rot; b holds the pelvis, thigh and shin of the pose
+ * it leaves (each link worked out as rc_character_pose_to_chain does, to the same bits). */
+static void leg_ik(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4],
+                   rc_transform b[RC_BODY_COUNT])
 {
     static const int32_t k_thigh[2] = {RC_BODY_L_THIGH, RC_BODY_R_THIGH};
     const rc_humanoid_desc* d = &c->desc;
@@ -75,8 +68,7 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     /* the thigh's twist about its bone (bones point along -Y in the bind pose) */
     static const float bone[3] = {0.0f, 1.0f, 0.0f};
     const float twist0 = rc_quat_twist_angle(pose->joint_rotations[k_hip[leg]], bone);
-    rc_transform b[RC_BODY_COUNT]; /* (only the leg's chain is filled in) */
-    rc_character_pose_to_chain(c, pose, RC_BODY_PELVIS, b);
+    rc_character_pose_to_chain(c, pose, RC_BODY_PELVIS, b); /* (only the leg's chain is filled in) */
     float h[3];
     anchor_world(d, &b[RC_BODY_PELVIS], RC_BODY_PELVIS, hip->anchor, h);
 
@@ -87,7 +79,8 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     rc_joint_compose(knee->axis1, NULL, kf, 0.0f, pose->joint_rotations[k_knee[leg]]);
 
     /* the thigh: the smallest turn that takes the ankle where it is now onto the line to the wanted one */
-    rc_character_pose_to_chain(c, pose, k_shin[leg], b);
+    rc_character_pose_link(c, pose, k_hip[leg], b);
+    rc_character_pose_link(c, pose, k_knee[leg], b);
     float now[3], u[3];
     anchor_world(d, &b[k_shin[leg]], k_shin[leg], ankle->anchor, now);
     glm_vec3_sub(now, h, u);
@@ -133,12 +126,34 @@ float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const fl
     }
 
     /* the ankle: what turns the shin onto the foot's rotation */
-    rc_character_pose_to_chain(c, pose, k_shin[leg], b);
+    rc_character_pose_link(c, pose, k_hip[leg], b);
+    rc_character_pose_link(c, pose, k_knee[leg], b);
     float sinv[4];
     rc_qconj(b[k_shin[leg]].rotation, sinv);
     rc_qmul(sinv, qf, pose->joint_rotations[k_ankle[leg]]);
     rc_quat_normalize_checked(pose->joint_rotations[k_ankle[leg]]);
-    return foot_error(c, pose, leg, foot_pos);
+}
+
+/* The distance (m) between the foot centre of the chain b (pelvis to shin) and foot_pos. */
+static float foot_error(const rc_character* c, const rc_pose* pose, int32_t leg, const float foot_pos[3], rc_transform b[RC_BODY_COUNT])
+{
+    float e[3];
+    rc_character_pose_link(c, pose, k_ankle[leg], b);
+    glm_vec3_sub(b[k_foot[leg]].position, (float*)foot_pos, e);
+    return glm_vec3_norm(e);
+}
+
+float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4])
+{
+    rc_transform b[RC_BODY_COUNT];
+    leg_ik(c, pose, leg, foot_pos, foot_rot, b);
+    return foot_error(c, pose, leg, foot_pos, b);
+}
+
+void rc_leg_ik_place(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4])
+{
+    rc_transform b[RC_BODY_COUNT];
+    leg_ik(c, pose, leg, foot_pos, foot_rot, b);
 }
 
 /* Within the ragdoll's joints: in the built-in model the hip, knee and ankle anchors lie on one
@@ -192,5 +207,5 @@ float rc_leg_ik_joints(const rc_character* c, rc_pose* pose, int32_t leg, const 
     rc_joint_decompose(rel, ankle->axis1, ankle->axis2, &aa[0], &aa[1]);
     rc_character_clamp_to_limits(c, k_ankle[leg], aa);
     rc_joint_compose(ankle->axis1, ankle->axis2, aa[0], aa[1], pose->joint_rotations[k_ankle[leg]]);
-    return foot_error(c, pose, leg, foot_pos);
+    return foot_error(c, pose, leg, foot_pos, b);
 }

@@ -16,6 +16,8 @@ typedef struct rc_character rc_character;
  * (the knee within its limits). Returns the distance
  * (m) left between the foot centre it reached and foot_pos. */
 float rc_leg_ik_pose(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4]);
+/* The same pose, without the distance left (the forward kinematics down to the foot it needs). */
+void rc_leg_ik_place(const rc_character* c, rc_pose* pose, int32_t leg, const float foot_pos[3], const float foot_rot[4]);
 
 /* The same within the ragdoll's joints: hip and ankle on their two axes, knee on its one, inside
  * the joint limits (the hip has no twist, so the foot's yaw follows the leg's), for a pose the

@@ -212,7 +212,7 @@ void rc_controller_target_pose(const rc_character* c, rc_pose* out)
             float p[3] = {t[feet[leg]].position[0], t[feet[leg]].position[1] + c->foot_lift[leg], t[feet[leg]].position[2]}, q[4];
             memcpy(q, t[feet[leg]].rotation, sizeof q);
             if (tilted(c->foot_tilt[leg])) rc_qmul(c->foot_tilt[leg], t[feet[leg]].rotation, q); /* onto a slope */
-            rc_leg_ik_pose(c, out, leg, p, q);
+            rc_leg_ik_place(c, out, leg, p, q);
         }
     }
     rc_character* m = (rc_character*)c; /* a cache of a pure function of the state */

@@ -185,7 +185,7 @@ int32_t rc_foot_locks_apply(const rc_character* c, const rc_pose* anim, rc_pose*
         } else {
             continue;
         }
-        rc_leg_ik_pose(c, pose, leg, p, q);
+        rc_leg_ik_place(c, pose, leg, p, q);
         if (L->mode[leg] == RC_FOOT_LOCKED) moved |= 1 << leg;
     }
     return moved;

@@ -63,7 +63,11 @@ int main(void)
             p.joint_rotations[jj][0] = p.joint_rotations[jj][1] = p.joint_rotations[jj][2] = 0.0f;
             p.joint_rotations[jj][3] = 1.0f;
         }
+        rc_pose placed = p;
         float left = rc_leg_ik_pose(c, &p, leg, want.position, want.rotation);
+        /* without the distance left: the same pose, to the bit */
+        rc_leg_ik_place(c, &placed, leg, want.position, want.rotation);
+        CHECK_MSG(memcmp(&placed, &p, sizeof p) == 0, "trial %d: rc_leg_ik_place gave another pose than rc_leg_ik_pose", trial);
         rc_character_pose_to_bodies(c, &p, b);
         float rot = rc_quat_angle_between(b[foot[leg]].rotation, want.rotation);
         if (left > worst) worst = left;
