@@ -266,6 +266,13 @@ static void kinematic_goal(rc_character* c, rc_transform out[RC_BODY_COUNT])
     rc_character_pose_to_bodies(c, &p, out);
 }
 
+/* Every byte of p (n at most one body velocity array) is 0 (floats: +0 only). */
+static int zero_bits(const void* p, size_t n)
+{
+    static const float zero[RC_BODY_COUNT][3];
+    return n <= sizeof zero && memcmp(p, zero, n) == 0;
+}
+
 void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
 {
     if (n <= 0) return;
@@ -361,7 +368,12 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
      * is taken a frame later. */
     int jumps = 0, limb_jumps = 0;
     int steady[RC_BODY_COUNT]; /* moved on from its last velocity within the pelvis's bounds */
-    for (int i = 0; i < RC_BODY_COUNT; ++i) {
+    /* bodies that stood still and stand still (a crowd that is not animated): every velocity
+     * below is +0 and stays +0, so the loop would leave the state as it is, to the bit */
+    int still = memcmp(c->target_bodies, c->prev_bodies, sizeof c->prev_bodies) == 0 &&
+                zero_bits(c->kin_implied_lin, sizeof c->kin_implied_lin) && zero_bits(c->kin_implied_ang, sizeof c->kin_implied_ang) &&
+                zero_bits(c->kin_lin, sizeof c->kin_lin) && zero_bits(c->kin_ang, sizeof c->kin_ang);
+    for (int i = 0; !still && i < RC_BODY_COUNT; ++i) {
         float v[3], w[3], dv = 0.0f, dw = 0.0f, dv_kept = 0.0f, dw_kept = 0.0f;
         for (int k = 0; k < 3; ++k) v[k] = (c->target_bodies[i].position[k] - c->prev_bodies[i].position[k]) / dt;
         rc_quat_angular_velocity(c->prev_bodies[i].rotation, c->target_bodies[i].rotation, dt, w);
