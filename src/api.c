@@ -982,7 +982,10 @@ RC_API int32_t rc_character_get_user_data(rc_character_id character, uint32_t* o
     return rc_ok();
 }
 
-static int32_t check_pose(const char* fn, const rc_pose* pose, rc_pose* out)
+/* Checks a pose and gives it normalised in out. known_in, known_out (or NULL): joint rotations that
+ * passed these checks before and their normalised form; the same bits again take that form. */
+static int32_t check_pose_known(const char* fn, const rc_pose* pose, rc_pose* out, const float (*known_in)[4],
+                                const float (*known_out)[4])
 {
     TRY(check_finite_n(fn, "pose.root_position", pose->root_position, 3));
     for (int k = 0; k < 3; ++k)
@@ -992,12 +995,15 @@ static int32_t check_pose(const char* fn, const rc_pose* pose, rc_pose* out)
     TRY(check_finite_n(fn, "pose.root_rotation", pose->root_rotation, 4));
     if (!rc_quat_normalize_checked(out->root_rotation))
         return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: pose.root_rotation is a zero quaternion", fn);
-    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
-        if (!rc_finite4(pose->joint_rotations[j]))
-            return rc_fail(RC_ERR_NOT_FINITE, "%s: pose.joint_rotations[%d] is not finite", fn, j);
-        if (!rc_quat_normalize_checked(out->joint_rotations[j]))
-            return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: pose.joint_rotations[%d] is a zero quaternion", fn, j);
-    }
+    if (known_in && memcmp(known_in, pose->joint_rotations, sizeof pose->joint_rotations) == 0)
+        memcpy(out->joint_rotations, known_out, sizeof out->joint_rotations);
+    else
+        for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+            if (!rc_finite4(pose->joint_rotations[j]))
+                return rc_fail(RC_ERR_NOT_FINITE, "%s: pose.joint_rotations[%d] is not finite", fn, j);
+            if (!rc_quat_normalize_checked(out->joint_rotations[j]))
+                return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: pose.joint_rotations[%d] is a zero quaternion", fn, j);
+        }
     for (int f = 0; f < 2; ++f)
         if (pose->foot_contact[f] < RC_CONTACT_UNKNOWN || pose->foot_contact[f] > RC_CONTACT_ON)
             return rc_fail(RC_ERR_INVALID_ARGUMENT, "%s: pose.foot_contact[%d] = %d is not an RC_CONTACT_* value", fn, f,
@@ -1005,13 +1011,19 @@ static int32_t check_pose(const char* fn, const rc_pose* pose, rc_pose* out)
     return RC_OK;
 }
 
+static int32_t check_pose(const char* fn, const rc_pose* pose, rc_pose* out) { return check_pose_known(fn, pose, out, NULL, NULL); }
+
 RC_API int32_t rc_character_set_target_pose(rc_character_id character, const rc_pose* pose)
 {
     REQUIRE_PTR(pose);
     CHARACTER_OR_FAIL(c, character);
     rc_pose p;
-    TRY(check_pose(__func__, pose, &p));
+    /* an animation that holds its joints (a crowd standing, a pose sliding) */
+    const float(*known_in)[4] = c->target_in_valid ? (const float(*)[4])c->target_in_joints : NULL;
+    TRY(check_pose_known(__func__, pose, &p, known_in, (const float(*)[4])c->target.joint_rotations));
     c->target = p;
+    memcpy(c->target_in_joints, pose->joint_rotations, sizeof c->target_in_joints);
+    c->target_in_valid = 1;
     c->target_changed = 1;
     rc_character_update_aligned(c);
     return rc_ok();

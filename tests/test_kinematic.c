@@ -42,6 +42,73 @@ static void test_pass_through_exact(void)
     CHECK_OK(rc_world_destroy(w));
 }
 
+/* The same joint rotations set again (a crowd that holds its joints) are taken as the checks and
+ * the normalisation made them the first time, and nothing else: a changed joint, a joint that is
+ * not finite or zero, another root all count. */
+static float joints_error(const rc_pose* out, float want[RC_JOINT_COUNT][4])
+{
+    float err = 0.0f;
+    for (int j = 0; j < RC_JOINT_COUNT; ++j)
+        for (int k = 0; k < 4; ++k) err = fmaxf(err, fabsf(out->joint_rotations[j][k] - want[j][k]));
+    return err;
+}
+
+static void test_repeated_joints(void)
+{
+    rc_world_id w = scene_world(1, -9.81f);
+    rc_character_id c = scene_character(w, 0, 0, 0);
+    rc_params prm;
+    CHECK_OK(rc_character_get_params(c, &prm));
+    prm.ground_feet = 0;
+    CHECK_OK(rc_character_set_params(c, &prm));
+    rc_pose t, out;
+    CHECK_OK(rc_character_get_pose(c, &t));
+    float unit[RC_JOINT_COUNT][4];
+    for (int j = 0; j < RC_JOINT_COUNT; ++j) {
+        float q[4] = {0.1f * (float)(j % 3), -0.05f * (float)(j % 4), 0.02f * (float)j, 1.0f};
+        rc_quat_normalize_checked(q);
+        memcpy(unit[j], q, sizeof q);
+        for (int k = 0; k < 4; ++k) t.joint_rotations[j][k] = 2.5f * q[k]; /* given unnormalised */
+    }
+    for (int frame = 0; frame < 3; ++frame) { /* the same joints, the root moving on */
+        t.root_position[2] = 0.02f * (float)frame;
+        CHECK_OK(rc_character_set_target_pose(c, &t));
+        CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+        CHECK_OK(rc_character_get_pose(c, &out));
+        CHECK_MSG(joints_error(&out, unit) <= 1e-6f, "frame %d: joints %g off their normalised rotations", frame,
+                  (double)joints_error(&out, unit));
+        CHECK_MSG(fabsf(out.root_position[2] - t.root_position[2]) <= 1e-6f, "frame %d: the root did not follow", frame);
+    }
+    /* one joint changed: taken, normalised */
+    rc_pose t2 = t;
+    float q5[4] = {0.3f, 0.1f, -0.2f, 0.9f};
+    memcpy(t2.joint_rotations[5], q5, sizeof q5);
+    CHECK_OK(rc_character_set_target_pose(c, &t2));
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_get_pose(c, &out));
+    float want[RC_JOINT_COUNT][4];
+    memcpy(want, unit, sizeof want);
+    rc_quat_normalize_checked(q5);
+    memcpy(want[5], q5, sizeof q5);
+    CHECK_MSG(joints_error(&out, want) <= 1e-6f, "a changed joint: %g off", (double)joints_error(&out, want));
+    /* the same joints but one not finite, or zero: refused, the target kept */
+    rc_pose bad = t2;
+    bad.joint_rotations[3][1] = NAN;
+    CHECK(rc_character_set_target_pose(c, &bad) == RC_ERR_NOT_FINITE);
+    bad = t2;
+    memset(bad.joint_rotations[3], 0, sizeof bad.joint_rotations[3]);
+    CHECK(rc_character_set_target_pose(c, &bad) == RC_ERR_INVALID_ARGUMENT);
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_get_pose(c, &out));
+    CHECK_MSG(joints_error(&out, want) <= 1e-6f, "after refused poses: %g off", (double)joints_error(&out, want));
+    /* and back to the first joints */
+    CHECK_OK(rc_character_set_target_pose(c, &t));
+    CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+    CHECK_OK(rc_character_get_pose(c, &out));
+    CHECK_MSG(joints_error(&out, unit) <= 1e-6f, "back to the first joints: %g off", (double)joints_error(&out, unit));
+    CHECK_OK(rc_world_destroy(w));
+}
+
 static void test_bodies_follow(void)
 {
     rc_world_id w = scene_world(1, -9.81f);
@@ -244,6 +311,7 @@ static void test_animation_jump_does_not_move_the_step(void)
 int main(void)
 {
     test_pass_through_exact();
+    test_repeated_joints();
     test_bodies_follow();
     test_velocity_carries_into_physics();
     test_animation_jump_is_not_a_velocity();

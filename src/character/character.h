@@ -94,6 +94,10 @@ struct rc_character {
         int32_t placed;
     } p2b;
     rc_pose target;                  /* the animation pose last set */
+    /* the joint rotations it was set with, as given (target_in_valid: they passed the checks, and
+     * target's are those normalised): the same ones again are not checked or normalised again */
+    float target_in_joints[RC_JOINT_COUNT][4];
+    int32_t target_in_valid;
     rc_transform target_bodies[RC_BODY_COUNT];
     rc_transform prev_bodies[RC_BODY_COUNT]; /* kinematic bodies at the start of this step */
     int32_t target_changed;
