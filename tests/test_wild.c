@@ -119,6 +119,79 @@ static void test_pushed_with_both_feet_in_the_air(void)
     }
 }
 
+/* An activation starts the bodies on the shown pose projected onto the joints. A rear foot lifting
+ * off while the walk swayed from two absorbed pushes (its centre 17 cm up, its sole 3 cm) was
+ * swung 18 cm forward and 7 cm into the ground by that projection, and the body hopped off both
+ * feet: the walk's random small pushes seed 1029 (a forearm pushed 18 N*s) fell so on dfb1f3e.
+ * A foot the projection moves is put back where it was shown, in the air as on the ground. Over
+ * a cycle of the plain walk no foot starts deeper in the ground than shown (that held before). */
+static void test_activation_keeps_the_feet_where_shown(void)
+{
+    rc_motion_id clip;
+    double lhs = 0, cycle = 0, dur = 0;
+    CHECK_OK(rc_scn_load_clip(&g_env, RC_SCN_WALK, "", NULL, 1.75f, &clip));
+    rc_scn_gait_cycle(clip, &lhs, &cycle, &dur);
+    CHECK(cycle > 0.5 && dur > cycle);
+    /* sink: how much deeper into the ground than shown a foot starts (reported: how far a foot shown
+     * on the ground moves, and any foot: one in the air may move by the room the legs are kept apart) */
+    float sink = 0.0f, sink_t = 0.0f, planted_move = 0.0f, moved = 0.0f;
+    const int tries = 32;
+    for (int k = 0; k < tries; ++k) {
+        rc_world_def wd = rc_default_world_def();
+        rc_world_id w;
+        CHECK_OK(rc_world_create(&wd, &w));
+        rc_character_def cd = rc_default_character_def();
+        rc_character_id c;
+        CHECK_OK(rc_character_create(w, &cd, &c));
+        double at = dur + lhs + cycle * (double)k / (double)tries; /* the second pass */
+        rc_pose p;
+        for (int f = 30; f >= 0; --f) { /* half a second of the walk */
+            CHECK_OK(rc_motion_sample_pose(clip, at - f / 60.0, RC_LOOP_ADVANCE, &p, NULL));
+            CHECK_OK(rc_character_set_target_pose(c, &p));
+            CHECK_OK(rc_world_step(w, 1.0f / 60.0f, NULL));
+        }
+        rc_transform shown[RC_BODY_COUNT], held[RC_BODY_COUNT];
+        float ext[3 * RC_BODY_COUNT];
+        int32_t n = 0;
+        CHECK_OK(rc_character_get_body_sizes(c, ext, RC_BODY_COUNT, &n));
+        CHECK_OK(rc_character_get_body_transforms(c, shown, RC_BODY_COUNT, &n));
+        CHECK_OK(rc_character_activate(c, 0));
+        CHECK_OK(rc_character_get_body_transforms(c, held, RC_BODY_COUNT, &n));
+        static const int32_t feet[2] = {RC_BODY_L_FOOT, RC_BODY_R_FOOT};
+        for (int leg = 0; leg < 2; ++leg) {
+            float low[2] = {1e9f, 1e9f}; /* the lowest corner of the foot's box, shown and held */
+            for (int which = 0; which < 2; ++which) {
+                const rc_transform* t = which ? &held[feet[leg]] : &shown[feet[leg]];
+                const float *e = &ext[3 * feet[leg]], *q = t->rotation;
+                for (int i = 0; i < 8; ++i) {
+                    float v[3] = {(i & 1) ? e[0] : -e[0], (i & 2) ? e[1] : -e[1], (i & 4) ? e[2] : -e[2]};
+                    /* the y of q v */
+                    float y = 2.0f * (q[0] * q[1] + q[3] * q[2]) * v[0] + (1.0f - 2.0f * (q[0] * q[0] + q[2] * q[2])) * v[1] +
+                              2.0f * (q[1] * q[2] - q[3] * q[0]) * v[2];
+                    if (t->position[1] + y < low[which]) low[which] = t->position[1] + y;
+                }
+            }
+            float d2 = 0.0f;
+            for (int i = 0; i < 3; ++i) {
+                float d = held[feet[leg]].position[i] - shown[feet[leg]].position[i];
+                d2 += d * d;
+            }
+            float s = fminf(low[0], 0.0f) - low[1];
+            if (s > sink) sink = s, sink_t = (float)(at - dur);
+            if (low[0] < 0.02f && sqrtf(d2) > planted_move) planted_move = sqrtf(d2);
+            if (sqrtf(d2) > moved) moved = sqrtf(d2);
+        }
+        CHECK_OK(rc_world_destroy(w));
+    }
+    rc_motion_destroy(clip);
+    printf("activation at %d moments of the walk: a foot %.4f m deeper than shown (clip time %.3f s); a planted one moved "
+           "%.4f m, any %.4f m\n",
+           tries, (double)sink, (double)sink_t, (double)planted_move, (double)moved);
+    CHECK_MSG(sink <= 0.01f, "a foot started %.3f m deeper in the ground than shown (clip time %.3f s)", (double)sink, (double)sink_t);
+    rc_scn_result r = run(rc_scn_random(RC_SCN_WALK, 1029, 1, RC_PLACEMENT_PAPER, dur), "walk, small pushes, seed 1029");
+    CHECK_MSG(r.recovered, "walk, small pushes, seed 1029: %s", r.fell ? "fell" : "still reacting");
+}
+
 /* Walks whose swinging foot met the support foot: its toe caught on the support heel (the feet's
  * friction held it there) and the trunk pitched over the stuck leg. Each fell on 6ffe58b (walk
  * 1157: one 26 N*s push on the forearm); the contacts between a character's left and right leg
@@ -208,6 +281,7 @@ int main(void)
     test_pushed_with_both_feet_in_the_air();
     test_swing_foot_slides_off_the_support_foot();
     test_activation_legs_start_apart();
+    test_activation_keeps_the_feet_where_shown();
     test_bare_activation_keeps_the_joints_turning();
     test_blend_keeps_feet();
     test_small_pushes_while_walking();

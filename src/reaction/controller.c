@@ -13,6 +13,9 @@
 #include "reaction/leg_clearance.h"
 #include "reaction/stepping.h"
 
+/* At an activation a foot in the air that the joints' projection of the shown pose moves by more
+ * than this (m, for 1.75 m) is put back by leg IK within the joints, as a planted one always is. */
+#define RC_ACTIVATION_FOOT_SLACK 0.01f
 /* A body whose animated velocity changes faster than this from one target to the next has jumped
  * (a clip's loop seam, a teleport): that frame's velocities are not the motion's (m/s^2, rad/s^2). */
 #define RC_KIN_JUMP_ACCEL 300.0f
@@ -785,12 +788,19 @@ void rc_controller_activate(rc_character* c, int go_limp)
             rc_character_pose_to_bodies(c, &from, shown);
             int moved = 0;
             float sole[2];
+            rc_transform proj[RC_BODY_COUNT];
+            rc_character_pose_to_bodies(c, &held, proj);
             for (int leg = 0; leg < 2; ++leg) {
                 sole[leg] = rc_ground_sole_height(c, shown, feet[leg]);
-                if (sole[leg] > 0.02f * c->def.height / 1.75f) continue;
+                int on = sole[leg] <= 0.02f * c->def.height / 1.75f;
+                /* a foot in the air too, when the joints would move it (a lifting rear leg whose
+                 * twist they lack can swing its foot into the ground) */
+                float d[3];
+                glm_vec3_sub(proj[feet[leg]].position, shown[feet[leg]].position, d);
+                if (!on && glm_vec3_norm(d) <= RC_ACTIVATION_FOOT_SLACK * c->def.height / 1.75f) continue;
                 rc_leg_ik_joints(c, &held, leg, shown[feet[leg]].position, shown[feet[leg]].rotation);
                 moved = 1;
-                down |= 1 << leg;
+                if (on) down |= 1 << leg;
             }
             if (down == 3) down = sole[RC_LEFT] <= sole[RC_RIGHT] ? 1 : 2; /* the lower one stands */
             if (moved) {
