@@ -2,16 +2,23 @@
  * velocities of the motion, which carry over when physics takes over. */
 #include "test_scene.h"
 
-static void test_pass_through_exact(void)
+/* A character standing in a world, with the ground correction off (it stands planted feet on the
+ * ground, which the poses made up here do not have). */
+static rc_character_id ungrounded_character(rc_world_id* w)
 {
-    rc_world_id w = scene_world(1, -9.81f);
-    rc_character_id c = scene_character(w, 0, 0, 0);
-    /* with the ground correction off (it stands planted feet on the ground, which these random
-     * poses do not have) */
+    *w = scene_world(1, -9.81f);
+    rc_character_id c = scene_character(*w, 0, 0, 0);
     rc_params prm;
     CHECK_OK(rc_character_get_params(c, &prm));
     prm.ground_feet = 0;
     CHECK_OK(rc_character_set_params(c, &prm));
+    return c;
+}
+
+static void test_pass_through_exact(void)
+{
+    rc_world_id w;
+    rc_character_id c = ungrounded_character(&w);
     rc_pose target;
     CHECK_OK(rc_character_get_pose(c, &target));
     /* arbitrary 3-DOF rotations, including ones the joints cannot represent */
@@ -55,12 +62,8 @@ static float joints_error(const rc_pose* out, float want[RC_JOINT_COUNT][4])
 
 static void test_repeated_joints(void)
 {
-    rc_world_id w = scene_world(1, -9.81f);
-    rc_character_id c = scene_character(w, 0, 0, 0);
-    rc_params prm;
-    CHECK_OK(rc_character_get_params(c, &prm));
-    prm.ground_feet = 0;
-    CHECK_OK(rc_character_set_params(c, &prm));
+    rc_world_id w;
+    rc_character_id c = ungrounded_character(&w);
     rc_pose t, out;
     CHECK_OK(rc_character_get_pose(c, &t));
     float unit[RC_JOINT_COUNT][4];

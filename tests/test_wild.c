@@ -3,6 +3,7 @@
  * blend back with planted feet; a clip whose feet sink into the floor. Through the same scenario
  * runner as rc_eval (docs/eval has the full sweeps). */
 #include "scenario.h"
+#include "test_scene.h"
 #include "test_util.h"
 
 static rc_scn_env g_env = {RC_SHARED_DIR, 1.0f / 60.0f, 6.0f, 0.0f, 0, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0, {{0}}, {0}, 0, {NULL, NULL}, {0, 0}, {0.0f, 0.0f}};
@@ -137,12 +138,8 @@ static void test_activation_keeps_the_feet_where_shown(void)
     float sink = 0.0f, sink_t = 0.0f, planted_move = 0.0f, moved = 0.0f;
     const int tries = 32;
     for (int k = 0; k < tries; ++k) {
-        rc_world_def wd = rc_default_world_def();
-        rc_world_id w;
-        CHECK_OK(rc_world_create(&wd, &w));
-        rc_character_def cd = rc_default_character_def();
-        rc_character_id c;
-        CHECK_OK(rc_character_create(w, &cd, &c));
+        rc_world_id w = scene_world(1, -9.81f);
+        rc_character_id c = scene_character(w, 0.0f, 0.0f, 0.0f);
         double at = dur + lhs + cycle * (double)k / (double)tries; /* the second pass */
         rc_pose p;
         for (int f = 30; f >= 0; --f) { /* half a second of the walk */
