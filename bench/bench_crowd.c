@@ -24,7 +24,7 @@
  *            them KINEMATIC, and after the REACTING stepping run (ODE's step arenas grow with
  *            the bodies in contact and stay at their high-water mark).
  * Heap numbers come from interposing malloc/calloc/realloc/free in this binary (glibc, not under
- * the sanitizers: bench/CMakeLists.txt defines RC_CROWD_COUNT_HEAP), like bench/soak.c; without
+ * the sanitizers: bench/CMakeLists.txt defines RC_HEAP_COUNT for bench/heap_count.h), like bench/soak.c; without
  * it they print "n/a".
  *
  * Frames are 1/60 s (8 substeps at the default 1/480 s). Characters stand on a 4 m grid, so none
@@ -51,88 +51,9 @@
 
 /* ---- heap counting: malloc interposition (glibc), as in bench/soak.c ------------------------- */
 
-#if defined(__GLIBC__) && defined(RC_CROWD_COUNT_HEAP)
-#include <malloc.h>
-extern void* __libc_malloc(size_t);
-extern void* __libc_calloc(size_t, size_t);
-extern void* __libc_realloc(void*, size_t);
-extern void __libc_free(void*);
-extern void* __libc_memalign(size_t, size_t);
-
-/* exported (the project builds with hidden visibility), so that the library's calls bind here */
-#define RC_CROWD_EXPORT __attribute__((visibility("default")))
 /* Counting is switched on only where heap numbers are taken (scene creation, warm-up, the
- * allocation window), so the timed frames do not pay for it. A difference of g_live_bytes across
- * a window with counting on is the heap's net change over it (blocks from before the window that
- * are freed in it count too); its absolute value means nothing. */
-static int64_t g_live_bytes, g_allocs;
-static int g_counting;
-static int counting(void) { return __atomic_load_n(&g_counting, __ATOMIC_RELAXED); }
-static void count_in(void* p)
-{
-    if (!p || !counting()) return;
-    __atomic_add_fetch(&g_live_bytes, (int64_t)malloc_usable_size(p), __ATOMIC_RELAXED);
-    __atomic_add_fetch(&g_allocs, 1, __ATOMIC_RELAXED);
-}
-static void count_out(void* p)
-{
-    if (p && counting()) __atomic_sub_fetch(&g_live_bytes, (int64_t)malloc_usable_size(p), __ATOMIC_RELAXED);
-}
-RC_CROWD_EXPORT void* malloc(size_t n)
-{
-    void* p = __libc_malloc(n);
-    count_in(p);
-    return p;
-}
-RC_CROWD_EXPORT void* calloc(size_t a, size_t b)
-{
-    void* p = __libc_calloc(a, b);
-    count_in(p);
-    return p;
-}
-RC_CROWD_EXPORT void* realloc(void* old, size_t n)
-{
-    if (!counting()) return __libc_realloc(old, n);
-    int64_t old_size = old ? (int64_t)malloc_usable_size(old) : 0;
-    void* p = __libc_realloc(old, n);
-    if (p) {
-        __atomic_sub_fetch(&g_live_bytes, old_size, __ATOMIC_RELAXED);
-        count_in(p);
-    } else if (old && n == 0) { /* realloc(p, 0) freed it */
-        __atomic_sub_fetch(&g_live_bytes, old_size, __ATOMIC_RELAXED);
-    }
-    return p;
-}
-RC_CROWD_EXPORT void free(void* p)
-{
-    count_out(p);
-    __libc_free(p);
-}
-RC_CROWD_EXPORT void* memalign(size_t a, size_t n)
-{
-    void* p = __libc_memalign(a, n);
-    count_in(p);
-    return p;
-}
-RC_CROWD_EXPORT void* aligned_alloc(size_t a, size_t n) { return memalign(a, n); }
-RC_CROWD_EXPORT int posix_memalign(void** out, size_t a, size_t n)
-{
-    void* p = __libc_memalign(a, n);
-    if (!p) return 12; /* ENOMEM */
-    count_in(p);
-    *out = p;
-    return 0;
-}
-#define HEAP_COUNTED 1
-static int64_t live_bytes(void) { return __atomic_load_n(&g_live_bytes, __ATOMIC_RELAXED); }
-static int64_t alloc_count(void) { return __atomic_load_n(&g_allocs, __ATOMIC_RELAXED); }
-static void set_counting(int on) { __atomic_store_n(&g_counting, on, __ATOMIC_RELAXED); }
-#else
-#define HEAP_COUNTED 0
-static int64_t live_bytes(void) { return 0; }
-static int64_t alloc_count(void) { return 0; }
-static void set_counting(int on) { (void)on; }
-#endif
+ * allocation window), so the timed frames do not pay for it. */
+#include "heap_count.h"
 
 /* ---- output: stdout and the results file ---------------------------------------------------- */
 
@@ -436,10 +357,10 @@ static int32_t scene_create(scene* s, phase_kind kind, int n, const rc_world_def
     s->poses = (rc_pose*)calloc((size_t)n, sizeof *s->poses);
     s->cells = (float(*)[3])calloc((size_t)n, sizeof *s->cells);
     if (!s->cs || !s->poses || !s->cells) return RC_ERR_OUT_OF_MEMORY;
-    s->heap_before_world = live_bytes();
+    s->heap_before_world = heap_live_bytes();
     int32_t r = rc_world_create(wd, &s->world);
     if (r != RC_OK) return r;
-    s->heap_world = live_bytes();
+    s->heap_world = heap_live_bytes();
     rc_pose bind;
     rc_bind_pose(1.75f, &bind);
     for (int i = 0; i < n; ++i) {
@@ -455,7 +376,7 @@ static int32_t scene_create(scene* s, phase_kind kind, int n, const rc_world_def
         s->poses[i].root_position[0] += cd.position[0];
         s->poses[i].root_position[2] += cd.position[2];
     }
-    s->heap_characters = live_bytes();
+    s->heap_characters = heap_live_bytes();
     for (int i = 0; i < n; ++i) {
         if (kind == R_STANDING) r = rc_character_activate(s->cs[i], 0);
         if (kind == P_FALLEN) r = rc_character_activate(s->cs[i], 1);
@@ -519,9 +440,9 @@ static void scene_run(scene* s, int frames, measure* m)
     double w0 = wall_now(), c0 = cpu_now();
     for (int k = 0; k < frames; ++k) {
         scene_input(s);
-        int64_t a0 = alloc_count();
+        int64_t a0 = heap_allocs();
         int32_t r = rc_world_step(s->world, k_dt, NULL);
-        m->allocs += alloc_count() - a0;
+        m->allocs += heap_allocs() - a0;
         if (r != RC_OK) fail(s, "rc_world_step", r);
         s->frame++;
     }
@@ -659,10 +580,10 @@ int main(int argc, char** argv)
             int frames = (int)(seconds[k] * scale * 60.0 + 0.5);
             if (frames < 1) frames = 1;
             scene s;
-            set_counting(1); /* creation and warm-up: heap counted (d) */
+            heap_count_set(1); /* creation and warm-up: heap counted (d) */
             int32_t r = scene_create(&s, (phase_kind)ph, n, &wd);
             if (r != RC_OK) {
-                set_counting(0);
+                heap_count_set(0);
                 out("%-18s %6d  failed to create: %s (%s)\n", k_phase_names[ph], n, rc_result_string(r), rc_last_error());
                 scene_destroy(&s);
                 failed = 1;
@@ -670,16 +591,16 @@ int main(int argc, char** argv)
             }
             measure m, a;
             scene_run(&s, ph == P_FALLEN ? FALLEN_WARMUP_FRAMES : WARMUP_FRAMES, &m);
-            mem_after[ph][k] = live_bytes() - s.heap_world;
+            mem_after[ph][k] = heap_live_bytes() - s.heap_world;
             if (ph == K_STILL) {
                 mem_world[k] = s.heap_world - s.heap_before_world;
                 mem_created[k] = s.heap_characters - s.heap_world;
             }
-            set_counting(0); /* (a): timed without the counting */
+            heap_count_set(0); /* (a): timed without the counting */
             scene_run(&s, frames, &m);
-            set_counting(1); /* (c): allocations per step, right after */
+            heap_count_set(1); /* (c): allocations per step, right after */
             scene_run(&s, ALLOC_FRAMES, &a);
-            set_counting(0);
+            heap_count_set(0);
             double sim = frames * (double)k_dt;
             char allocs[32];
             if (HEAP_COUNTED) snprintf(allocs, sizeof allocs, "%.1f", (double)a.allocs / a.frames);
@@ -799,9 +720,9 @@ int main(int argc, char** argv)
                 int64_t enq0 = js_up ? js.enqueued + js.inline_runs : 0;
                 scene_run(&s, frames, &m);
                 int64_t enq1 = js_up ? js.enqueued + js.inline_runs : 0;
-                set_counting(1);
+                heap_count_set(1);
                 scene_run(&s, ALLOC_FRAMES, &a);
-                set_counting(0);
+                heap_count_set(0);
                 double sim = frames * (double)k_dt;
                 uint64_t h = poses_hash(&s);
                 if (c == 0) base_wall = m.wall_s, base_hash = h;

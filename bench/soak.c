@@ -42,81 +42,7 @@
 
 /* ---- memory: malloc interposition (glibc) and the resident set (Linux) ----------------------- */
 
-#if defined(__GLIBC__) && defined(RC_SOAK_COUNT_HEAP)
-#include <malloc.h>
-extern void* __libc_malloc(size_t);
-extern void* __libc_calloc(size_t, size_t);
-extern void* __libc_realloc(void*, size_t);
-extern void __libc_free(void*);
-extern void* __libc_memalign(size_t, size_t);
-
-/* exported (the project builds with hidden visibility), so that the library's calls bind here */
-#define RC_SOAK_EXPORT __attribute__((visibility("default")))
-static int64_t g_live_bytes, g_live_blocks, g_allocs;
-static void count_in(void* p)
-{
-    if (!p) return;
-    __atomic_add_fetch(&g_live_bytes, (int64_t)malloc_usable_size(p), __ATOMIC_RELAXED);
-    __atomic_add_fetch(&g_live_blocks, 1, __ATOMIC_RELAXED);
-    __atomic_add_fetch(&g_allocs, 1, __ATOMIC_RELAXED);
-}
-static void count_out(void* p)
-{
-    if (!p) return;
-    __atomic_sub_fetch(&g_live_bytes, (int64_t)malloc_usable_size(p), __ATOMIC_RELAXED);
-    __atomic_sub_fetch(&g_live_blocks, 1, __ATOMIC_RELAXED);
-}
-RC_SOAK_EXPORT void* malloc(size_t n)
-{
-    void* p = __libc_malloc(n);
-    count_in(p);
-    return p;
-}
-RC_SOAK_EXPORT void* calloc(size_t a, size_t b)
-{
-    void* p = __libc_calloc(a, b);
-    count_in(p);
-    return p;
-}
-RC_SOAK_EXPORT void* realloc(void* old, size_t n)
-{
-    if (old) {
-        __atomic_sub_fetch(&g_live_bytes, (int64_t)malloc_usable_size(old), __ATOMIC_RELAXED);
-        __atomic_sub_fetch(&g_live_blocks, 1, __ATOMIC_RELAXED);
-    }
-    void* p = __libc_realloc(old, n);
-    if (p) count_in(p);
-    else if (old && n) { /* failed: the old block lives on */
-        __atomic_add_fetch(&g_live_bytes, (int64_t)malloc_usable_size(old), __ATOMIC_RELAXED);
-        __atomic_add_fetch(&g_live_blocks, 1, __ATOMIC_RELAXED);
-    }
-    return p;
-}
-RC_SOAK_EXPORT void free(void* p)
-{
-    count_out(p);
-    __libc_free(p);
-}
-RC_SOAK_EXPORT void* memalign(size_t a, size_t n)
-{
-    void* p = __libc_memalign(a, n);
-    count_in(p);
-    return p;
-}
-RC_SOAK_EXPORT void* aligned_alloc(size_t a, size_t n) { return memalign(a, n); }
-RC_SOAK_EXPORT int posix_memalign(void** out, size_t a, size_t n)
-{
-    void* p = __libc_memalign(a, n);
-    if (!p) return 12; /* ENOMEM */
-    count_in(p);
-    *out = p;
-    return 0;
-}
-#define HEAP_COUNTED 1
-#else
-static int64_t g_live_bytes = -1, g_live_blocks = -1, g_allocs = -1;
-#define HEAP_COUNTED 0
-#endif
+#include "heap_count.h" /* counts from the start of main (RC_HEAP_COUNT: glibc, no sanitizers) */
 
 static double rss_mib(void)
 {
@@ -206,6 +132,7 @@ static void check_character(rc_character_id c, int who, double t, rc_character_s
 
 int main(int argc, char** argv)
 {
+    heap_count_set(1);
     double minutes = 3.0, warmup = -1.0;
     int count = 20, inject_leak = 0;
     uint64_t seed = 1;
@@ -337,7 +264,7 @@ int main(int argc, char** argv)
         }
         double ts = t + dt;
         if ((f + 1) % 300 == 0 || f == frames - 1) { /* memory every 5 simulated seconds */
-            double rss = rss_mib(), heap = (double)g_live_bytes / (1024.0 * 1024.0);
+            double rss = rss_mib(), heap = (HEAP_COUNTED ? (double)heap_live_bytes() / (1024.0 * 1024.0) : -1.0);
             if (ts <= total / 2 + 1e-6) {
                 if (heap > first_heap) first_heap = heap;
                 if (rss > first_rss) first_rss = rss;
@@ -346,19 +273,19 @@ int main(int argc, char** argv)
                 if (rss > second_rss) second_rss = rss;
             }
             if (ts <= warmup + 1e-6) {
-                if (g_live_blocks > warm_blocks) warm_blocks = g_live_blocks;
-            } else if (g_live_blocks > late_blocks) {
-                late_blocks = g_live_blocks;
+                if (heap_live_blocks() > warm_blocks) warm_blocks = heap_live_blocks();
+            } else if (heap_live_blocks() > late_blocks) {
+                late_blocks = heap_live_blocks();
             }
         }
         if (ts - last_row_t >= 30.0 - 1e-6 || f == frames - 1) {
-            double wall = now() - t0, rss = rss_mib(), heap = (double)g_live_bytes / (1024.0 * 1024.0);
-            double allocs = (double)g_allocs, rate = (allocs - last_allocs) / (ts - last_row_t);
+            double wall = now() - t0, rss = rss_mib(), heap = (HEAP_COUNTED ? (double)heap_live_bytes() / (1024.0 * 1024.0) : -1.0);
+            double allocs = (double)heap_allocs(), rate = (allocs - last_allocs) / (ts - last_row_t);
             last_allocs = allocs;
             last_row_t = ts;
             printf("%8.0f %8.1f %6.2f %7lld %6lld %6lld %6lld %7lld %6lld %9.1f %9.2f %9lld %8.0f\n", ts, wall, ts / wall,
                    (long long)pushes, (long long)falls, (long long)recovers, (long long)resets, (long long)steps_planted,
-                   (long long)g_bad, rss, heap, (long long)g_live_blocks, HEAP_COUNTED ? rate : -1.0);
+                   (long long)g_bad, rss, heap, (long long)(HEAP_COUNTED ? heap_live_blocks() : -1), HEAP_COUNTED ? rate : -1.0);
             fflush(stdout);
             rows++;
         }

@@ -42,9 +42,11 @@ foreach(name test_ode_handlers test_leg_ik test_ground_at test_idle test_virtual
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endforeach()
 target_compile_definitions(test_idle PRIVATE RC_SHARED_DIR="${RC_SHARED_DIR}")
-# test_heap_steady counts the heap by defining malloc itself (glibc; the sanitizers define it too)
+# test_heap_steady counts the heap by defining malloc itself (bench/heap_count.h, as the soak and
+# the crowd benchmark do; glibc, and not under the sanitizers, which define it too)
+target_include_directories(test_heap_steady PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT RC_SANITIZE_FLAGS)
-  target_compile_definitions(test_heap_steady PRIVATE RC_TEST_COUNT_HEAP)
+  target_compile_definitions(test_heap_steady PRIVATE RC_HEAP_COUNT)
 endif()
 
 # The symbol check: only rc_* is exported and ODE is linked in, not loaded (a Windows DLL: and

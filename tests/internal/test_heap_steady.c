@@ -12,51 +12,7 @@
 #include "test_util.h"
 #include "world/world.h"
 
-#if defined(RC_TEST_COUNT_HEAP)
-extern void* __libc_malloc(size_t);
-extern void* __libc_calloc(size_t, size_t);
-extern void* __libc_realloc(void*, size_t);
-extern void* __libc_memalign(size_t, size_t);
-static int g_counting;
-static long g_allocs;
-static void count(void* p)
-{
-    if (p && __atomic_load_n(&g_counting, __ATOMIC_RELAXED)) __atomic_add_fetch(&g_allocs, 1, __ATOMIC_RELAXED);
-}
-void* malloc(size_t n)
-{
-    void* p = __libc_malloc(n);
-    count(p);
-    return p;
-}
-void* calloc(size_t a, size_t b)
-{
-    void* p = __libc_calloc(a, b);
-    count(p);
-    return p;
-}
-void* realloc(void* old, size_t n)
-{
-    void* p = __libc_realloc(old, n);
-    count(p);
-    return p;
-}
-void* memalign(size_t a, size_t n)
-{
-    void* p = __libc_memalign(a, n);
-    count(p);
-    return p;
-}
-void* aligned_alloc(size_t a, size_t n) { return memalign(a, n); }
-int posix_memalign(void** out, size_t a, size_t n)
-{
-    void* p = __libc_memalign(a, n);
-    if (!p) return 12; /* ENOMEM */
-    count(p);
-    *out = p;
-    return 0;
-}
-#endif
+#include "heap_count.h" /* bench/: malloc and the others defined here, counting (RC_HEAP_COUNT) */
 
 #define FALLEN 100
 #define REACTING 20
@@ -66,7 +22,7 @@ int posix_memalign(void** out, size_t a, size_t n)
 
 int main(void)
 {
-#if !defined(RC_TEST_COUNT_HEAP)
+#if !HEAP_COUNTED
     printf("test_heap_steady: heap not counted in this build (sanitizers or not glibc): nothing checked\n");
     return 0;
 #else
@@ -107,12 +63,12 @@ int main(void)
               phases[RC_PHASE_REACTING], phases[RC_PHASE_BLENDING]);
     CHECK_MSG(phases[RC_PHASE_KINEMATIC] == KINEMATIC, "%d KINEMATIC", phases[RC_PHASE_KINEMATIC]);
 
-    __atomic_store_n(&g_counting, 1, __ATOMIC_RELAXED);
+    heap_count_set(1);
     int32_t bad = 0;
     for (int f = 0; f < COUNTED_FRAMES; ++f)
         if (rc_world_step(wid, dt, NULL) != RC_OK) bad += 1;
-    __atomic_store_n(&g_counting, 0, __ATOMIC_RELAXED);
-    long allocs = __atomic_load_n(&g_allocs, __ATOMIC_RELAXED);
+    heap_count_set(0);
+    long allocs = (long)heap_allocs();
     CHECK(bad == 0);
     CHECK_MSG(allocs == 0, "%ld heap allocations in %d frames (%d substeps) after the warm-up", allocs, COUNTED_FRAMES,
               COUNTED_FRAMES * 8);
