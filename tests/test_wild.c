@@ -67,6 +67,29 @@ static void test_run_activation_starts_at_the_animation_speed(void)
     }
 }
 
+/* Bare activations in the frames right after the loop seam (clip time 0 of the second pass), where
+ * on a721e7c a body started 1.3-5.3 m/s faster than the animation (and the walk at 0.028 s fell): a
+ * 60 Hz frame split the seam of the 120 Hz clip in two, the second half was taken as the
+ * animation's velocity (the pelvis turning at 5-8 rad/s, the legs carried with it), and the foot
+ * the seam put down kept the swing's speed. Every activation from the second frame after the seam
+ * to 70 ms starts at the animation's speed (in the seam's own frame the new phase's velocity is not
+ * shown yet). */
+static void test_activation_after_the_loop_seam(void)
+{
+    for (int m = 0; m < 2; ++m) {
+        rc_scn_motion motion = m == 0 ? RC_SCN_WALK : RC_SCN_RUN;
+        for (int k = 3; k <= 10; ++k) {
+            double t = 0.007 * k; /* 7 ms apart: the seam at every phase of the 60 Hz frame */
+            char what[64];
+            snprintf(what, sizeof what, "%s, activation at %.3f s", m == 0 ? "walk" : "run", t);
+            rc_scn_result r = run(rc_scn_activation(motion, t, RC_PLACEMENT_PAPER), what);
+            CHECK_MSG(!r.fell, "%s", what);
+            CHECK_MSG(r.start_speed_excess <= 0.5f, "%s: a body %.2f m/s faster than in the animation", what,
+                      (double)r.start_speed_excess);
+        }
+    }
+}
+
 /* Bare activations where, on 9d33a57, a body started 0.5-0.8 m/s faster than the animation: the
  * drives aimed at the held pose with no rate and braked every joint at its torque cap in the
  * first substep (a planted foot was flung on by the braking of the leg above it). The joints'
@@ -275,6 +298,7 @@ int main(void)
 {
     test_bare_activation();
     test_run_activation_starts_at_the_animation_speed();
+    test_activation_after_the_loop_seam();
     test_pushed_with_both_feet_in_the_air();
     test_swing_foot_slides_off_the_support_foot();
     test_activation_legs_start_apart();

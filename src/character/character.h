@@ -104,6 +104,9 @@ struct rc_character {
     float kin_lin[RC_BODY_COUNT][3], kin_ang[RC_BODY_COUNT][3]; /* the animation's velocities */
     float kin_implied_lin[RC_BODY_COUNT][3], kin_implied_ang[RC_BODY_COUNT][3]; /* what the last target
                                         change implied, jump or not (the next one is judged against it) */
+    uint8_t kin_jumped[RC_BODY_COUNT]; /* the last target change was a jump for the body (its
+                                        velocity was not taken) */
+    uint8_t kin_agreed[RC_BODY_COUNT]; /* the last implied velocity agreed with the one before it */
     float hold[RC_JOINT_COUNT][2];   /* PD targets (radians per axis) */
     float hold_rate[RC_JOINT_COUNT][2]; /* and their rates (rad/s; 0 but for an upper-body hit, which
                                         follows the moving animation) */

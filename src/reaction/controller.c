@@ -388,15 +388,33 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         }
         memcpy(c->kin_implied_lin[i], v, sizeof v);
         memcpy(c->kin_implied_ang[i], w, sizeof w);
-        /* a jump: far from what the last frame implied and from the velocity the body has (the
-         * frame after a jump is judged against the velocity before it, not the jump's) */
         float ang_limit = (i == RC_BODY_PELVIS ? RC_KIN_JUMP_ROOT_ANG_ACCEL : RC_KIN_JUMP_ANG_ACCEL) * dt;
         float lin_limit = RC_KIN_JUMP_ACCEL * dt, steady_ang = RC_KIN_JUMP_ROOT_ANG_ACCEL * dt;
         steady[i] = (sqrtf(dv) <= lin_limit && sqrtf(dw) <= steady_ang) || (sqrtf(dv_kept) <= lin_limit && sqrtf(dw_kept) <= steady_ang);
-        if ((sqrtf(dv) > lin_limit || sqrtf(dw) > ang_limit) && (sqrtf(dv_kept) > lin_limit || sqrtf(dw_kept) > ang_limit)) {
+        /* a jump: far from what the last frame implied and from the velocity the body has */
+        int agrees = sqrtf(dv) <= lin_limit && sqrtf(dw) <= ang_limit;                /* with the last frame */
+        int agrees_kept = sqrtf(dv_kept) <= lin_limit && sqrtf(dw_kept) <= ang_limit; /* with the velocity kept */
+        int take = agrees || agrees_kept;
+        if (c->kin_jumped[i]) {
+            /* The frame after a jump: a jump that a frame split in two (a loop seam between two
+             * frames of the clip) has a second half like the first. The motion is taken back when
+             * it is the one from before the jump (closer to it than to the jump's), or a new one
+             * when it has held for two frames. */
+            float to_jump = sqrtf(dv) / lin_limit + sqrtf(dw) / ang_limit;
+            float to_kept = sqrtf(dv_kept) / lin_limit + sqrtf(dw_kept) / ang_limit;
+            take = (agrees_kept && to_kept <= to_jump) || (agrees && c->kin_agreed[i]);
+            if (!take) steady[i] = 0;
+        }
+        c->kin_agreed[i] = (uint8_t)agrees;
+        c->kin_jumped[i] = (uint8_t)!take;
+        if (!take) {
             if (i != RC_BODY_PELVIS) limb_jumps++;
             jumps++;
-            /* it keeps the velocity it had (the pelvis; the limbs follow it, below) */
+            /* it keeps the velocity it had, or takes the frame's if that is slower (a jump makes a
+             * body look faster, never slower: a velocity kept from the first half of a split jump
+             * is the jump's), linear and angular each (the pelvis; the limbs follow it, below) */
+            if (glm_vec3_norm2(v) < glm_vec3_norm2(c->kin_lin[i])) memcpy(c->kin_lin[i], v, sizeof v);
+            if (glm_vec3_norm2(w) < glm_vec3_norm2(c->kin_ang[i])) memcpy(c->kin_ang[i], w, sizeof w);
             continue;
         }
         memcpy(c->kin_lin[i], v, sizeof v);
@@ -408,6 +426,22 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
      * that did not jump by its own threshold may still carry the jump's turn of the whole body.
      * A limb that moved on within the pelvis's own bounds keeps its velocity, and so do all of
      * them if only the pelvis jumped (a clip's pelvis that jerks over planted feet). */
+    /* A foot the animation has planted in the new pose stands on its ground instead (the ground's
+     * velocity: a loop seam that swaps the legs puts a foot down that was swinging, and the
+     * pelvis's velocity would slide it), and the bodies of its leg between the hip and that foot
+     * take velocities in between, by how far down the leg they are. */
+    float planted_vel[2][3];
+    int planted[2] = {0, 0};
+    for (int leg = 0; limb_jumps && leg < 2; ++leg) {
+        int32_t foot = leg == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT;
+        if (steady[foot]) continue;
+        int32_t flag = c->aligned.foot_contact[leg];
+        float low = rc_ground_sole_height(c, c->target_bodies, foot);
+        /* (on the ground: flagged and within reach of it, or unflagged and close to it) */
+        const float reach = RC_GROUND_REACH * c->def.height;
+        planted[leg] = fabsf(low) < (flag == RC_CONTACT_ON ? reach : flag == RC_CONTACT_UNKNOWN ? 0.3f * reach : -1.0f);
+        if (planted[leg]) rc_ground_velocity_under(c, c->target_bodies[foot].position, planted_vel[leg]);
+    }
     for (int i = 0; limb_jumps && i < RC_BODY_COUNT; ++i) {
         if (i == RC_BODY_PELVIS || steady[i]) continue;
         float r[3], wxr[3];
@@ -416,6 +450,20 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
         for (int k = 0; k < 3; ++k) {
             c->kin_lin[i][k] = c->kin_lin[RC_BODY_PELVIS][k] + wxr[k];
             c->kin_ang[i][k] = c->kin_ang[RC_BODY_PELVIS][k];
+        }
+        int leg = i == RC_BODY_L_THIGH || i == RC_BODY_L_SHIN || i == RC_BODY_L_FOOT ? 0
+                  : i == RC_BODY_R_THIGH || i == RC_BODY_R_SHIN || i == RC_BODY_R_FOOT ? 1
+                                                                                       : -1;
+        if (leg < 0 || !planted[leg]) continue;
+        /* how far down the leg: 0 at the pelvis, 1 at the foot */
+        const float* pf = c->target_bodies[leg == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT].position;
+        const float* pp = c->target_bodies[RC_BODY_PELVIS].position;
+        float d[3], len2 = 0.0f, along = 0.0f;
+        for (int k = 0; k < 3; ++k) d[k] = pf[k] - pp[k], len2 += d[k] * d[k], along += r[k] * d[k];
+        float u = len2 > 1e-8f ? glm_clamp(along / len2, 0.0f, 1.0f) : 1.0f;
+        for (int k = 0; k < 3; ++k) {
+            c->kin_lin[i][k] += u * (planted_vel[leg][k] - c->kin_lin[i][k]);
+            c->kin_ang[i][k] *= 1.0f - u;
         }
     }
     if (jumps)
@@ -887,6 +935,8 @@ void rc_controller_reset(rc_character* c, int nonfinite)
     memset(c->kin_ang, 0, sizeof c->kin_ang);
     memset(c->kin_implied_lin, 0, sizeof c->kin_implied_lin);
     memset(c->kin_implied_ang, 0, sizeof c->kin_implied_ang);
+    memset(c->kin_jumped, 0, sizeof c->kin_jumped);
+    memset(c->kin_agreed, 0, sizeof c->kin_agreed);
     rc_character_update_aligned(c);
     rc_foot_locks_clear(c);
     rc_sway_clear(c);
