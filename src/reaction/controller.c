@@ -106,6 +106,13 @@ static float planted_height(const rc_character* c, const rc_transform t[RC_BODY_
     return low;
 }
 
+/* The animation has a foot planted: its contact flag says so, or, unknown, its sole (low, m
+ * above the ground under it) is near the ground. */
+static int anim_foot_planted(const rc_character* c, int32_t flag, float low)
+{
+    return flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(low) < 0.3f * (RC_GROUND_REACH * c->def.height));
+}
+
 /* The shift that stands the aligned animation's planted feet on the ground (the lower one on it),
  * or `keep` when no foot is planted (a run's flight keeps the shift it had). An animation whose
  * planted feet float or sink a little (a retargeted clip, a hand-made pose) would otherwise start
@@ -126,8 +133,7 @@ static float ground_shift(const rc_character* c, float keep)
         for (int leg = 0; leg < 2; ++leg) {
             float tilt[4];
             float hgt = planted_height(c, t, feet[leg], tilt, NULL);
-            int32_t flag = c->aligned.foot_contact[leg];
-            if (flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(hgt) < 0.3f * reach)) lowest = fminf(lowest, hgt);
+            if (anim_foot_planted(c, c->aligned.foot_contact[leg], hgt)) lowest = fminf(lowest, hgt);
         }
         pose_key_store(c, &m->shift_key, &c->aligned);
         m->shift_lowest = lowest;
@@ -168,8 +174,7 @@ static void update_foot_lifts(rc_character* c, float dt, int snap)
         for (int leg = 0; leg < 2; ++leg) {
             float low = rc_ground_sole_height(c, t, feet[leg]);
             int32_t flag = p.foot_contact[leg];
-            int planted = flag == RC_CONTACT_ON || (flag == RC_CONTACT_UNKNOWN && fabsf(low) < 0.3f * reach);
-            if (planted) {
+            if (anim_foot_planted(c, flag, low)) {
                 low = planted_height(c, t, feet[leg], tilt[leg], &low);
                 want[leg] = fabsf(low) <= reach && (fabsf(low) >= RC_GROUND_DEADBAND || tilted(tilt[leg])) ? -low : 0.0f;
                 if (fabsf(low) > reach) memset(tilt[leg], 0, sizeof tilt[leg]);
@@ -426,22 +431,6 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
      * that did not jump by its own threshold may still carry the jump's turn of the whole body.
      * A limb that moved on within the pelvis's own bounds keeps its velocity, and so do all of
      * them if only the pelvis jumped (a clip's pelvis that jerks over planted feet). */
-    /* A foot the animation has planted in the new pose stands on its ground instead (the ground's
-     * velocity: a loop seam that swaps the legs puts a foot down that was swinging, and the
-     * pelvis's velocity would slide it), and the bodies of its leg between the hip and that foot
-     * take velocities in between, by how far down the leg they are. */
-    float planted_vel[2][3];
-    int planted[2] = {0, 0};
-    for (int leg = 0; limb_jumps && leg < 2; ++leg) {
-        int32_t foot = leg == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT;
-        if (steady[foot]) continue;
-        int32_t flag = c->aligned.foot_contact[leg];
-        float low = rc_ground_sole_height(c, c->target_bodies, foot);
-        /* (on the ground: flagged and within reach of it, or unflagged and close to it) */
-        const float reach = RC_GROUND_REACH * c->def.height;
-        planted[leg] = fabsf(low) < (flag == RC_CONTACT_ON ? reach : flag == RC_CONTACT_UNKNOWN ? 0.3f * reach : -1.0f);
-        if (planted[leg]) rc_ground_velocity_under(c, c->target_bodies[foot].position, planted_vel[leg]);
-    }
     for (int i = 0; limb_jumps && i < RC_BODY_COUNT; ++i) {
         if (i == RC_BODY_PELVIS || steady[i]) continue;
         float r[3], wxr[3];
@@ -451,19 +440,36 @@ void rc_controller_begin_step(rc_character* c, int32_t n, float dt)
             c->kin_lin[i][k] = c->kin_lin[RC_BODY_PELVIS][k] + wxr[k];
             c->kin_ang[i][k] = c->kin_ang[RC_BODY_PELVIS][k];
         }
-        int leg = i == RC_BODY_L_THIGH || i == RC_BODY_L_SHIN || i == RC_BODY_L_FOOT ? 0
-                  : i == RC_BODY_R_THIGH || i == RC_BODY_R_SHIN || i == RC_BODY_R_FOOT ? 1
-                                                                                       : -1;
-        if (leg < 0 || !planted[leg]) continue;
-        /* how far down the leg: 0 at the pelvis, 1 at the foot */
-        const float* pf = c->target_bodies[leg == 0 ? RC_BODY_L_FOOT : RC_BODY_R_FOOT].position;
+    }
+    /* A foot the animation has planted in the new pose stands on its ground instead (the ground's
+     * velocity: a loop seam that swaps the legs puts a foot down that was swinging, and the
+     * pelvis's velocity would slide it), and the bodies of its leg between the hip and that foot
+     * take velocities in between, by how far down the leg they are. */
+    static const int32_t leg_bodies[2][3] = {{RC_BODY_L_THIGH, RC_BODY_L_SHIN, RC_BODY_L_FOOT},
+                                             {RC_BODY_R_THIGH, RC_BODY_R_SHIN, RC_BODY_R_FOOT}};
+    for (int leg = 0; limb_jumps && leg < 2; ++leg) {
+        int32_t foot = leg_bodies[leg][2];
+        if (steady[foot]) continue;
+        /* (flagged and within reach of its ground, or unflagged and close to it) */
+        float low = rc_ground_sole_height(c, c->target_bodies, foot), vg[3];
+        if (!anim_foot_planted(c, c->aligned.foot_contact[leg], low) || !(fabsf(low) < RC_GROUND_REACH * c->def.height)) continue;
+        rc_ground_velocity_under(c, c->target_bodies[foot].position, vg);
+        const float* pf = c->target_bodies[foot].position;
         const float* pp = c->target_bodies[RC_BODY_PELVIS].position;
-        float d[3], len2 = 0.0f, along = 0.0f;
-        for (int k = 0; k < 3; ++k) d[k] = pf[k] - pp[k], len2 += d[k] * d[k], along += r[k] * d[k];
-        float u = len2 > 1e-8f ? glm_clamp(along / len2, 0.0f, 1.0f) : 1.0f;
-        for (int k = 0; k < 3; ++k) {
-            c->kin_lin[i][k] += u * (planted_vel[leg][k] - c->kin_lin[i][k]);
-            c->kin_ang[i][k] *= 1.0f - u;
+        for (int j = 0; j < 3; ++j) {
+            int32_t i = leg_bodies[leg][j];
+            if (steady[i]) continue;
+            /* how far down the leg: 0 at the pelvis, 1 at the foot */
+            float d[3], len2 = 0.0f, along = 0.0f;
+            for (int k = 0; k < 3; ++k) {
+                float r = c->target_bodies[i].position[k] - pp[k];
+                d[k] = pf[k] - pp[k], len2 += d[k] * d[k], along += r * d[k];
+            }
+            float u = len2 > 1e-8f ? glm_clamp(along / len2, 0.0f, 1.0f) : 1.0f;
+            for (int k = 0; k < 3; ++k) {
+                c->kin_lin[i][k] += u * (vg[k] - c->kin_lin[i][k]);
+                c->kin_ang[i][k] *= 1.0f - u;
+            }
         }
     }
     if (jumps)
